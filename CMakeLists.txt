@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(tiki VERSION 0.1.0 LANGUAGES C CXX)
+
+# CUDA only where nvcc is found; everything else builds and tests without it.
+include(CheckLanguage)
+check_language(CUDA)
+if(CMAKE_CUDA_COMPILER)
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 90)
+  endif()
+  enable_language(CUDA)
+  set(TIKI_HAVE_CUDA ON)
+else()
+  set(TIKI_HAVE_CUDA OFF)
+endif()
+message(STATUS "tiki: CUDA ${TIKI_HAVE_CUDA}")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# Where the default configs live (loopback Cyclone DDS config, service YAML files, stacks).
+set(TIKI_DEPLOY_DIR ${CMAKE_SOURCE_DIR}/deploy)
+
+find_package(CycloneDDS REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+
+include(cmake/tiki.cmake)
+enable_testing()
+
+add_subdirectory(idl)
+add_subdirectory(services)
+add_subdirectory(integration_tests)

@@ -1,0 +1,1 @@
+/* The generated DDS type support is compiled into this library. */

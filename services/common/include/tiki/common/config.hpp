@@ -1,0 +1,80 @@
+// Service configuration: parameters declared in code (name, unit, default, meaning, live or not),
+// loaded from the service's YAML file under deploy/config, then overridden by command-line flags
+// (--name=value or --name value). `--help` lists them all. Unknown names are an error, so a typo
+// never passes silently. Live parameters can also change at run time (system/parameter).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tiki {
+
+class Config {
+ public:
+  template <class T>
+  class Param {
+   public:
+    const T& operator()() const { return value_; }
+    const T& get() const { return value_; }
+
+   private:
+    friend class Config;
+    T value_{};
+  };
+
+  // name: the service kind ("vision"); summary: one line for --help.
+  Config(std::string name, std::string summary);
+
+  Param<double>& add(const std::string& key, double def, const std::string& unit,
+                     const std::string& meaning, bool live = false);
+  Param<int>& add(const std::string& key, int def, const std::string& unit,
+                  const std::string& meaning, bool live = false);
+  Param<bool>& add(const std::string& key, bool def, const std::string& unit,
+                   const std::string& meaning, bool live = false);
+  Param<std::string>& add(const std::string& key, const std::string& def, const std::string& unit,
+                          const std::string& meaning, bool live = false);
+  Param<std::string>& add(const std::string& key, const char* def, const std::string& unit,
+                          const std::string& meaning, bool live = false) {
+    return add(key, std::string(def), unit, meaning, live);
+  }
+
+  // Loads the YAML file (--config FILE, else deploy/config/<name>.yaml when it exists) and the
+  // flags. Returns false with `error()` set on a bad file, an unknown name or an unparsable value;
+  // `help_requested()` when --help was given (print `help()` and exit 0).
+  bool load(int argc, char** argv);
+  bool help_requested() const { return help_; }
+  const std::string& error() const { return error_; }
+  std::string help() const;
+  // The effective values as YAML, with their units and meanings as comments.
+  std::string dump() const;
+
+  // A live update (from system/parameter): false when the name is unknown, not live, or the text
+  // does not parse. Calls the watcher of that parameter on success.
+  bool set_live(const std::string& key, const std::string& text, std::string* why = nullptr);
+  void on_change(const std::string& key, std::function<void()> fn);
+
+  const std::string& name() const { return name_; }
+  const std::string& config_file() const { return file_; }
+  std::string default_file() const;
+
+ private:
+  struct Entry;
+  Entry* find(const std::string& key);
+  const Entry* find(const std::string& key) const;
+  bool set(Entry& e, const std::string& text, const std::string& origin);
+  Entry& declare(const std::string& key, const std::string& unit, const std::string& meaning,
+                 bool live);
+
+  std::string name_;
+  std::string summary_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+  std::string file_;
+  std::string error_;
+  bool help_ = false;
+};
+
+}  // namespace tiki

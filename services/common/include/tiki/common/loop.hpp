@@ -1,0 +1,60 @@
+// The wait loop every service runs: wakes on DDS data, on timers and on shutdown, all in one thread,
+// so service logic never needs locks.
+#pragma once
+
+#include <netinet/in.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "tiki/common/dds.hpp"
+
+namespace tiki {
+
+class Loop {
+ public:
+  explicit Loop(dds::Participant& participant);
+  ~Loop();
+  Loop(const Loop&) = delete;
+  Loop& operator=(const Loop&) = delete;
+
+  // Calls fn with every batch of samples the reader receives (the loop takes them all).
+  template <class T, class Fn>
+  void on_data(dds::Reader<T>& reader, Fn fn) {
+    add_reader(reader.handle(), [&reader, fn = std::move(fn)]() mutable {
+      auto samples = reader.take(256);
+      if (!samples.empty()) fn(samples);
+    });
+  }
+  // Calls fn, on the loop's thread, with every datagram that arrives on the socket (received by a
+  // helper thread so the loop still sleeps on DDS).
+  using DatagramFn = std::function<void(std::span<const std::uint8_t>, const sockaddr_in& from)>;
+  void on_datagram(int fd, DatagramFn fn);
+  // Calls fn every period_s seconds (fixed rate; skips ahead when it fell behind).
+  void every(double period_s, std::function<void()> fn);
+  // Calls fn once, after delay_s seconds.
+  void after(double delay_s, std::function<void()> fn);
+
+  // Runs until stop() or a shutdown signal; returns at once if already stopped.
+  void run();
+  // Runs for at most duration_s (tests and tools).
+  void run_for(double duration_s);
+  // Thread-safe.
+  void stop();
+  bool stopped() const;
+
+ private:
+  void add_reader(dds_entity_t reader, std::function<void()> handler);
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Blocks SIGINT and SIGTERM in this thread (call first in main, before any thread starts) and turns
+// them into a clean stop of every Loop. Returns true once a signal arrived.
+void install_shutdown_signals();
+bool shutdown_requested();
+
+}  // namespace tiki

@@ -1,0 +1,271 @@
+#include "tiki/common/json.hpp"
+
+#include "tiki/common/seq.hpp"
+
+namespace tiki {
+
+using nlohmann::json;
+
+namespace {
+
+json vec(const tiki_msg_Vec2& v) { return json::array({v.x, v.y}); }
+
+template <class Seq, class Fn>
+json list(const Seq& s, Fn fn) {
+  json a = json::array();
+  for (const auto& e : view(s)) a.push_back(fn(e));
+  return a;
+}
+
+template <std::size_t N>
+const char* pick(const char* const (&names)[N], int v) {
+  return v >= 0 && static_cast<std::size_t>(v) < N ? names[v] : "?";
+}
+
+json vision_robot(const tiki_msg_VisionRobot& r) {
+  return {{"id", r.id},           {"confidence", r.confidence}, {"pos", vec(r.pos)},
+          {"orientation", r.orientation}, {"has_orientation", r.has_orientation},
+          {"height", r.height}};
+}
+
+json team_info(const tiki_msg_TeamInfo& t) {
+  return {{"name", str(t.name)},
+          {"score", t.score},
+          {"red_cards", t.red_cards},
+          {"yellow_cards", t.yellow_cards},
+          {"yellow_card_times_left", list(t.yellow_card_times_left, [](double d) { return d; })},
+          {"timeouts_left", t.timeouts_left},
+          {"timeout_time_left", t.timeout_time_left},
+          {"goalie", t.goalie},
+          {"max_allowed_bots", t.max_allowed_bots},
+          {"foul_counter", t.foul_counter},
+          {"can_place_ball", t.can_place_ball}};
+}
+
+json robot_state(const tiki_msg_RobotState& r) {
+  return {{"id", r.id},
+          {"pos", vec(r.pos)},
+          {"orientation", r.orientation},
+          {"vel", vec(r.vel)},
+          {"angular_vel", r.angular_vel},
+          {"visible", r.visible},
+          {"confidence", r.confidence},
+          {"has_ball", r.has_ball}};
+}
+
+json pass(const tiki_msg_PassCandidate& p) {
+  return {{"kind", name_of(p.kind)},
+          {"direction", p.direction},
+          {"kick_speed", p.kick_speed},
+          {"receiver_id", p.receiver_id},
+          {"receive_point", vec(p.receive_point)},
+          {"receive_time", p.receive_time},
+          {"opponent_time", p.opponent_time},
+          {"margin", p.margin},
+          {"score", p.score}};
+}
+
+}  // namespace
+
+const char* name_of(tiki_msg_TeamColor v) {
+  static const char* const n[] = {"unknown", "blue", "yellow"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_GameCommand v) {
+  static const char* const n[] = {
+      "HALT", "STOP", "NORMAL_START", "FORCE_START", "OUR_KICKOFF_PREPARE",
+      "THEIR_KICKOFF_PREPARE", "OUR_PENALTY_PREPARE", "THEIR_PENALTY_PREPARE", "OUR_DIRECT_FREE",
+      "THEIR_DIRECT_FREE", "OUR_INDIRECT_FREE", "THEIR_INDIRECT_FREE", "OUR_TIMEOUT",
+      "THEIR_TIMEOUT", "OUR_BALL_PLACEMENT", "THEIR_BALL_PLACEMENT", "OUR_GOAL", "THEIR_GOAL",
+      "UNKNOWN"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_GameStage v) {
+  static const char* const n[] = {
+      "NORMAL_FIRST_HALF_PRE", "NORMAL_FIRST_HALF", "NORMAL_HALF_TIME", "NORMAL_SECOND_HALF_PRE",
+      "NORMAL_SECOND_HALF", "EXTRA_TIME_BREAK", "EXTRA_FIRST_HALF_PRE", "EXTRA_FIRST_HALF",
+      "EXTRA_HALF_TIME", "EXTRA_SECOND_HALF_PRE", "EXTRA_SECOND_HALF", "PENALTY_SHOOTOUT_BREAK",
+      "PENALTY_SHOOTOUT", "POST_GAME", "UNKNOWN"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_KickKind v) {
+  static const char* const n[] = {"none", "flat", "chip"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_IntentKind v) {
+  static const char* const n[] = {"idle", "stop", "go_to", "get_ball", "kick", "receive",
+                                  "keep_goal"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_ServiceState v) {
+  static const char* const n[] = {"starting", "running", "degraded", "stopping"};
+  return pick(n, v);
+}
+
+json to_json(const tiki_msg_VisionFrame& m) {
+  return {{"camera_id", m.camera_id},
+          {"frame_number", m.frame_number},
+          {"t_capture", m.t_capture},
+          {"t_sent", m.t_sent},
+          {"t_received", m.t_received},
+          {"source", str(m.source)},
+          {"balls", list(m.balls, [](const tiki_msg_VisionBall& b) -> json {
+             return {{"confidence", b.confidence}, {"pos", vec(b.pos)}, {"z", b.z},
+                     {"pixel", json::array({b.pixel_x, b.pixel_y})}};
+           })},
+          {"robots_blue", list(m.robots_blue, vision_robot)},
+          {"robots_yellow", list(m.robots_yellow, vision_robot)}};
+}
+
+json to_json(const tiki_msg_FieldGeometry& m) {
+  const auto& bm = m.ball_models;
+  return {{"field_length", m.field_length},
+          {"field_width", m.field_width},
+          {"goal_width", m.goal_width},
+          {"goal_depth", m.goal_depth},
+          {"boundary_width", m.boundary_width},
+          {"penalty_area_depth", m.penalty_area_depth},
+          {"penalty_area_width", m.penalty_area_width},
+          {"penalty_area_sent", m.penalty_area_sent},
+          {"center_circle_radius", m.center_circle_radius},
+          {"line_thickness", m.line_thickness},
+          {"goal_center_to_penalty_mark", m.goal_center_to_penalty_mark},
+          {"goal_height", m.goal_height},
+          {"ball_radius", m.ball_radius},
+          {"max_robot_radius", m.max_robot_radius},
+          {"lines", list(m.lines, [](const tiki_msg_FieldLine& l) -> json {
+             return {{"name", str(l.name)}, {"p1", vec(l.p1)}, {"p2", vec(l.p2)},
+                     {"thickness", l.thickness}};
+           })},
+          {"arcs", list(m.arcs, [](const tiki_msg_FieldArc& a) -> json {
+             return {{"name", str(a.name)}, {"center", vec(a.center)}, {"radius", a.radius},
+                     {"a1", a.a1}, {"a2", a.a2}, {"thickness", a.thickness}};
+           })},
+          {"cameras", list(m.cameras, [](const tiki_msg_CameraCalibration& c) -> json {
+             json j = {{"camera_id", c.camera_id}, {"focal_length", c.focal_length},
+                       {"principal_point", json::array({c.principal_point_x, c.principal_point_y})},
+                       {"distortion", c.distortion},
+                       {"q", json::array({c.q0, c.q1, c.q2, c.q3})},
+                       {"t", json::array({c.tx, c.ty, c.tz})},
+                       {"pixel_size", json::array({c.pixel_width, c.pixel_height})}};
+             if (c.has_derived_position) {
+               j["derived_position"] = json::array({c.derived_x, c.derived_y, c.derived_z});
+             }
+             return j;
+           })},
+          {"ball_models",
+           {{"straight_two_phase",
+             bm.has_straight_two_phase
+                 ? json{{"acc_slide", bm.acc_slide}, {"acc_roll", bm.acc_roll},
+                        {"k_switch", bm.k_switch}}
+                 : json(nullptr)},
+            {"chip_fixed_loss",
+             bm.has_chip_fixed_loss
+                 ? json{{"damping_xy_first_hop", bm.damping_xy_first_hop},
+                        {"damping_xy_other_hops", bm.damping_xy_other_hops},
+                        {"damping_z", bm.damping_z}}
+                 : json(nullptr)}}},
+          {"t_received", m.t_received}};
+}
+
+json to_json(const tiki_msg_RefereeState& m) {
+  json j = {{"our_color", name_of(m.our_color)},
+            {"command", name_of(m.command)},
+            {"next_command", name_of(m.next_command)},
+            {"command_counter", m.command_counter},
+            {"t_command", m.t_command},
+            {"t_packet", m.t_packet},
+            {"t_received", m.t_received},
+            {"stage", name_of(m.stage)},
+            {"stage_time_left", m.stage_time_left},
+            {"current_action_time_remaining", m.current_action_time_remaining},
+            {"ours", team_info(m.ours)},
+            {"theirs", team_info(m.theirs)},
+            {"we_defend_positive_x", m.we_defend_positive_x},
+            {"designated_position",
+             m.has_designated_position ? vec(m.designated_position) : json(nullptr)},
+            {"game_events", list(m.game_events, [](const tiki_msg_GameEventInfo& e) -> json {
+               return {{"type", e.type}, {"by_team", name_of(e.by_team)}, {"text", str(e.text)}};
+             })},
+            {"source", str(m.source)}};
+  return j;
+}
+
+json to_json(const tiki_msg_WorldState& m) {
+  const auto& b = m.ball;
+  return {{"frame_id", m.frame_id},
+          {"t_capture", m.t_capture},
+          {"t_state", m.t_state},
+          {"our_color", name_of(m.our_color)},
+          {"flipped", m.flipped},
+          {"ball",
+           {{"pos", vec(b.pos)}, {"vel", vec(b.vel)}, {"z", b.z}, {"vz", b.vz},
+            {"visible", b.visible}, {"confidence", b.confidence},
+            {"last_touched_by", b.last_touched_by}}},
+          {"ours", list(m.ours, robot_state)},
+          {"theirs", list(m.theirs, robot_state)}};
+}
+
+json to_json(const tiki_msg_PassMap& m) {
+  return {{"shard", m.shard},
+          {"shard_count", m.shard_count},
+          {"frame_id", m.frame_id},
+          {"t_state", m.t_state},
+          {"compute_time", m.compute_time},
+          {"backend", str(m.backend)},
+          {"kick_origin", vec(m.kick_origin)},
+          {"best_flat", m.has_best_flat ? pass(m.best_flat) : json(nullptr)},
+          {"best_chip", m.has_best_chip ? pass(m.best_chip) : json(nullptr)},
+          {"feasible", list(m.feasible, pass)}};
+}
+
+json to_json(const tiki_msg_RobotIntent& m) {
+  return {{"robot_id", m.robot_id},
+          {"kind", name_of(m.kind)},
+          {"target", vec(m.target)},
+          {"target_orientation", m.target_orientation},
+          {"face_target", m.face_target},
+          {"max_speed", m.max_speed},
+          {"kick_kind", name_of(m.kick_kind)},
+          {"kick_speed", m.kick_speed},
+          {"dribbler", m.dribbler},
+          {"avoid_ball", m.avoid_ball},
+          {"frame_id", m.frame_id},
+          {"t_issued", m.t_issued},
+          {"decider", str(m.decider)}};
+}
+
+json to_json(const tiki_msg_RobotCommand& m) {
+  return {{"robot_id", m.robot_id},
+          {"vel_forward", m.vel_forward},
+          {"vel_left", m.vel_left},
+          {"vel_angular", m.vel_angular},
+          {"kick_kind", name_of(m.kick_kind)},
+          {"kick_speed", m.kick_speed},
+          {"dribbler", m.dribbler},
+          {"frame_id", m.frame_id},
+          {"t_issued", m.t_issued}};
+}
+
+json to_json(const tiki_msg_RobotFeedback& m) {
+  return {{"robot_id", m.robot_id},         {"ball_in_dribbler", m.ball_in_dribbler},
+          {"battery", m.battery},           {"capacitor", m.capacitor},
+          {"kick_done", m.kick_done},       {"packets_lost", m.packets_lost},
+          {"t_received", m.t_received}};
+}
+
+json to_json(const tiki_msg_ServiceStatus& m) {
+  return {{"name", str(m.name)},       {"instance", str(m.instance)},
+          {"state", name_of(m.state)}, {"pid", m.pid},
+          {"host", str(m.host)},       {"t", m.t},
+          {"uptime", m.uptime},        {"loop_period", m.loop_period},
+          {"latency", m.latency},      {"cycles", m.cycles},
+          {"errors", m.errors},        {"message", str(m.message)}};
+}
+
+json to_json(const tiki_msg_ParameterUpdate& m) {
+  return {{"service", str(m.service)}, {"name", str(m.name)}, {"value", str(m.value)},
+          {"t", m.t},                  {"sender", str(m.sender)}};
+}
+
+}  // namespace tiki

@@ -1,0 +1,207 @@
+#include "tiki/common/loop.hpp"
+
+#include <poll.h>
+#include <pthread.h>
+#include <signal.h>
+#include <sys/socket.h>
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "tiki/common/clock.hpp"
+
+namespace tiki {
+
+namespace {
+
+std::atomic<bool> g_shutdown{false};
+std::mutex g_loops_mutex;
+std::vector<dds_entity_t> g_guards;  // guard conditions of every live loop
+
+void trigger_all_guards() {
+  std::lock_guard lock(g_loops_mutex);
+  for (auto g : g_guards) dds_set_guardcondition(g, true);
+}
+
+}  // namespace
+
+void install_shutdown_signals() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, nullptr);
+    std::thread([set] {
+      int sig = 0;
+      while (sigwait(&set, &sig) == 0) {
+        spdlog::info("{} received, shutting down", sig == SIGINT ? "SIGINT" : "SIGTERM");
+        g_shutdown = true;
+        trigger_all_guards();
+      }
+    }).detach();
+  });
+}
+
+bool shutdown_requested() { return g_shutdown; }
+
+struct Loop::Impl {
+  struct Timer {
+    double period;  // 0: one-shot
+    double next;
+    std::function<void()> fn;
+  };
+  dds_entity_t waitset = 0;
+  dds_entity_t guard = 0;
+  std::vector<dds_entity_t> conditions;
+  std::vector<std::function<void()>> handlers;
+  std::vector<Timer> timers;
+  std::atomic<bool> stop{false};
+  // Datagrams: receiver threads queue them and raise `datagram_guard`; the loop hands them out.
+  struct Datagram {
+    std::size_t socket;
+    std::vector<std::uint8_t> bytes;
+    sockaddr_in from;
+  };
+  dds_entity_t datagram_guard = 0;
+  std::vector<DatagramFn> datagram_fns;
+  std::vector<std::thread> receivers;
+  std::mutex queue_mutex;
+  std::vector<Datagram> queue;
+  std::atomic<bool> receivers_stop{false};
+  void deliver_datagrams() {
+    std::vector<Datagram> batch;
+    {
+      std::lock_guard lock(queue_mutex);
+      batch.swap(queue);
+    }
+    for (auto& d : batch) datagram_fns[d.socket](d.bytes, d.from);
+  }
+};
+
+namespace {
+constexpr dds_attach_t kShutdownGuard = -1;
+constexpr dds_attach_t kDatagramGuard = -2;
+constexpr std::size_t kMaxQueuedDatagrams = 4096;  // beyond this a stalled loop drops the oldest
+}  // namespace
+
+Loop::Loop(dds::Participant& participant) : impl_(std::make_unique<Impl>()) {
+  impl_->waitset = dds::check(dds_create_waitset(participant.handle()), "create waitset");
+  impl_->guard = dds::check(dds_create_guardcondition(participant.handle()), "create guard");
+  dds::check(dds_waitset_attach(impl_->waitset, impl_->guard, kShutdownGuard), "attach guard");
+  impl_->datagram_guard = dds::check(dds_create_guardcondition(participant.handle()), "guard");
+  dds::check(dds_waitset_attach(impl_->waitset, impl_->datagram_guard, kDatagramGuard), "attach");
+  std::lock_guard lock(g_loops_mutex);
+  g_guards.push_back(impl_->guard);
+}
+
+Loop::~Loop() {
+  impl_->receivers_stop = true;
+  for (auto& t : impl_->receivers) t.join();
+  {
+    std::lock_guard lock(g_loops_mutex);
+    std::erase(g_guards, impl_->guard);
+  }
+  for (auto c : impl_->conditions) dds_delete(c);
+  dds_delete(impl_->guard);
+  dds_delete(impl_->datagram_guard);
+  dds_delete(impl_->waitset);
+}
+
+void Loop::add_reader(dds_entity_t reader, std::function<void()> handler) {
+  dds_entity_t cond = dds::check(dds_create_readcondition(reader, DDS_ANY_STATE), "read condition");
+  const auto index = static_cast<dds_attach_t>(impl_->handlers.size());
+  dds::check(dds_waitset_attach(impl_->waitset, cond, index), "attach reader");
+  impl_->conditions.push_back(cond);
+  impl_->handlers.push_back(std::move(handler));
+}
+
+void Loop::on_datagram(int fd, DatagramFn fn) {
+  const std::size_t index = impl_->datagram_fns.size();
+  impl_->datagram_fns.push_back(std::move(fn));
+  Impl* impl = impl_.get();
+  impl_->receivers.emplace_back([impl, fd, index] {
+    std::vector<std::uint8_t> buf(65536);
+    while (!impl->receivers_stop) {
+      pollfd p{fd, POLLIN, 0};
+      if (poll(&p, 1, 100) <= 0) continue;
+      sockaddr_in from{};
+      socklen_t len = sizeof from;
+      const ssize_t n = recvfrom(fd, buf.data(), buf.size(), MSG_DONTWAIT,
+                                 reinterpret_cast<sockaddr*>(&from), &len);
+      if (n < 0) continue;
+      {
+        std::lock_guard lock(impl->queue_mutex);
+        if (impl->queue.size() >= kMaxQueuedDatagrams) impl->queue.erase(impl->queue.begin());
+        impl->queue.push_back({index, {buf.begin(), buf.begin() + n}, from});
+      }
+      dds_set_guardcondition(impl->datagram_guard, true);
+    }
+  });
+}
+
+void Loop::every(double period_s, std::function<void()> fn) {
+  impl_->timers.push_back({period_s, steady_s() + period_s, std::move(fn)});
+}
+
+void Loop::after(double delay_s, std::function<void()> fn) {
+  impl_->timers.push_back({0.0, steady_s() + delay_s, std::move(fn)});
+}
+
+void Loop::stop() {
+  impl_->stop = true;
+  dds_set_guardcondition(impl_->guard, true);
+}
+
+bool Loop::stopped() const { return impl_->stop || g_shutdown; }
+
+void Loop::run() { run_for(-1.0); }
+
+void Loop::run_for(double duration_s) {
+  const double end = duration_s >= 0 ? steady_s() + duration_s : 0.0;
+  std::vector<dds_attach_t> fired(impl_->handlers.size() + 1);
+  while (!stopped()) {
+    double now = steady_s();
+    if (duration_s >= 0 && now >= end) break;
+    double wake = duration_s >= 0 ? end : now + 1.0;
+    for (const auto& t : impl_->timers) wake = std::min(wake, t.next);
+    const double wait = std::max(0.0, wake - now);
+    fired.resize(impl_->handlers.size() + 1);
+    dds_return_t n = dds_waitset_wait(impl_->waitset, fired.data(), fired.size(),
+                                      static_cast<dds_duration_t>(wait * 1e9));
+    for (dds_return_t i = 0; i < n && !stopped(); ++i) {
+      const dds_attach_t a = fired[static_cast<std::size_t>(i)];
+      if (a >= 0) impl_->handlers[static_cast<std::size_t>(a)]();
+      if (a == kDatagramGuard) {
+        bool raised = false;
+        dds_take_guardcondition(impl_->datagram_guard, &raised);
+        impl_->deliver_datagrams();
+      }
+    }
+    bool taken = false;
+    dds_take_guardcondition(impl_->guard, &taken);
+    now = steady_s();
+    // Timers may add timers: iterate by index over a snapshot of the count.
+    const std::size_t count = impl_->timers.size();
+    for (std::size_t i = 0; i < count && !stopped(); ++i) {
+      if (impl_->timers[i].next > now) continue;
+      auto fn = impl_->timers[i].fn;
+      if (impl_->timers[i].period > 0) {
+        auto& t = impl_->timers[i];
+        t.next += t.period;
+        if (t.next < now) t.next = now + t.period;
+      } else {
+        impl_->timers[i].next = -1;  // marks a one-shot as done
+      }
+      fn();
+    }
+    std::erase_if(impl_->timers, [](const Impl::Timer& t) { return t.next < 0; });
+  }
+}
+
+}  // namespace tiki

@@ -1,0 +1,7 @@
+add_executable(dds_peer dds_peer.cpp)
+target_link_libraries(dds_peer PRIVATE tiki::common)
+tiki_warnings(dds_peer)
+
+tiki_test(dds_test NETNS SOURCES dds_test.cpp LIBS tiki::common)
+target_compile_definitions(dds_test PRIVATE TIKI_DDS_PEER="$<TARGET_FILE:dds_peer>")
+add_dependencies(dds_test dds_peer)
