@@ -41,5 +41,6 @@ include(cmake/tiki.cmake)
 enable_testing()
 
 add_subdirectory(idl)
+add_subdirectory(model)
 add_subdirectory(services)
 add_subdirectory(integration_tests)

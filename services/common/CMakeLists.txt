@@ -2,7 +2,7 @@
 add_library(tiki_common STATIC
   src/bad_input.cpp src/config.cpp src/dds.cpp src/json.cpp src/loop.cpp src/service.cpp src/udp.cpp)
 target_include_directories(tiki_common PUBLIC include)
-target_link_libraries(tiki_common PUBLIC tiki::idl CycloneDDS::ddsc spdlog::spdlog yaml-cpp
+target_link_libraries(tiki_common PUBLIC tiki::idl tiki::model CycloneDDS::ddsc spdlog::spdlog yaml-cpp
                       nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(tiki_common PUBLIC TIKI_DEPLOY_DIR="${TIKI_DEPLOY_DIR}")
 tiki_warnings(tiki_common)

@@ -65,6 +65,8 @@ std::string current_text(const Config::Param<std::string>& p) { return p(); }
 Config::Config(std::string name, std::string summary)
     : name_(std::move(name)), summary_(std::move(summary)) {}
 
+Config::~Config() = default;
+
 Config::Entry& Config::declare(const std::string& key, const std::string& unit,
                                const std::string& meaning, bool live) {
   if (find(key) != nullptr) throw std::logic_error("parameter declared twice: " + key);

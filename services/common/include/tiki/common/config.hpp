@@ -28,6 +28,9 @@ class Config {
 
   // name: the service kind ("vision"); summary: one line for --help.
   Config(std::string name, std::string summary);
+  ~Config();
+  Config(const Config&) = delete;
+  Config& operator=(const Config&) = delete;
 
   Param<double>& add(const std::string& key, double def, const std::string& unit,
                      const std::string& meaning, bool live = false);

@@ -1,0 +1,25 @@
+// The first decider: the robot nearest the ball goes to it, the keeper guards the goal, the others
+// take a formation; HALT stops everyone and STOP keeps everyone 0.5 m off the ball at 1.5 m/s.
+// The paper's strategy replaces it; the intents it writes are the same.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tiki/idl/topics.hpp"
+
+namespace tiki::decision {
+
+struct Settings {
+  std::string name = "decision";   // written into every intent (which decider owns the robot)
+  bool play_without_referee = false;  // before any referee packet: play (true) or halt (false)
+  double field_length = 12.0;      // m
+  double field_width = 9.0;        // m
+};
+
+// Intents for every robot of ours in the world state.
+std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& world,
+                                         const tiki_msg_RefereeState* referee,
+                                         const Settings& s, double now);
+
+}  // namespace tiki::decision

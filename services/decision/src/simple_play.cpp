@@ -1,0 +1,88 @@
+#include "tiki/decision/simple_play.hpp"
+
+#include <algorithm>
+
+#include "tiki/common/seq.hpp"
+#include "tiki/common/vec.hpp"
+
+namespace tiki::decision {
+
+using model::Vec2;
+
+namespace {
+
+constexpr double kStopSpeed = 1.5;      // m/s, the rule in STOP
+constexpr double kStopDistance = 0.65;  // m, 0.5 m from the ball plus a margin
+
+// Formation spots in our half, as fractions of the half-length and half-width (x < 0 is ours).
+constexpr Vec2 kFormation[] = {{-0.55, 0.0},  {-0.55, 0.45},  {-0.55, -0.45}, {-0.25, 0.25},
+                               {-0.25, -0.25}, {-0.25, 0.7}, {-0.25, -0.7},  {-0.8, 0.3},
+                               {-0.8, -0.3},  {-0.1, 0.0},   {-0.1, 0.5},    {-0.1, -0.5},
+                               {-0.4, 0.0},   {-0.4, 0.8},   {-0.4, -0.8},   {-0.7, 0.0}};
+
+}  // namespace
+
+std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& w,
+                                         const tiki_msg_RefereeState* referee,
+                                         const Settings& s, double now) {
+  std::vector<tiki_msg_RobotIntent> out;
+  const auto ours = view(w.ours);
+  if (ours.empty()) return out;
+  const Vec2 ball = vec(w.ball.pos);
+  const tiki_msg_GameCommand cmd =
+      referee ? referee->command
+              : (s.play_without_referee ? tiki_msg_CMD_FORCE_START : tiki_msg_CMD_HALT);
+  const bool halt = cmd == tiki_msg_CMD_HALT || cmd == tiki_msg_CMD_OUR_TIMEOUT ||
+                    cmd == tiki_msg_CMD_THEIR_TIMEOUT;
+  const bool stop = !halt && cmd != tiki_msg_CMD_NORMAL_START && cmd != tiki_msg_CMD_FORCE_START;
+  const int goalie = referee ? referee->ours.goalie : -1;
+
+  // The robot nearest the ball (not the keeper) goes for it.
+  const tiki_msg_RobotState* chaser = nullptr;
+  for (const auto& r : ours) {
+    if (r.id == goalie) continue;
+    if (chaser == nullptr || model::distance(vec(r.pos), ball) < model::distance(vec(chaser->pos), ball)) {
+      chaser = &r;
+    }
+  }
+
+  const double hl = s.field_length / 2, hw = s.field_width / 2;
+  std::size_t spot = 0;
+  for (const auto& r : ours) {
+    tiki_msg_RobotIntent in{};
+    in.robot_id = r.id;
+    in.frame_id = w.frame_id;
+    in.t_issued = now;
+    set_str(in.decider, s.name);
+    in.avoid_ball = stop;
+    in.max_speed = stop ? kStopSpeed : 0.0;
+    if (halt) {
+      in.kind = tiki_msg_INTENT_STOP;
+    } else if (r.id == goalie) {
+      in.kind = tiki_msg_INTENT_KEEP_GOAL;
+      in.target = msg({-hl + 0.3, std::clamp(ball.y, -0.6, 0.6)});
+    } else if (&r == chaser) {
+      if (stop) {
+        // Wait between the ball and our goal, outside the stop circle.
+        const Vec2 away = (Vec2{-hl, 0} - ball).unit();
+        in.kind = tiki_msg_INTENT_GO_TO;
+        in.target = msg(ball + away * kStopDistance);
+      } else {
+        in.kind = tiki_msg_INTENT_GET_BALL;
+        in.target = w.ball.pos;
+      }
+    } else {
+      Vec2 p = kFormation[spot++ % std::size(kFormation)];
+      p = {p.x * hl, p.y * hw};
+      if (stop && model::distance(p, ball) < kStopDistance) {
+        p = ball + (p - ball).unit() * kStopDistance;
+      }
+      in.kind = tiki_msg_INTENT_GO_TO;
+      in.target = msg(p);
+    }
+    out.push_back(in);
+  }
+  return out;
+}
+
+}  // namespace tiki::decision

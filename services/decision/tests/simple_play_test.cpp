@@ -1,0 +1,77 @@
+// The simple play: who chases the ball, the keeper, the formation, and the referee's HALT and STOP.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tiki/common/dds.hpp"
+#include "tiki/common/seq.hpp"
+#include "tiki/decision/simple_play.hpp"
+
+using namespace tiki;
+
+namespace {
+
+dds::Sample<tiki_msg_WorldState> scene() {
+  dds::Sample<tiki_msg_WorldState> w(&tiki_msg_WorldState_desc);
+  w->ball.pos = {1.0, 0.5};
+  for (int id = 0; id < 4; ++id) {
+    tiki_msg_RobotState r{};
+    r.id = static_cast<std::uint8_t>(id);
+    r.pos = {-3.0 + id, 0.0};  // robot 3 at (0, 0) is nearest the ball
+    push(w->ours, r);
+  }
+  return w;
+}
+
+const tiki_msg_RobotIntent& of(const std::vector<tiki_msg_RobotIntent>& v, int id) {
+  for (const auto& i : v) {
+    if (i.robot_id == id) return i;
+  }
+  throw std::runtime_error("no intent");
+}
+
+}  // namespace
+
+TEST(SimplePlay, NearestChasesOthersTakeDistinctSpots) {
+  auto w = scene();
+  decision::Settings s;
+  s.play_without_referee = true;
+  auto v = decision::decide(*w, nullptr, s, 1.0);
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_GET_BALL);
+  EXPECT_DOUBLE_EQ(of(v, 3).target.x, 1.0);
+  for (int id = 0; id < 3; ++id) {
+    EXPECT_EQ(of(v, id).kind, tiki_msg_INTENT_GO_TO);
+    EXPECT_LT(of(v, id).target.x, 0.0);  // our half
+    for (int other = id + 1; other < 3; ++other) {
+      EXPECT_GT(std::hypot(of(v, id).target.x - of(v, other).target.x,
+                           of(v, id).target.y - of(v, other).target.y), 0.5);
+    }
+  }
+  EXPECT_EQ(str(of(v, 0).decider), "decision");
+}
+
+TEST(SimplePlay, HaltedWithoutRefereeByDefaultAndOnHalt) {
+  auto w = scene();
+  for (auto& i : decision::decide(*w, nullptr, {}, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
+  tiki_msg_RefereeState r{};
+  r.command = tiki_msg_CMD_HALT;
+  decision::Settings s;
+  s.play_without_referee = true;
+  for (auto& i : decision::decide(*w, &r, s, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
+}
+
+TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
+  auto w = scene();
+  tiki_msg_RefereeState r{};
+  r.command = tiki_msg_CMD_STOP;
+  r.ours.goalie = 0;
+  auto v = decision::decide(*w, &r, {}, 1.0);
+  EXPECT_EQ(of(v, 0).kind, tiki_msg_INTENT_KEEP_GOAL);
+  EXPECT_LT(of(v, 0).target.x, -5.0);
+  for (const auto& i : v) {
+    EXPECT_TRUE(i.avoid_ball);
+    EXPECT_LE(i.max_speed, 1.5);
+    EXPECT_GE(std::hypot(i.target.x - 1.0, i.target.y - 0.5), 0.5);
+  }
+}

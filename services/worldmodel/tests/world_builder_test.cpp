@@ -1,0 +1,102 @@
+// World building from camera frames: cycles, fusion of overlapping cameras, our frame, losing objects.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "tiki/common/seq.hpp"
+#include "tiki/worldmodel/world_builder.hpp"
+
+using namespace tiki;
+
+namespace {
+
+struct Frame {
+  dds::Sample<tiki_msg_VisionFrame> s{&tiki_msg_VisionFrame_desc};
+  Frame(std::uint32_t cam, double t) {
+    s->camera_id = cam;
+    s->t_capture = t;
+  }
+  const tiki_msg_VisionFrame& operator*() const { return *s; }
+  Frame& ball(double x, double y) {
+    tiki_msg_VisionBall b{};
+    b.pos = {x, y};
+    b.confidence = 0.9;
+    push(s->balls, b);
+    return *this;
+  }
+  Frame& robot(bool blue, int id, double x, double y, double o) {
+    tiki_msg_VisionRobot r{};
+    r.id = static_cast<std::uint8_t>(id);
+    r.pos = {x, y};
+    r.orientation = o;
+    r.confidence = 1;
+    push(blue ? s->robots_blue : s->robots_yellow, r);
+    return *this;
+  }
+};
+
+}  // namespace
+
+TEST(WorldBuilder, PublishesOncePerCycleOfLiveCameras) {
+  worldmodel::WorldBuilder w({});
+  EXPECT_TRUE(w.add_frame(*Frame(0, 1.000).s));   // the only camera known so far
+  w.build();
+  EXPECT_FALSE(w.add_frame(*Frame(1, 1.004).s));  // camera 0 has not sent again
+  EXPECT_TRUE(w.add_frame(*Frame(0, 1.016).s));
+  w.build();
+  EXPECT_FALSE(w.add_frame(*Frame(0, 1.032).s));  // camera 1 is live and has not sent
+  EXPECT_TRUE(w.add_frame(*Frame(1, 1.036).s));
+  w.build();
+  // Camera 1 falls silent: after the timeout, camera 0 alone completes a cycle.
+  EXPECT_TRUE(w.add_frame(*Frame(0, 1.250).s));
+}
+
+TEST(WorldBuilder, FusesOverlappingCamerasAndSplitsTeams) {
+  worldmodel::WorldBuilder w({tiki_msg_TEAM_YELLOW, false, 0.1, 0.5, 0.3});
+  w.add_frame(*Frame(0, 2.0).robot(true, 3, 1.00, 0.0, 0.1).robot(false, 4, -2.0, 1.0, 0).ball(0.5, 0.5));
+  w.add_frame(*Frame(1, 2.001).robot(true, 3, 1.02, 0.0, 0.1).ball(0.51, 0.5));
+  auto s = w.build();
+  ASSERT_EQ(view(s->ours).size(), 1u);    // we are yellow
+  ASSERT_EQ(view(s->theirs).size(), 1u);
+  EXPECT_EQ(view(s->ours)[0].id, 4);
+  EXPECT_NEAR(view(s->theirs)[0].pos.x, 1.01, 1e-9);
+  EXPECT_NEAR(s->ball.pos.x, 0.505, 1e-9);
+  EXPECT_TRUE(s->ball.visible);
+  EXPECT_EQ(s->frame_id, 1u);
+}
+
+TEST(WorldBuilder, MirrorsWhenWeDefendPositiveX) {
+  worldmodel::WorldBuilder w({tiki_msg_TEAM_BLUE, true, 0.1, 0.5, 0.3});
+  w.add_frame(*Frame(0, 1.0).robot(true, 0, 4.0, 1.0, 0.0).ball(-1.0, 2.0));
+  auto s = w.build();
+  EXPECT_TRUE(s->flipped);
+  ASSERT_EQ(view(s->ours).size(), 1u);
+  EXPECT_DOUBLE_EQ(view(s->ours)[0].pos.x, -4.0);
+  EXPECT_DOUBLE_EQ(view(s->ours)[0].pos.y, -1.0);
+  EXPECT_NEAR(std::abs(view(s->ours)[0].orientation), std::numbers::pi, 1e-9);
+  EXPECT_DOUBLE_EQ(s->ball.pos.x, 1.0);
+  // The referee overrides the configured half.
+  tiki_msg_RefereeState r{};
+  r.we_defend_positive_x = false;
+  w.set_referee(r);
+  w.add_frame(*Frame(0, 1.016).robot(true, 0, 4.0, 1.0, 0.0));
+  EXPECT_FALSE(w.build()->flipped);
+}
+
+TEST(WorldBuilder, VelocityFromMotionAndLostRobotsDropped) {
+  worldmodel::WorldBuilder w({tiki_msg_TEAM_BLUE, false, 0.1, 0.5, 1.0});
+  w.add_frame(*Frame(0, 1.0).robot(true, 2, 0.0, 0.0, 0.0));
+  w.build();
+  w.add_frame(*Frame(0, 1.1).robot(true, 2, 0.1, 0.0, 0.0));
+  auto s = w.build();
+  ASSERT_EQ(view(s->ours).size(), 1u);
+  EXPECT_NEAR(view(s->ours)[0].vel.x, 1.0, 1e-6);
+  // Not seen: kept (not visible) for keep_lost_s, then gone.
+  w.add_frame(*Frame(0, 1.3));
+  s = w.build();
+  ASSERT_EQ(view(s->ours).size(), 1u);
+  EXPECT_FALSE(view(s->ours)[0].visible);
+  w.add_frame(*Frame(0, 1.7));
+  EXPECT_TRUE(view(w.build()->ours).empty());
+}
