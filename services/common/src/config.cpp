@@ -162,6 +162,7 @@ bool Config::load(int argc, char** argv) {
   for (int k = 1; k < argc; ++k) {
     std::string a = argv[k];
     if (a == "--help" || a == "-h") { help_ = true; continue; }
+    if (a == "--print_config" || a == "--print-config") { print_ = true; continue; }
     if (a.rfind("--", 0) != 0) {
       error_ = "unexpected argument '" + a + "' (flags are --name=value)";
       return false;
@@ -226,7 +227,8 @@ std::string Config::help() const {
   std::ostringstream o;
   o << "tiki-" << name_ << ": " << summary_ << "\n\n"
     << "Usage: tiki-" << name_ << " [--config FILE] [--name=value ...]\n"
-    << "Parameters come from " << default_file() << " (or --config FILE), then the flags.\n\n";
+    << "Parameters come from " << default_file() << " (or --config FILE), then the flags.\n"
+    << "--print_config prints the values in effect and exits.\n\n";
   for (const auto& e : entries_) {
     o << fmt::format("  --{:<24} {} [{}; default {}{}]\n", e->key, e->meaning,
                      e->unit.empty() ? "-" : e->unit,
@@ -239,9 +241,11 @@ std::string Config::dump() const {
   std::ostringstream o;
   for (const auto& e : entries_) {
     std::string v = std::visit([](auto* p) { return current_text(*p); }, e->target);
-    o << fmt::format("{}: {}  # {}; {} (from {}{})\n", e->key, v.empty() ? "\"\"" : v,
-                     e->unit.empty() ? "-" : e->unit, e->meaning, e->origin,
-                     e->live ? ", live" : "");
+    o << fmt::format("{}: {}  # {}, default {}: {}{}{}\n", e->key, v.empty() ? "\"\"" : v,
+                     e->unit.empty() ? "-" : e->unit,
+                     e->default_text.empty() ? "\"\"" : e->default_text, e->meaning,
+                     e->live ? " (live)" : "",
+                     e->origin == "default" ? "" : " [from " + e->origin + "]");
   }
   return o.str();
 }

@@ -90,11 +90,13 @@ constexpr dds_attach_t kDatagramGuard = -2;
 constexpr std::size_t kMaxQueuedDatagrams = 4096;  // beyond this a stalled loop drops the oldest
 }  // namespace
 
-Loop::Loop(dds::Participant& participant) : impl_(std::make_unique<Impl>()) {
-  impl_->waitset = dds::check(dds_create_waitset(participant.handle()), "create waitset");
-  impl_->guard = dds::check(dds_create_guardcondition(participant.handle()), "create guard");
+// The waitset and guards belong to the library, not to the participant, so one loop can wait on
+// readers of several participants (a launcher or a test watching several domains).
+Loop::Loop(dds::Participant&) : impl_(std::make_unique<Impl>()) {
+  impl_->waitset = dds::check(dds_create_waitset(DDS_CYCLONEDDS_HANDLE), "create waitset");
+  impl_->guard = dds::check(dds_create_guardcondition(DDS_CYCLONEDDS_HANDLE), "create guard");
   dds::check(dds_waitset_attach(impl_->waitset, impl_->guard, kShutdownGuard), "attach guard");
-  impl_->datagram_guard = dds::check(dds_create_guardcondition(participant.handle()), "guard");
+  impl_->datagram_guard = dds::check(dds_create_guardcondition(DDS_CYCLONEDDS_HANDLE), "guard");
   dds::check(dds_waitset_attach(impl_->waitset, impl_->datagram_guard, kDatagramGuard), "attach");
   std::lock_guard lock(g_loops_mutex);
   g_guards.push_back(impl_->guard);

@@ -135,6 +135,10 @@ int run_service(Config& config, int argc, char** argv, const std::function<void(
     std::fputs(config.help().c_str(), stdout);
     return 0;
   }
+  if (config.print_requested()) {
+    std::fputs(config.dump().c_str(), stdout);
+    return 0;
+  }
   setup_logging(instance(), log_level());
   install_shutdown_signals();
   try {

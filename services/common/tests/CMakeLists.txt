@@ -5,3 +5,5 @@ tiki_warnings(dds_peer)
 tiki_test(dds_test NETNS SOURCES dds_test.cpp LIBS tiki::common)
 target_compile_definitions(dds_test PRIVATE TIKI_DDS_PEER="$<TARGET_FILE:dds_peer>")
 add_dependencies(dds_test dds_peer)
+
+tiki_test(config_test SOURCES config_test.cpp LIBS tiki::common)

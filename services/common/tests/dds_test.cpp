@@ -184,3 +184,25 @@ TEST(Dds, StandbyDeciderTakesOverWhenPrimaryStopsWriting) {
   ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("standby"); }, 5));
   EXPECT_LT(steady_s() - t_pause, 1.0);
 }
+
+TEST(Dds, OneLoopWaitsOnSeveralDomains) {
+  dds::Participant a(3), b(4);
+  dds::Writer<tiki_msg_ServiceStatus> wa(a, topics::system_status), wb(b, topics::system_status);
+  dds::Reader<tiki_msg_ServiceStatus> ra(a, topics::system_status), rb(b, topics::system_status);
+  Loop loop(a);
+  std::set<std::string> seen;
+  auto note = [&](std::vector<dds::Sample<tiki_msg_ServiceStatus>>& samples) {
+    for (auto& s : samples) {
+      if (s.valid()) seen.insert(str(s->name));
+    }
+  };
+  loop.on_data(ra, note);
+  loop.on_data(rb, note);
+  tiki_msg_ServiceStatus st{};
+  set_str(st.name, "on-3");
+  wa.write(st);
+  set_str(st.name, "on-4");
+  wb.write(st);
+  ASSERT_TRUE(run_until(loop, [&] { return seen.size() == 2; }, 5));
+  EXPECT_EQ(seen, (std::set<std::string>{"on-3", "on-4"}));
+}

@@ -50,6 +50,8 @@ class Config {
   // `help_requested()` when --help was given (print `help()` and exit 0).
   bool load(int argc, char** argv);
   bool help_requested() const { return help_; }
+  // --print_config: print dump() and exit 0 (also checks the file loads).
+  bool print_requested() const { return print_; }
   const std::string& error() const { return error_; }
   std::string help() const;
   // The effective values as YAML, with their units and meanings as comments.
@@ -78,6 +80,7 @@ class Config {
   std::string file_;
   std::string error_;
   bool help_ = false;
+  bool print_ = false;
 };
 
 }  // namespace tiki

@@ -16,6 +16,7 @@ namespace tiki {
 
 class Loop {
  public:
+  // Readers of any participant may be attached; the participant only proves DDS is up.
   explicit Loop(dds::Participant& participant);
   ~Loop();
   Loop(const Loop&) = delete;

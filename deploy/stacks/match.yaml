@@ -1,0 +1,52 @@
+# A whole simulated match on one host: tiki-sim stands in for the field (domain 0), and the blue
+# and yellow stacks run on DDS domains 1 and 2, as independent as two teams at a venue.
+# Without a game controller both deciders play (play_without_referee).
+name: match
+processes:
+  - name: sim
+    program: tiki-sim
+    args: []
+  # --- blue team, DDS domain 1 ------------------------------------------------------------
+  - name: blue-vision
+    program: tiki-vision
+    args: ["--domain=1"]
+  - name: blue-referee
+    program: tiki-referee
+    args: ["--domain=1", "--our_color=blue", "--defend_positive_x=false"]
+  - name: blue-worldmodel
+    program: tiki-worldmodel
+    args: ["--domain=1", "--our_color=blue", "--defend_positive_x=false"]
+  - name: blue-passsearch
+    program: tiki-passsearch
+    args: ["--domain=1"]
+  - name: blue-decision
+    program: tiki-decision
+    args: ["--domain=1", "--play_without_referee=true"]
+  - name: blue-skills
+    program: tiki-skills
+    args: ["--domain=1"]
+  - name: blue-radio
+    program: tiki-radio
+    args: ["--domain=1", "--our_color=blue"]
+  # --- yellow team, DDS domain 2 ------------------------------------------------------------
+  - name: yellow-vision
+    program: tiki-vision
+    args: ["--domain=2"]
+  - name: yellow-referee
+    program: tiki-referee
+    args: ["--domain=2", "--our_color=yellow", "--defend_positive_x=true"]
+  - name: yellow-worldmodel
+    program: tiki-worldmodel
+    args: ["--domain=2", "--our_color=yellow", "--defend_positive_x=true"]
+  - name: yellow-passsearch
+    program: tiki-passsearch
+    args: ["--domain=2"]
+  - name: yellow-decision
+    program: tiki-decision
+    args: ["--domain=2", "--play_without_referee=true"]
+  - name: yellow-skills
+    program: tiki-skills
+    args: ["--domain=2"]
+  - name: yellow-radio
+    program: tiki-radio
+    args: ["--domain=2", "--our_color=yellow"]

@@ -1,0 +1,107 @@
+// Config: defaults, the YAML file, flags over the file, strictness about names and values, live
+// updates, and the --help listing.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "tiki/common/config.hpp"
+
+using tiki::Config;
+
+namespace {
+
+std::string write_file(const std::string& text) {
+  char name[] = "/tmp/tiki-config-XXXXXX";
+  const int fd = mkstemp(name);
+  close(fd);
+  std::ofstream(name) << text;
+  return name;
+}
+
+bool load(Config& c, std::vector<std::string> args) {
+  args.insert(args.begin(), "tiki-test");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  return c.load(static_cast<int>(argv.size()), argv.data());
+}
+
+}  // namespace
+
+TEST(Config, FileThenFlags) {
+  Config c("test", "a test service");
+  auto& rate = c.add("rate_hz", 60.0, "Hz", "how often");
+  auto& name = c.add("group", "224.5.23.2", "IPv4", "where");
+  auto& count = c.add("count", 3, "-", "how many");
+  auto& on = c.add("on", false, "-", "whether");
+  const auto file = write_file("rate_hz: 75  # Hz\ngroup: 224.5.23.9\ncount: 4\n");
+  ASSERT_TRUE(load(c, {"--config", file, "--count=9", "--on"})) << c.error();
+  EXPECT_DOUBLE_EQ(rate(), 75.0);
+  EXPECT_EQ(name(), "224.5.23.9");
+  EXPECT_EQ(count(), 9);  // the flag wins over the file
+  EXPECT_TRUE(on());
+  EXPECT_NE(c.dump().find("rate_hz: 75  # Hz, default 60: how often [from " + file + "]"),
+            std::string::npos);
+  std::remove(file.c_str());
+}
+
+TEST(Config, UnknownNamesAndBadValuesAreErrors) {
+  {
+    Config c("test", "t");
+    c.add("rate_hz", 60.0, "Hz", "how often");
+    EXPECT_FALSE(load(c, {"--rate-hz=abc"}));
+    EXPECT_NE(c.error().find("rate_hz"), std::string::npos);
+  }
+  {
+    Config c("test", "t");
+    c.add("rate_hz", 60.0, "Hz", "how often");
+    EXPECT_FALSE(load(c, {"--rate_hx=5"}));
+    EXPECT_NE(c.error().find("unknown flag --rate_hx"), std::string::npos);
+  }
+  {
+    Config c("test", "t");
+    c.add("rate_hz", 60.0, "Hz", "how often");
+    const auto file = write_file("rate: 5\n");
+    EXPECT_FALSE(load(c, {"--config=" + file}));
+    EXPECT_NE(c.error().find("unknown parameter 'rate'"), std::string::npos);
+    std::remove(file.c_str());
+  }
+  {
+    Config c("test", "t");
+    EXPECT_FALSE(load(c, {"--config=/nonexistent/file.yaml"}));
+  }
+}
+
+TEST(Config, LiveParametersOnly) {
+  Config c("test", "t");
+  auto& gain = c.add("gain", 2.0, "1/s", "how hard", true);
+  auto& port = c.add("port", 10020, "UDP port", "where");
+  ASSERT_TRUE(load(c, {}));
+  int calls = 0;
+  c.on_change("gain", [&] { calls++; });
+  std::string why;
+  EXPECT_TRUE(c.set_live("gain", "3.5", &why));
+  EXPECT_DOUBLE_EQ(gain(), 3.5);
+  EXPECT_EQ(calls, 1);
+  EXPECT_FALSE(c.set_live("port", "1", &why));
+  EXPECT_EQ(why, "not a live parameter");
+  EXPECT_EQ(port(), 10020);
+  EXPECT_FALSE(c.set_live("gain", "1.5x", &why));
+  EXPECT_DOUBLE_EQ(gain(), 3.5);  // a half-parsable value changes nothing
+  EXPECT_FALSE(c.set_live("nope", "1", &why));
+}
+
+TEST(Config, HelpListsEveryParameter) {
+  Config c("test", "does testing");
+  c.add("rate_hz", 60.0, "Hz", "how often", true);
+  c.add("group", "224.5.23.2", "IPv4", "where");
+  ASSERT_TRUE(load(c, {"--help"}));
+  EXPECT_TRUE(c.help_requested());
+  const std::string h = c.help();
+  EXPECT_NE(h.find("tiki-test: does testing"), std::string::npos);
+  EXPECT_NE(h.find("--rate_hz"), std::string::npos);
+  EXPECT_NE(h.find("[Hz; default 60; live]"), std::string::npos);
+  EXPECT_NE(h.find("[IPv4; default 224.5.23.2]"), std::string::npos);
+}
