@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
+#include <google/protobuf/stubs/logging.h>
 #include <google/protobuf/util/message_differencer.h>
 
 #include <algorithm>
@@ -104,6 +107,31 @@ void expect_grsim_camera0_frame(const tiki::ssl::SSL_DetectionFrame& frame) {
   EXPECT_EQ(frame.robots_yellow(7).robot_id(), 10U);
   EXPECT_NEAR(frame.robots_yellow(7).x(), 3197.57F, 0.01F);
   EXPECT_FLOAT_EQ(frame.robots_yellow(7).y(), 2250.0F);
+}
+
+// True when the message or any message inside it holds fields its definition does not know.
+bool has_unknown_fields(const google::protobuf::Message& msg) {
+  const auto* reflection = msg.GetReflection();
+  if (!reflection->GetUnknownFields(msg).empty()) {
+    return true;
+  }
+  std::vector<const google::protobuf::FieldDescriptor*> fields;
+  reflection->ListFields(msg, &fields);
+  for (const auto* field : fields) {
+    if (field->cpp_type() != google::protobuf::FieldDescriptor::CPPTYPE_MESSAGE) {
+      continue;
+    }
+    if (field->is_repeated()) {
+      for (int i = 0; i < reflection->FieldSize(msg, field); ++i) {
+        if (has_unknown_fields(reflection->GetRepeatedMessage(msg, field, i))) {
+          return true;
+        }
+      }
+    } else if (has_unknown_fields(reflection->GetMessage(msg, field))) {
+      return true;
+    }
+  }
+  return false;
 }
 
 const tiki::ssl::SSL_FieldLineSegment* find_line(const tiki::ssl::SSL_GeometryFieldSize& field,
@@ -237,13 +265,19 @@ TEST(GrSimFixture, GeometryPacketDecodes) {
   EXPECT_DOUBLE_EQ(models.chip_fixed_loss().damping_z(), 0.42);
 }
 
-TEST(GrSimFixture, ReencodesToTheSameBytes) {
+TEST(GrSimFixture, EveryFieldIsKnownAndReencodesToTheSameBytes) {
   for (const char* name : {"grsim_detection.bin", "grsim_geometry.bin"}) {
     const std::string bytes = read_fixture(name);
     tiki::ssl::SSL_WrapperPacket packet;
     ASSERT_TRUE(parse(packet, bytes)) << name;
+    EXPECT_FALSE(has_unknown_fields(packet)) << name << ": grSim sent a field we do not define";
     EXPECT_EQ(packet.SerializeAsString(), bytes) << name << ": a field was lost or renumbered";
   }
+  // The check itself sees an unknown field (number 99, varint 1) appended to a known packet.
+  tiki::ssl::SSL_WrapperPacket extended;
+  const std::string unknown_field("\x98\x06\x01", 3);
+  ASSERT_TRUE(parse(extended, read_fixture("grsim_detection.bin") + unknown_field));
+  EXPECT_TRUE(has_unknown_fields(extended));
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -678,6 +712,7 @@ TEST(RoundTrip, GrSimPacketWithCommandsAndReplacement) {
 // Malformed input
 
 TEST(Malformed, TruncatedFixtureIsRejected) {
+  const google::protobuf::LogSilencer quiet;  // protobuf logs each refused packet
   const std::string bytes = read_fixture("grsim_detection.bin");
   ASSERT_GT(bytes.size(), 2U);
   // The packet is one length-delimited detection frame: every proper, non-empty prefix is broken.
@@ -693,6 +728,7 @@ TEST(Malformed, TruncatedFixtureIsRejected) {
 }
 
 TEST(Malformed, GarbageIsRejected) {
+  const google::protobuf::LogSilencer quiet;  // protobuf logs each refused packet
   const std::vector<std::string> garbage = {
       std::string(16, '\xff'),            // a varint that never ends
       std::string("\x0f\x01\x02\x03", 4), // field 1 with wire type 7, which does not exist
@@ -713,6 +749,7 @@ TEST(Malformed, GarbageIsRejected) {
 }
 
 TEST(Malformed, RandomBytesNeverCrash) {
+  const google::protobuf::LogSilencer quiet;  // protobuf logs each refused packet
   // Random bytes can happen to be valid (unknown fields are skipped); they must never crash, and
   // whatever parses must be complete.
   std::mt19937 rng(20240611U);
@@ -743,6 +780,7 @@ TEST(Malformed, RandomBytesNeverCrash) {
 }
 
 TEST(Malformed, DetectionMissingRequiredFieldsIsRejected) {
+  const google::protobuf::LogSilencer quiet;  // protobuf logs each refused packet
   tiki::ssl::SSL_WrapperPacket packet;
   packet.mutable_detection()->set_frame_number(7);  // no t_capture, t_sent, camera_id
   auto* robot = packet.mutable_detection()->add_robots_yellow();

@@ -4,7 +4,7 @@ target_link_libraries(tiki_passsearch PUBLIC tiki::common tiki::model)
 tiki_warnings(tiki_passsearch)
 add_library(tiki::passsearch ALIAS tiki_passsearch)
 
-add_executable(tiki-passsearch src/main.cpp)
+add_executable(tiki-passsearch main.cpp)
 target_link_libraries(tiki-passsearch PRIVATE tiki::passsearch)
 tiki_warnings(tiki-passsearch)
 

@@ -4,7 +4,7 @@ target_link_libraries(tiki_referee PUBLIC tiki::common PRIVATE tiki::proto)
 tiki_warnings(tiki_referee)
 add_library(tiki::referee ALIAS tiki_referee)
 
-add_executable(tiki-referee src/main.cpp)
+add_executable(tiki-referee main.cpp)
 target_link_libraries(tiki-referee PRIVATE tiki::referee)
 tiki_warnings(tiki-referee)
 

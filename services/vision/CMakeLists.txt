@@ -4,7 +4,7 @@ target_link_libraries(tiki_vision PUBLIC tiki::common PRIVATE tiki::proto)
 tiki_warnings(tiki_vision)
 add_library(tiki::vision ALIAS tiki_vision)
 
-add_executable(tiki-vision src/main.cpp)
+add_executable(tiki-vision main.cpp)
 target_link_libraries(tiki-vision PRIVATE tiki::vision)
 tiki_warnings(tiki-vision)
 

@@ -4,7 +4,7 @@ target_link_libraries(tiki_worldmodel PUBLIC tiki::common)
 tiki_warnings(tiki_worldmodel)
 add_library(tiki::worldmodel ALIAS tiki_worldmodel)
 
-add_executable(tiki-worldmodel src/main.cpp)
+add_executable(tiki-worldmodel main.cpp)
 target_link_libraries(tiki-worldmodel PRIVATE tiki::worldmodel)
 tiki_warnings(tiki-worldmodel)
 

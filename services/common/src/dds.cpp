@@ -104,7 +104,7 @@ void on_liveliness_changed(dds_entity_t, dds_liveliness_changed_status_t st, voi
   auto* l = static_cast<EntityLabel*>(arg);
   if (st.not_alive_count_change > 0 || (st.alive_count_change < 0 && st.not_alive_count_change == 0)) {
     dds_events().writers_not_alive++;
-    spdlog::info("dds: {} {}: a writer stopped being alive ({} alive)", side(l), l->topic,
+    spdlog::debug("dds: {} {}: a writer stopped being alive ({} alive)", side(l), l->topic,
                  st.alive_count);
   }
 }
@@ -170,7 +170,7 @@ dds_qos_t* make_qos(const topics::Qos& q, bool for_writer, std::int32_t ownershi
 }
 
 Participant::Participant(std::uint32_t domain_id, const std::string& config_path)
-    : domain_id_(domain_id) {
+    : domain_id_(domain_id), config_path_(config_path) {
   {
     auto& r = registry();
     std::lock_guard lock(r.mutex);

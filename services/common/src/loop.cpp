@@ -162,7 +162,13 @@ void Loop::stop() {
 
 bool Loop::stopped() const { return impl_->stop || g_shutdown; }
 
-void Loop::run() { run_for(-1.0); }
+void Loop::run() {
+  run_for(-1.0);
+  // The sockets may close once run() returns: stop reading them now.
+  impl_->receivers_stop = true;
+  for (auto& t : impl_->receivers) t.join();
+  impl_->receivers.clear();
+}
 
 void Loop::run_for(double duration_s) {
   const double end = duration_s >= 0 ? steady_s() + duration_s : 0.0;

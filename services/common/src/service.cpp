@@ -24,6 +24,7 @@ struct Service::Impl {
   double latency_sum = 0;
   std::uint64_t latency_n = 0;
   std::string degraded;
+  bool running = false;  // the loop has started
   bool stopping = false;
   std::string host;
 };
@@ -56,7 +57,6 @@ Service::Service(Config& config, std::uint32_t domain, std::string instance,
     }
   });
   loop_->every(1.0, [this] { publish_status(); });
-  publish_status();
   spdlog::info("started on DDS domain {} as {} (config {})", domain, instance_,
                config_.config_file().empty() ? "defaults" : config_.config_file());
 }
@@ -86,7 +86,7 @@ void Service::publish_status() {
   set_str(st.instance, instance_);
   if (impl_->stopping) st.state = tiki_msg_SERVICE_STOPPING;
   else if (!impl_->degraded.empty()) st.state = tiki_msg_SERVICE_DEGRADED;
-  else if (impl_->cycles == 0) st.state = tiki_msg_SERVICE_STARTING;
+  else if (!impl_->running) st.state = tiki_msg_SERVICE_STARTING;
   else st.state = tiki_msg_SERVICE_RUNNING;
   st.pid = static_cast<std::uint32_t>(getpid());
   set_str(st.host, impl_->host);
@@ -107,6 +107,8 @@ void Service::publish_status() {
 }
 
 void Service::run() {
+  impl_->running = true;
+  publish_status();
   loop_->run();
   impl_->stopping = true;
   publish_status();
@@ -145,6 +147,9 @@ int run_service(Config& config, int argc, char** argv, const std::function<void(
     Service svc(config, static_cast<std::uint32_t>(domain()), instance(), dds_config());
     spdlog::debug("configuration:\n{}", config.dump());
     body(svc);
+  } catch (const std::invalid_argument& e) {
+    spdlog::critical("bad configuration: {}", e.what());
+    return 2;
   } catch (const std::exception& e) {
     spdlog::critical("fatal: {}", e.what());
     return 1;

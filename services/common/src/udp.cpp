@@ -1,12 +1,14 @@
 #include "tiki/common/udp.hpp"
 
 #include <arpa/inet.h>
+#include <ifaddrs.h>
 #include <net/if.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 namespace tiki {
@@ -89,8 +91,32 @@ UdpSocket UdpSocket::multicast_receiver(const std::string& group, std::uint16_t 
   return s;
 }
 
+namespace {
+
+// The interface's first IPv4 address, so that datagrams name their real source.
+std::optional<in_addr> interface_address(const std::string& name) {
+  ifaddrs* list = nullptr;
+  if (getifaddrs(&list) != 0) return std::nullopt;
+  std::optional<in_addr> found;
+  for (ifaddrs* i = list; i != nullptr && !found; i = i->ifa_next) {
+    if (i->ifa_addr != nullptr && i->ifa_addr->sa_family == AF_INET && name == i->ifa_name) {
+      found = reinterpret_cast<sockaddr_in*>(i->ifa_addr)->sin_addr;
+    }
+  }
+  freeifaddrs(list);
+  return found;
+}
+
+}  // namespace
+
 UdpSocket UdpSocket::multicast_sender(const std::string& interface_name) {
   UdpSocket s(new_socket());
+  if (auto addr = interface_address(interface_name)) {
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr = *addr;
+    if (bind(s.fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) fail("bind " + interface_name);
+  }
   ip_mreqn m{};
   m.imr_ifindex = static_cast<int>(interface_index(interface_name));
   if (setsockopt(s.fd_, IPPROTO_IP, IP_MULTICAST_IF, &m, sizeof m) != 0) {

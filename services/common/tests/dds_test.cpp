@@ -7,14 +7,14 @@
 #include <set>
 #include <string>
 
-#include "child.hpp"
+#include "proc.hpp"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/dds.hpp"
 #include "tiki/common/loop.hpp"
 #include "tiki/common/seq.hpp"
 
 using namespace tiki;
-using test::Child;
+using test::Proc;
 
 namespace {
 
@@ -29,8 +29,8 @@ bool run_until(Loop& loop, Done done, double timeout_s) {
 }  // namespace
 
 TEST(Dds, TypedSamplesCrossBetweenProcesses) {
-  Child peer({TIKI_DDS_PEER, "frames"});
-  ASSERT_TRUE(peer.wait_for_output("ready", 10));
+  Proc peer({TIKI_DDS_PEER, "frames"});
+  ASSERT_TRUE(peer.wait_line("ready", 10).has_value());
   dds::Participant p(0);
   dds::Reader<tiki_msg_WorldState> reader(p, topics::world_state);
   Loop loop(p);
@@ -52,8 +52,8 @@ TEST(Dds, TypedSamplesCrossBetweenProcesses) {
 }
 
 TEST(Dds, LateReaderGetsTransientLocalState) {
-  Child peer({TIKI_DDS_PEER, "geometry"});
-  ASSERT_TRUE(peer.wait_for_output("ready", 10));
+  Proc peer({TIKI_DDS_PEER, "geometry"});
+  ASSERT_TRUE(peer.wait_line("ready", 10).has_value());
   dds::Participant p(0);
   // Created after the only sample was written.
   dds::Reader<tiki_msg_FieldGeometry> reader(p, topics::vision_geometry);
@@ -151,10 +151,10 @@ struct IntentWatch {
 }  // namespace
 
 TEST(Dds, StandbyDeciderTakesOverWhenPrimaryIsKilled) {
-  Child standby({TIKI_DDS_PEER, "intent", "5", "standby"});
-  Child primary({TIKI_DDS_PEER, "intent", "10", "primary"});
-  ASSERT_TRUE(standby.wait_for_output("ready", 10));
-  ASSERT_TRUE(primary.wait_for_output("ready", 10));
+  Proc standby({TIKI_DDS_PEER, "intent", "5", "standby"});
+  Proc primary({TIKI_DDS_PEER, "intent", "10", "primary"});
+  ASSERT_TRUE(standby.wait_line("ready", 10).has_value());
+  ASSERT_TRUE(primary.wait_line("ready", 10).has_value());
   dds::Participant p(0);
   IntentWatch watch(p);
   ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("primary"); }, 10));
@@ -164,7 +164,8 @@ TEST(Dds, StandbyDeciderTakesOverWhenPrimaryIsKilled) {
   EXPECT_EQ(watch.deciders, std::set<std::string>{"primary"});
 
   const double t_kill = steady_s();
-  primary.kill(SIGKILL);
+  primary.signal(SIGKILL);
+  primary.wait_exit(5);
   ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("standby"); }, 5));
   const double takeover = steady_s() - t_kill;
   RecordProperty("takeover_ms", static_cast<int>(takeover * 1000));
@@ -172,15 +173,15 @@ TEST(Dds, StandbyDeciderTakesOverWhenPrimaryIsKilled) {
 }
 
 TEST(Dds, StandbyDeciderTakesOverWhenPrimaryStopsWriting) {
-  Child standby({TIKI_DDS_PEER, "intent", "5", "standby"});
-  Child primary({TIKI_DDS_PEER, "intent", "10", "primary"});
-  ASSERT_TRUE(standby.wait_for_output("ready", 10));
-  ASSERT_TRUE(primary.wait_for_output("ready", 10));
+  Proc standby({TIKI_DDS_PEER, "intent", "5", "standby"});
+  Proc primary({TIKI_DDS_PEER, "intent", "10", "primary"});
+  ASSERT_TRUE(standby.wait_line("ready", 10).has_value());
+  ASSERT_TRUE(primary.wait_line("ready", 10).has_value());
   dds::Participant p(0);
   IntentWatch watch(p);
   ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("primary"); }, 10));
   const double t_pause = steady_s();
-  primary.kill(SIGUSR1);  // alive, but silent
+  primary.signal(SIGUSR1);  // alive, but silent
   ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("standby"); }, 5));
   EXPECT_LT(steady_s() - t_pause, 1.0);
 }

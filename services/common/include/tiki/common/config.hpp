@@ -8,10 +8,17 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace tiki {
+
+// A parameter value a service cannot work with, thrown from its set-up: exit code 2 (so is any
+// std::invalid_argument a library throws on bad settings).
+struct ConfigError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 
 class Config {
  public:

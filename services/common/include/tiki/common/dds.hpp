@@ -46,12 +46,15 @@ class Participant {
 
   dds_entity_t handle() const { return participant_; }
   std::uint32_t domain_id() const { return domain_id_; }
+  // The Cyclone DDS configuration it was made with (for more participants made alike).
+  const std::string& config_path() const { return config_path_; }
 
   // The DDS topic entity of a table entry (created once per participant).
   dds_entity_t topic(const char* name, const dds_topic_descriptor_t* descriptor);
 
  private:
   std::uint32_t domain_id_;
+  std::string config_path_;
   dds_entity_t participant_ = 0;
   std::vector<std::pair<std::string, dds_entity_t>> topics_;
 };

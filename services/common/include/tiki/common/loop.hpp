@@ -31,7 +31,8 @@ class Loop {
     });
   }
   // Calls fn, on the loop's thread, with every datagram that arrives on the socket (received by a
-  // helper thread so the loop still sleeps on DDS).
+  // helper thread so the loop still sleeps on DDS). The socket must stay open until run() returns
+  // (or the loop is destroyed).
   using DatagramFn = std::function<void(std::span<const std::uint8_t>, const sockaddr_in& from)>;
   void on_datagram(int fd, DatagramFn fn);
   // Calls fn every period_s seconds (fixed rate; skips ahead when it fell behind).
@@ -39,7 +40,8 @@ class Loop {
   // Calls fn once, after delay_s seconds.
   void after(double delay_s, std::function<void()> fn);
 
-  // Runs until stop() or a shutdown signal; returns at once if already stopped.
+  // Runs until stop() or a shutdown signal, then stops reading sockets; returns at once if already
+  // stopped.
   void run();
   // Runs for at most duration_s (tests and tools).
   void run_for(double duration_s);

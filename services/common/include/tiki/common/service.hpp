@@ -55,7 +55,8 @@ class Service {
 
 // Declares the common parameters (domain, instance, dds_config, log_level), loads config and flags,
 // sets up logging and signals, builds the Service and calls body. Returns the process exit code:
-// 0 after a clean shutdown or --help, 2 for bad configuration, 1 when body throws.
+// 0 after a clean shutdown or --help, 2 for bad configuration (also a ConfigError or another
+// std::invalid_argument from body), 1 when body throws anything else.
 int run_service(Config& config, int argc, char** argv, const std::function<void(Service&)>& body);
 
 // Logging set-up shared with the tools: "[time] [name] level: message" on stderr.

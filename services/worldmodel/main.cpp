@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   auto& keep_lost = cfg.add("keep_lost_s", 0.5, "s", "how long an object not seen is kept");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     if (color() != "blue" && color() != "yellow") {
-      throw std::runtime_error("our_color must be blue or yellow, not '" + color() + "'");
+      throw tiki::ConfigError("our_color must be blue or yellow, not '" + color() + "'");
     }
     tiki::worldmodel::Settings s;
     s.our_color = color() == "blue" ? tiki_msg_TEAM_BLUE : tiki_msg_TEAM_YELLOW;

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
                              "our half until the game controller says (blue_team_on_positive_half)");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     if (color() != "blue" && color() != "yellow") {
-      throw std::runtime_error("our_color must be blue or yellow, not '" + color() + "'");
+      throw tiki::ConfigError("our_color must be blue or yellow, not '" + color() + "'");
     }
     tiki::referee::Settings settings;
     settings.our_color = color() == "blue" ? tiki_msg_TEAM_BLUE : tiki_msg_TEAM_YELLOW;

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     tiki::passsearch::Settings s;
     if (!tiki::passsearch::parse_shard(shard(), s.shard, s.shard_count)) {
-      throw std::runtime_error("--shard must be K/N with 0 <= K < N <= 64, not '" + shard() + "'");
+      throw tiki::ConfigError("--shard must be K/N with 0 <= K < N <= 64, not '" + shard() + "'");
     }
     tiki::dds::Reader<tiki_msg_WorldState> world(svc.participant(), tiki::topics::world_state);
     tiki::dds::Writer<tiki_msg_PassMap> out(svc.participant(), tiki::topics::pass_map);

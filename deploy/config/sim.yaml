@@ -1,0 +1,56 @@
+# tiki-sim: the field simulator. SSL simulation protocol in (UDP), SSL-Vision wrapper packets out
+# (UDP multicast), like grSim and the ER-Force simulator.
+# Every parameter: value  # unit, default: meaning. Flags (--name=value) override this file.
+
+# --- World ---
+division: A                   # -, default A: field size, A (12 x 9 m) or B (9 x 6 m)
+robots_per_team: 6            # -, default 6: robots of each team at the start (0..16), ids 0..N-1
+blue_on_positive_half: false  # -, default false: blue starts on (and defends) the +x half
+step_hz: 200                  # Hz, default 200: physics steps per simulated second
+simulation_speed: 1           # -, default 1: simulated seconds per real second at the start (0 pauses)
+
+# --- Robots ---
+robot_radius_m: 0.09                # m, default 0.09: robot radius
+robot_height_m: 0.15                # m, default 0.15: robot height (a higher ball flies over)
+robot_acc_mps2: 3                   # m/s^2, default 3: acceleration limit
+robot_brake_mps2: 3                 # m/s^2, default 3: braking limit
+robot_speed_max_mps: 3              # m/s, default 3: speed limit
+robot_angular_acc_radps2: 30        # rad/s^2, default 30: angular acceleration limit
+robot_angular_speed_max_radps: 10   # rad/s, default 10: angular speed limit
+kick_speed_max_mps: 6.5             # m/s, default 6.5: kick speeds are clamped here (the rules' limit)
+robot_front_half_angle_rad: 0.45    # rad, default 0.45: half the angle of the front (dribbler, kicker) seen from the centre
+
+# --- Ball (these numbers also go out as the vision geometry's ball models) ---
+ball_radius_m: 0.0215               # m, default 0.0215: ball radius
+ball_acc_slide_mps2: 3              # m/s^2, default 3: deceleration of a kicked ball while it slides
+ball_acc_roll_mps2: 0.3             # m/s^2, default 0.3: deceleration of a rolling ball
+ball_k_switch: 0.7142857142857143   # -, default 5/7: a kicked ball rolls below this share of the kick speed
+ball_wall_restitution: 0.5          # -, default 0.5: share of its speed towards a wall kept after a bounce
+chip_damping_xy_first_hop: 0.75     # -, default 0.75: ground speed kept at a chip's first bounce
+chip_damping_xy_other_hops: 0.95    # -, default 0.95: ground speed kept at later bounces
+chip_damping_z: 0.5                 # -, default 0.5: vertical speed kept at a bounce
+
+# --- Vision ---
+camera_count: 4                     # -, default 4: cameras, 1..8 (4: quadrants numbered as grSim does)
+camera_overlap_m: 0.3               # m, default 0.3: width of the band around a split line both cameras see
+camera_height_m: 4                  # m, default 4: camera height above the field
+vision_rate_hz: 60                  # Hz, default 60: frames per simulated second, each camera
+geometry_period_s: 3                # s, default 3: simulated time between geometry packets
+vision_position_noise_m: 0          # m, default 0: std. dev. of Gaussian noise on detected positions (live)
+vision_orientation_noise_rad: 0     # rad, default 0: std. dev. of Gaussian noise on robot headings (live)
+seed: 1                             # -, default 1: noise generator seed (same seed, same noise)
+
+# --- Network (defaults stay on loopback) ---
+bind_address: 127.0.0.1             # IPv4, default 127.0.0.1: address the simulation-protocol ports listen on
+control_port: 10300                 # -, default 10300: simulator control (SimulatorCommand)
+blue_port: 10301                    # -, default 10301: blue robot control (RobotControl)
+yellow_port: 10302                  # -, default 10302: yellow robot control (RobotControl)
+vision_address: 224.5.23.2          # IPv4, default 224.5.23.2: vision multicast group
+vision_port: 10020                  # -, default 10020: vision multicast port (simulators use 10020)
+vision_interface: lo                # -, default lo: interface vision is sent on
+
+# --- Common ---
+domain: 0  # -, default 0: DDS domain id (tiki-sim only publishes system/status there)
+# instance: sim  # -, default sim: instance name, unique per process (a standby needs its own)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path, default <deploy>/cyclonedds/loopback.xml: Cyclone DDS configuration (the default stays on loopback)
+log_level: info  # -, default info: trace, debug, info, warn or error

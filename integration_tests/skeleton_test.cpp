@@ -1,0 +1,135 @@
+// The walking skeleton, in a private network namespace: tiki-launch starts the match stack (tiki-sim
+// and two teams of seven processes on DDS domains 1 and 2). What a user checks:
+//  - every process reports system/status;
+//  - blue's robot nearest the ball drives to within 0.2 m of it, as the simulator sees it;
+//  - a process killed is noticed (its status goes not-alive) and the launcher restarts it.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "proc.hpp"
+#include "ssl_vision_wrapper.pb.h"
+#include "tiki/common/clock.hpp"
+#include "tiki/common/dds.hpp"
+#include "tiki/common/loop.hpp"
+#include "tiki/common/seq.hpp"
+#include "tiki/common/udp.hpp"
+
+using namespace tiki;
+
+namespace {
+
+const std::vector<std::string> kTeamProcesses = {"vision", "referee", "worldmodel", "passsearch",
+                                                 "decision", "skills", "radio"};
+
+struct Status {
+  std::uint32_t pid = 0;
+  tiki_msg_ServiceState state = tiki_msg_SERVICE_STARTING;
+  bool alive = true;
+};
+
+// The scene as the simulator sends it (its vision packets carry the truth: no noise by default).
+struct Truth {
+  std::optional<std::pair<double, double>> ball;
+  std::map<int, std::pair<double, double>> blue;
+};
+
+}  // namespace
+
+TEST(Skeleton, MatchStackWalksRestartsAndReports) {
+  char log_dir[] = "/tmp/tiki-skeleton-XXXXXX";
+  ASSERT_NE(mkdtemp(log_dir), nullptr);
+  test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", TIKI_MATCH_STACK, "--duration", "0",
+                      "--log_dir", log_dir},
+                     true);
+
+  dds::Participant d0(0), d1(1), d2(2);
+  dds::Reader<tiki_msg_ServiceStatus> s0(d0, topics::system_status), s1(d1, topics::system_status),
+      s2(d2, topics::system_status);
+  Loop loop(d0);
+  std::map<std::string, Status> status;  // by instance
+  auto on_status = [&](std::vector<dds::Sample<tiki_msg_ServiceStatus>>& samples) {
+    for (auto& s : samples) {
+      const std::string instance = str(s->instance);
+      if (s.valid()) {
+        status[instance] = {s->pid, s->state, true};
+      } else if (s.info().instance_state != DDS_IST_ALIVE && status.count(instance) != 0) {
+        status[instance].alive = false;  // its writer is gone: the process died or stopped
+      }
+    }
+  };
+  loop.on_data(s0, on_status);
+  loop.on_data(s1, on_status);
+  loop.on_data(s2, on_status);
+
+  Truth truth;
+  auto vision = UdpSocket::multicast_receiver("224.5.23.2", 10020, "lo");
+  loop.on_datagram(vision.fd(), [&](std::span<const std::uint8_t> b, const sockaddr_in&) {
+    ssl::SSL_WrapperPacket w;
+    if (!w.ParseFromArray(b.data(), static_cast<int>(b.size())) || !w.has_detection()) return;
+    for (const auto& ball : w.detection().balls()) truth.ball = {ball.x() / 1000, ball.y() / 1000};
+    for (const auto& r : w.detection().robots_blue()) {
+      truth.blue[static_cast<int>(r.robot_id())] = {r.x() / 1000, r.y() / 1000};
+    }
+  });
+  auto run_until = [&](auto done, double timeout_s) {
+    const double end = steady_s() + timeout_s;
+    while (!done() && steady_s() < end) loop.run_for(0.02);
+    return done();
+  };
+
+  std::vector<std::string> expected = {"sim"};
+  for (const char* team : {"blue", "yellow"}) {
+    for (const auto& p : kTeamProcesses) expected.push_back(std::string(team) + "-" + p);
+  }
+  auto all_running = [&] {
+    for (const auto& name : expected) {
+      auto it = status.find(name);
+      if (it == status.end() || !it->second.alive) return false;
+    }
+    return true;
+  };
+  ASSERT_TRUE(run_until(all_running, 60)) << launch.output();
+  for (const auto& name : expected) EXPECT_GT(status[name].pid, 0u) << name;
+
+  // Blue's robot nearest the ball, once the scene is seen.
+  ASSERT_TRUE(run_until([&] { return truth.ball && truth.blue.size() >= 2; }, 10));
+  auto dist_to_ball = [&](int id) {
+    const auto& p = truth.blue.at(id);
+    return std::hypot(p.first - truth.ball->first, p.second - truth.ball->second);
+  };
+  int nearest = truth.blue.begin()->first;
+  for (const auto& [id, _] : truth.blue) {
+    if (dist_to_ball(id) < dist_to_ball(nearest)) nearest = id;
+  }
+  const double start = dist_to_ball(nearest);
+  RecordProperty("start_distance_mm", static_cast<int>(start * 1000));
+  const double t0 = steady_s();
+  ASSERT_TRUE(run_until([&] { return dist_to_ball(nearest) < 0.2; }, 40))
+      << "robot " << nearest << " still " << dist_to_ball(nearest) << " m from the ball";
+  RecordProperty("reach_ms", static_cast<int>((steady_s() - t0) * 1000));
+
+  // Kill one process: it is noticed (its status instance goes not-alive) and comes back.
+  const std::string victim = "blue-skills";
+  const std::uint32_t old_pid = status[victim].pid;
+  ASSERT_EQ(::kill(static_cast<pid_t>(old_pid), SIGKILL), 0);
+  const double t_kill = steady_s();
+  ASSERT_TRUE(run_until([&] { return !status[victim].alive || status[victim].pid != old_pid; }, 5));
+  const double noticed = steady_s() - t_kill;
+  RecordProperty("noticed_ms", static_cast<int>(noticed * 1000));
+  EXPECT_LT(noticed, 2.0);
+  ASSERT_TRUE(run_until([&] { return status[victim].alive && status[victim].pid != old_pid; }, 20))
+      << launch.output();
+  EXPECT_TRUE(launch.wait_line(victim + " (pid " + std::to_string(old_pid) + ")", 5).has_value())
+      << "the launcher did not report the death";
+
+  // Ctrl-C stops the whole stack.
+  launch.signal(SIGINT);
+  const auto exit_status = launch.wait_exit(15);
+  ASSERT_TRUE(exit_status.has_value()) << launch.output();
+  EXPECT_TRUE(WIFEXITED(*exit_status) && WEXITSTATUS(*exit_status) == 0) << launch.output();
+}

@@ -1,0 +1,62 @@
+#include "tiki/radio/sim_backend.hpp"
+
+#include <fmt/format.h>
+
+#include "ssl_simulation_robot_control.pb.h"
+#include "ssl_simulation_robot_feedback.pb.h"
+
+namespace tiki::radio {
+
+std::vector<std::uint8_t> SimBackend::encode(std::span<const RobotOutput> robots) const {
+  ssl::RobotControl control;
+  for (const RobotOutput& r : robots) {
+    ssl::RobotCommand* c = control.add_robot_commands();
+    c->set_id(r.id);
+    auto* v = c->mutable_move_command()->mutable_local_velocity();
+    v->set_forward(static_cast<float>(r.forward_mps));
+    v->set_left(static_cast<float>(r.left_mps));
+    v->set_angular(static_cast<float>(r.angular_radps));
+    // Always explicit: a simulator keeps a robot's last kick and dribbler settings otherwise.
+    c->set_kick_speed(static_cast<float>(r.kick == Kick::None ? 0.0 : r.kick_speed_mps));
+    c->set_kick_angle(static_cast<float>(r.kick == Kick::Chip ? options_.chip_angle_deg : 0.0));
+    c->set_dribbler_speed(static_cast<float>(r.dribbler * options_.max_dribbler_rpm));
+  }
+  std::vector<std::uint8_t> bytes(control.ByteSizeLong());
+  control.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+bool SimBackend::decode(std::span<const std::uint8_t> bytes, double t_received, Reply& out,
+                        std::string& why) const {
+  ssl::RobotControlResponse response;
+  // Partial parse plus our own check: protobuf would log every packet missing a required field.
+  if (!response.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    why = fmt::format("{} bytes that are no RobotControlResponse", bytes.size());
+    return false;
+  }
+  if (!response.IsInitialized()) {
+    why = "RobotControlResponse without " + response.InitializationErrorString();
+    return false;
+  }
+  const ssl::Team ours = options_.team == Team::Blue ? ssl::BLUE : ssl::YELLOW;
+  for (const auto& fb : response.feedback()) {
+    // A simulator may leave the team out; one that names the other team answers someone else.
+    if (!fb.id().has_id() || fb.id().id() > static_cast<unsigned>(kMaxRobotId) ||
+        (fb.id().has_team() && fb.id().team() != ours && fb.id().team() != ssl::UNKNOWN)) {
+      out.dropped++;
+      continue;
+    }
+    Feedback f;
+    f.id = static_cast<std::uint8_t>(fb.id().id());
+    f.ball_in_dribbler = fb.dribbler_ball_contact();
+    f.t_received = t_received;
+    out.feedback.push_back(f);
+  }
+  for (const auto& e : response.errors()) {
+    out.errors.push_back(fmt::format("{}: {}", e.has_code() ? e.code() : "no code",
+                                     e.has_message() ? e.message() : "no message"));
+  }
+  return true;
+}
+
+}  // namespace tiki::radio

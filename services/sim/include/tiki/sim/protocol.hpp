@@ -1,0 +1,56 @@
+// The SSL simulation protocol as tiki-sim speaks it: RobotControl from a team (its own port) sets
+// that team's robot commands and is answered with a RobotControlResponse (feedback for every robot
+// of the team, errors for what was refused); SimulatorCommand (the control port) teleports the ball
+// and robots and sets the simulation speed, answered with a SimulatorResponse. Bytes in, messages
+// out, no sockets. The protocol's units are SI except kick angle (degrees) and dribbler (rpm):
+// converted here, once.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "ssl_simulation_control.pb.h"
+#include "ssl_simulation_robot_control.pb.h"
+#include "ssl_simulation_robot_feedback.pb.h"
+#include "tiki/common/bad_input.hpp"
+#include "tiki/sim/world.hpp"
+
+namespace tiki::sim {
+
+// SimulatorError codes tiki-sim answers with.
+namespace error_code {
+inline constexpr const char* kInvalidMessage = "INVALID_MESSAGE";  // bytes do not decode
+inline constexpr const char* kUnknownRobot = "UNKNOWN_ROBOT";      // no such robot on the field
+inline constexpr const char* kInvalidCommand = "INVALID_COMMAND";  // NaN, inf or out of range
+inline constexpr const char* kUnsupported = "UNSUPPORTED";         // valid, but not simulated
+inline constexpr const char* kInvalidTeleport = "INVALID_TELEPORT";
+inline constexpr const char* kInvalidSpeed = "INVALID_SIMULATION_SPEED";
+}  // namespace error_code
+
+inline constexpr double kMaxSimulationSpeed = 100.0;
+
+class Protocol {
+ public:
+  Protocol(World& world, BadInput& bad) : world_(world), bad_(bad) {}
+
+  // One RobotControl datagram received on `team`'s port.
+  ssl::RobotControlResponse robot_control(Team team, std::span<const std::uint8_t> bytes);
+  // One SimulatorCommand datagram received on the control port.
+  ssl::SimulatorResponse simulator_command(std::span<const std::uint8_t> bytes);
+
+  // Simulated seconds per real second (0: paused), as last set over the control port.
+  double simulation_speed() const { return speed_; }
+  void set_simulation_speed(double speed) { speed_ = speed; }
+
+ private:
+  // Applies one robot command; false (with an error in `out`, counted) when refused.
+  bool apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlResponse& out);
+  void teleport_ball(const ssl::TeleportBall& t, ssl::SimulatorResponse& out);
+  void teleport_robot(const ssl::TeleportRobot& t, ssl::SimulatorResponse& out);
+
+  World& world_;
+  BadInput& bad_;
+  double speed_ = 1.0;
+};
+
+}  // namespace tiki::sim

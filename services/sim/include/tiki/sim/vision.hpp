@@ -1,0 +1,68 @@
+// What the simulated cameras see, as SSL-Vision wrapper packets (the league's units at this
+// boundary: mm, rad, seconds). The cameras split the field into a grid of regions that overlap
+// around the split lines; each camera reports what lies in its region. Times are simulation
+// seconds since the start, as grSim sends them. Geometry (field, calibrations, ball models) rides
+// in the first camera's wrapper of a frame, at the start and every geometry_period_s after.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "ssl_vision_wrapper.pb.h"
+#include "tiki/sim/world.hpp"
+
+namespace tiki::sim {
+
+struct Camera {
+  std::uint32_t id = 0;
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // m, the region it reports
+  Vec2 position;                                      // m, above the region's centre
+  double height = 4.0;                                // m
+  double focal_length = 0;                            // pixel
+  std::uint32_t image_width = 0, image_height = 0;    // pixel
+  bool sees(Vec2 p) const { return p.x >= x_min && p.x <= x_max && p.y >= y_min && p.y <= y_max; }
+  // Pinhole projection of a point at height z [m], camera looking straight down [pixel].
+  Vec2 project(Vec2 p, double z) const;
+};
+
+struct VisionConfig {
+  int camera_count = 4;             // 1..8: 1 whole field, 2 halves, 4 quadrants (grSim's order)...
+  double overlap = 0.3;             // m, width of the band around a split line both cameras see
+  double camera_height = 4.0;       // m
+  std::uint32_t image_width = 780;  // pixel
+  std::uint32_t image_height = 580;
+  double position_noise = 0.0;     // m, standard deviation of Gaussian noise on every position
+  double orientation_noise = 0.0;  // rad, on robot headings
+  double geometry_period = 3.0;    // s (simulation time) between geometry packets
+  std::uint64_t seed = 1;          // noise generator seed (same seed, same noise)
+};
+
+// The camera layout: `count` cameras over the field up to its walls, `overlap` wide bands shared.
+// Four cameras follow grSim: 0 (+x,+y), 1 (+x,-y), 2 (-x,-y), 3 (-x,+y); other counts are a grid
+// numbered from -x, then -y.
+std::vector<Camera> make_cameras(const Field& field, const VisionConfig& config);
+
+class VisionBuilder {
+ public:
+  VisionBuilder(const WorldConfig& world, const VisionConfig& config);
+
+  // One wrapper per camera for the world as it is now; frame numbers advance per camera.
+  std::vector<ssl::SSL_WrapperPacket> frame(const World& world);
+  // The geometry as sent (field in mm, its lines and the centre circle, calibrations, ball models).
+  ssl::SSL_GeometryData geometry() const;
+  const std::vector<Camera>& cameras() const { return cameras_; }
+  void set_noise(double position_m, double orientation_rad);
+
+ private:
+  double noise(double sigma);
+
+  WorldConfig world_;
+  VisionConfig config_;
+  std::vector<Camera> cameras_;
+  std::vector<std::uint32_t> frame_numbers_;
+  double next_geometry_ = 0.0;  // simulation time
+  std::mt19937_64 rng_;
+};
+
+}  // namespace tiki::sim

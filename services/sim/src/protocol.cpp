@@ -1,0 +1,250 @@
+#include "tiki/sim/protocol.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace tiki::sim {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kRpmToRadPerS = 2.0 * std::numbers::pi / 60.0;
+
+template <class Message>
+bool decode(Message& msg, std::span<const std::uint8_t> bytes) {
+  // Partial parse plus our own check: protobuf's full parse logs every packet missing a field.
+  return msg.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size())) &&
+         msg.IsInitialized();
+}
+
+template <class Response>
+void add_error(Response& out, const char* code, const std::string& message) {
+  auto* e = out.add_errors();
+  e->set_code(code);
+  e->set_message(message);
+}
+
+bool finite(std::initializer_list<float> values) {
+  for (float v : values) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+ssl::Team to_ssl(Team t) { return t == Team::Blue ? ssl::BLUE : ssl::YELLOW; }
+
+}  // namespace
+
+ssl::RobotControlResponse Protocol::robot_control(Team team, std::span<const std::uint8_t> bytes) {
+  ssl::RobotControlResponse out;
+  ssl::RobotControl msg;
+  if (!decode(msg, bytes)) {
+    const std::string what =
+        fmt::format("{} bytes on the {} port are no RobotControl", bytes.size(), team_name(team));
+    bad_.drop("undecodable robot control", what);
+    add_error(out, error_code::kInvalidMessage, what);
+  } else {
+    for (const auto& cmd : msg.robot_commands()) apply(team, cmd, out);
+  }
+  for (const Robot& r : world_.robots()) {
+    if (r.team != team) continue;
+    auto* f = out.add_feedback();
+    f->mutable_id()->set_id(static_cast<std::uint32_t>(r.id));
+    f->mutable_id()->set_team(to_ssl(team));
+    f->set_dribbler_ball_contact(r.ball_contact);
+  }
+  return out;
+}
+
+bool Protocol::apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlResponse& out) {
+  const std::string who = fmt::format("{} robot {}", team_name(team), in.id());
+  auto refuse = [&](const char* kind, const char* code, const std::string& why) {
+    bad_.drop(kind, who + ": " + why);
+    add_error(out, code, who + ": " + why);
+    return false;
+  };
+  Robot* robot = in.id() < static_cast<std::uint32_t>(kMaxRobotsPerTeam)
+                     ? world_.find(team, static_cast<int>(in.id()))
+                     : nullptr;
+  if (robot == nullptr)
+    return refuse("unknown robot", error_code::kUnknownRobot, "not on the field");
+
+  RobotCommand c = robot->command;
+  if (in.has_move_command()) {
+    const auto& m = in.move_command();
+    switch (m.command_case()) {
+      case ssl::RobotMoveCommand::kLocalVelocity: {
+        const auto& v = m.local_velocity();
+        if (!finite({v.forward(), v.left(), v.angular()})) {
+          return refuse("invalid command", error_code::kInvalidCommand, "velocity is not finite");
+        }
+        c.frame = RobotCommand::Frame::Local;
+        c.v1 = v.forward();
+        c.v2 = v.left();
+        c.angular = v.angular();
+        break;
+      }
+      case ssl::RobotMoveCommand::kGlobalVelocity: {
+        const auto& v = m.global_velocity();
+        if (!finite({v.vel_x(), v.vel_y(), v.vel_angular()})) {
+          return refuse("invalid command", error_code::kInvalidCommand, "velocity is not finite");
+        }
+        c.frame = RobotCommand::Frame::Global;
+        c.v1 = v.vel_x();
+        c.v2 = v.vel_y();
+        c.angular = v.vel_angular();
+        break;
+      }
+      case ssl::RobotMoveCommand::kWheelVelocity: {
+        bad_.drop("unsupported command", who + ": wheel velocities");
+        auto* e = out.add_errors();
+        e->set_code(error_code::kUnsupported);
+        e->set_unsupported_capability(ssl::SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY);
+        e->set_message(who + ": wheel velocities are not simulated; send local or global velocity");
+        return false;
+      }
+      case ssl::RobotMoveCommand::COMMAND_NOT_SET:
+        break;  // no new motion: keeps moving as before
+    }
+  }
+  if (!finite({in.kick_speed(), in.kick_angle(), in.dribbler_speed()})) {
+    return refuse("invalid command", error_code::kInvalidCommand, "kick or dribbler is not finite");
+  }
+  if (in.kick_speed() < 0) {
+    return refuse("invalid command", error_code::kInvalidCommand,
+                  fmt::format("negative kick speed {} m/s", in.kick_speed()));
+  }
+  if (in.kick_angle() < 0 || in.kick_angle() >= 90) {
+    return refuse("invalid command", error_code::kInvalidCommand,
+                  fmt::format("kick angle {} deg is outside [0, 90)", in.kick_angle()));
+  }
+  // Absent kick and dribbler fields mean off, as the protocol's defaults say.
+  c.kick_speed = in.kick_speed();
+  c.kick_angle = in.kick_angle() * kDegToRad;
+  c.dribbler = in.dribbler_speed() * kRpmToRadPerS;
+  robot->command = c;
+  return true;
+}
+
+ssl::SimulatorResponse Protocol::simulator_command(std::span<const std::uint8_t> bytes) {
+  ssl::SimulatorResponse out;
+  ssl::SimulatorCommand msg;
+  if (!decode(msg, bytes)) {
+    const std::string what =
+        fmt::format("{} bytes on the control port are no SimulatorCommand", bytes.size());
+    bad_.drop("undecodable simulator command", what);
+    add_error(out, error_code::kInvalidMessage, what);
+    return out;
+  }
+  if (msg.has_config()) {
+    bad_.drop("unsupported command", "simulator configuration");
+    add_error(out, error_code::kUnsupported,
+              "simulator configuration is not supported: set tiki-sim's parameters instead");
+  }
+  if (!msg.has_control()) return out;
+  const auto& control = msg.control();
+  if (control.has_teleport_ball()) teleport_ball(control.teleport_ball(), out);
+  for (const auto& t : control.teleport_robot()) teleport_robot(t, out);
+  if (control.has_simulation_speed()) {
+    const float s = control.simulation_speed();
+    if (!std::isfinite(s) || s < 0 || s > kMaxSimulationSpeed) {
+      const std::string why =
+          fmt::format("simulation speed {} is outside [0, {}]", s, kMaxSimulationSpeed);
+      bad_.drop("invalid simulation speed", why);
+      add_error(out, error_code::kInvalidSpeed, why);
+    } else if (s != speed_) {
+      spdlog::info("simulation speed {} (was {})", s, speed_);
+      speed_ = s;
+    }
+  }
+  return out;
+}
+
+void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::SimulatorResponse& out) {
+  auto refuse = [&](const char* code, const std::string& why) {
+    bad_.drop("invalid teleport", "ball: " + why);
+    add_error(out, code, "ball: " + why);
+  };
+  if (t.by_force()) return refuse(error_code::kUnsupported, "teleport by force is not simulated");
+  if (!finite({t.x(), t.y(), t.z(), t.vx(), t.vy(), t.vz()})) {
+    return refuse(error_code::kInvalidTeleport, "a value is not finite");
+  }
+  const Field& f = world_.config().field;
+  const double r = world_.config().ball.radius;
+  Ball b = world_.ball();
+  if (t.has_x()) b.pos.x = t.x();
+  if (t.has_y()) b.pos.y = t.y();
+  if (std::abs(b.pos.x) > f.wall_x() - r || std::abs(b.pos.y) > f.wall_y() - r || t.z() < 0) {
+    return refuse(
+        error_code::kInvalidTeleport,
+        fmt::format("({:.3f}, {:.3f}, {:.3f}) m is outside the walls", b.pos.x, b.pos.y, t.z()));
+  }
+  // Unset velocities are zero: a teleported ball lies still unless told otherwise.
+  b.z = t.z();
+  b.vel = {t.vx(), t.vy()};
+  b.vz = t.vz();
+  b.hops = 0;
+  b.sliding = !t.roll() && b.vel.norm() > 0;
+  b.switch_speed = world_.config().ball.k_switch * b.vel.norm();
+  world_.set_ball(b);
+  if (t.teleport_safely()) world_.clear_around_ball(0.05);
+  spdlog::debug("ball teleported to ({:.3f}, {:.3f}) m", b.pos.x, b.pos.y);
+}
+
+void Protocol::teleport_robot(const ssl::TeleportRobot& t, ssl::SimulatorResponse& out) {
+  const auto team_in = t.id().team();
+  const std::string who = fmt::format("robot {} {}",
+                                      team_in == ssl::BLUE     ? "blue"
+                                      : team_in == ssl::YELLOW ? "yellow"
+                                                               : "?",
+                                      t.id().id());
+  auto refuse = [&](const char* code, const std::string& why) {
+    bad_.drop("invalid teleport", who + ": " + why);
+    add_error(out, code, who + ": " + why);
+  };
+  if (team_in != ssl::BLUE && team_in != ssl::YELLOW) {
+    return refuse(error_code::kInvalidTeleport, "no team");
+  }
+  if (!t.id().has_id() || t.id().id() >= static_cast<std::uint32_t>(kMaxRobotsPerTeam)) {
+    return refuse(error_code::kInvalidTeleport,
+                  fmt::format("robot ids are 0..{}", kMaxRobotsPerTeam - 1));
+  }
+  if (t.by_force()) return refuse(error_code::kUnsupported, "teleport by force is not simulated");
+  const Team team = team_in == ssl::BLUE ? Team::Blue : Team::Yellow;
+  const int id = static_cast<int>(t.id().id());
+  if (t.has_present() && !t.present()) {
+    if (world_.remove_robot(team, id)) spdlog::info("{} removed", who);
+    return;
+  }
+  if (!finite({t.x(), t.y(), t.orientation(), t.v_x(), t.v_y(), t.v_angular()})) {
+    return refuse(error_code::kInvalidTeleport, "a value is not finite");
+  }
+  Robot* robot = world_.find(team, id);
+  if (robot == nullptr) {
+    if (!t.present()) return refuse(error_code::kUnknownRobot, "not on the field (present unset)");
+    if (!t.has_x() || !t.has_y())
+      return refuse(error_code::kInvalidTeleport, "a new robot needs x and y");
+  }
+  const Field& f = world_.config().field;
+  const double r = world_.config().robot.radius;
+  const Vec2 pos{t.has_x() ? t.x() : robot->pos.x, t.has_y() ? t.y() : robot->pos.y};
+  if (std::abs(pos.x) > f.wall_x() - r || std::abs(pos.y) > f.wall_y() - r) {
+    return refuse(error_code::kInvalidTeleport,
+                  fmt::format("({:.3f}, {:.3f}) m is outside the walls", pos.x, pos.y));
+  }
+  if (robot == nullptr) {
+    world_.add_robot(team, id, pos, t.orientation());
+    robot = world_.find(team, id);
+    spdlog::info("{} added at ({:.3f}, {:.3f}) m", who, pos.x, pos.y);
+  }
+  robot->pos = pos;
+  if (t.has_orientation()) robot->heading = wrap_angle(t.orientation());
+  robot->vel = {t.v_x(), t.v_y()};
+  robot->angular = t.v_angular();
+  spdlog::debug("{} teleported to ({:.3f}, {:.3f}) m", who, pos.x, pos.y);
+}
+
+}  // namespace tiki::sim

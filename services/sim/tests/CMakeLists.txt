@@ -1,0 +1,9 @@
+tiki_test(sim_world_test SOURCES world_test.cpp LIBS tiki::sim)
+tiki_test(sim_vision_test SOURCES vision_test.cpp LIBS tiki::sim)
+tiki_test(sim_protocol_test SOURCES protocol_test.cpp LIBS tiki::sim)
+
+# End to end: the real binary as a child, UDP and DDS inside the test's private network namespace.
+tiki_test(sim_e2e_test NETNS TIMEOUT 120 SOURCES sim_e2e_test.cpp LIBS tiki::sim tiki::common)
+target_compile_definitions(sim_e2e_test PRIVATE TIKI_SIM_BINARY="$<TARGET_FILE:tiki-sim>")
+target_include_directories(sim_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
+add_dependencies(sim_e2e_test tiki-sim)

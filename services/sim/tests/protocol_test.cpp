@@ -1,0 +1,337 @@
+// The simulation protocol as a team's radio and a test rig use it: RobotControl sets the team's
+// robot commands (kept until the next), every packet is answered with feedback for the team's
+// robots and errors for what was refused; SimulatorCommand teleports and sets the speed. Bad input
+// (undecodable bytes, unknown robots, NaN) is counted, answered with an error, and changes nothing.
+#include "tiki/sim/protocol.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+using namespace tiki::sim;
+namespace ssl = tiki::ssl;
+using tiki::BadInput;
+
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+template <class Message>
+std::vector<std::uint8_t> bytes_of(const Message& m) {
+  const std::string s = m.SerializeAsString();
+  return {s.begin(), s.end()};
+}
+
+ssl::RobotCommand* move(ssl::RobotControl& c, std::uint32_t id, float forward, float left,
+                        float angular) {
+  auto* cmd = c.add_robot_commands();
+  cmd->set_id(id);
+  auto* v = cmd->mutable_move_command()->mutable_local_velocity();
+  v->set_forward(forward);
+  v->set_left(left);
+  v->set_angular(angular);
+  return cmd;
+}
+
+bool has_error(const google::protobuf::RepeatedPtrField<ssl::SimulatorError>& errors,
+               const char* code) {
+  for (const auto& e : errors) {
+    if (e.code() == code) return true;
+  }
+  return false;
+}
+
+struct Fixture : ::testing::Test {
+  World world{WorldConfig{}};  // 6 robots a team
+  BadInput bad{"test"};
+  Protocol protocol{world, bad};
+};
+
+}  // namespace
+
+using RobotControl = Fixture;
+using SimulatorControl = Fixture;
+
+TEST_F(RobotControl, SetsTheCommandAndAnswersWithFeedbackForTheTeam) {
+  ssl::RobotControl c;
+  move(c, 2, 1.5F, -0.5F, 2.0F)->set_dribbler_speed(600.0F);
+  const auto resp = protocol.robot_control(Team::Blue, bytes_of(c));
+  EXPECT_EQ(resp.errors_size(), 0);
+  ASSERT_EQ(resp.feedback_size(), 6);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(resp.feedback(i).id().id(), static_cast<std::uint32_t>(i));
+    EXPECT_EQ(resp.feedback(i).id().team(), ssl::BLUE);
+    EXPECT_TRUE(resp.feedback(i).has_dribbler_ball_contact());
+  }
+  const RobotCommand& cmd = world.find(Team::Blue, 2)->command;
+  EXPECT_EQ(cmd.frame, RobotCommand::Frame::Local);
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.v1), 1.5F);
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.v2), -0.5F);
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.angular), 2.0F);
+  EXPECT_NEAR(cmd.dribbler, 600.0 * 2 * std::numbers::pi / 60, 1e-3);  // rpm -> rad/s
+  EXPECT_EQ(world.find(Team::Yellow, 2)->command.v1, 0.0);  // the other team is untouched
+  EXPECT_EQ(bad.total(), 0u);
+}
+
+TEST_F(RobotControl, TheRobotKeepsItsLastCommand) {
+  ssl::RobotControl c;
+  move(c, 0, 1.0F, 0, 0);
+  protocol.robot_control(Team::Yellow, bytes_of(c));
+  const Vec2 start = world.find(Team::Yellow, 0)->pos;
+  for (int i = 0; i < 400; ++i) world.step();
+  // Yellow's keeper faces -x: forward takes it towards the centre.
+  EXPECT_LT(world.find(Team::Yellow, 0)->pos.x, start.x - 1.5);
+  // A command without a move keeps the motion and changes the kicker.
+  ssl::RobotControl kick;
+  auto* k = kick.add_robot_commands();
+  k->set_id(0);
+  k->set_kick_speed(3.0F);
+  k->set_kick_angle(45.0F);
+  protocol.robot_control(Team::Yellow, bytes_of(kick));
+  const RobotCommand& cmd = world.find(Team::Yellow, 0)->command;
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.v1), 1.0F);
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.kick_speed), 3.0F);
+  EXPECT_NEAR(cmd.kick_angle, std::numbers::pi / 4, 1e-6);  // degrees -> rad
+}
+
+TEST_F(RobotControl, GlobalVelocityIsInTheFieldFrame) {
+  ssl::RobotControl c;
+  auto* cmd = c.add_robot_commands();
+  cmd->set_id(1);
+  auto* v = cmd->mutable_move_command()->mutable_global_velocity();
+  v->set_vel_x(0.0F);
+  v->set_vel_y(1.0F);
+  v->set_vel_angular(0.0F);
+  EXPECT_EQ(protocol.robot_control(Team::Blue, bytes_of(c)).errors_size(), 0);
+  EXPECT_EQ(world.find(Team::Blue, 1)->command.frame, RobotCommand::Frame::Global);
+}
+
+TEST_F(RobotControl, UnknownRobotsAreCountedAndTheRestApplies) {
+  ssl::RobotControl c;
+  move(c, 7, 1.0F, 0, 0);   // only 0..5 are on the field
+  move(c, 99, 1.0F, 0, 0);  // beyond any id
+  move(c, 3, 0.5F, 0, 0);
+  const auto resp = protocol.robot_control(Team::Blue, bytes_of(c));
+  EXPECT_EQ(resp.errors_size(), 2);
+  EXPECT_TRUE(has_error(resp.errors(), error_code::kUnknownRobot));
+  EXPECT_EQ(bad.count("unknown robot"), 2u);
+  EXPECT_FLOAT_EQ(static_cast<float>(world.find(Team::Blue, 3)->command.v1), 0.5F);
+}
+
+TEST_F(RobotControl, NanIsCountedAndDroppedKeepingThePreviousCommand) {
+  ssl::RobotControl good;
+  move(good, 4, 0.8F, 0, 0);
+  protocol.robot_control(Team::Blue, bytes_of(good));
+  ssl::RobotControl nan_velocity;
+  move(nan_velocity, 4, kNaN, 0, 0);
+  ssl::RobotControl inf_kick;
+  move(inf_kick, 4, 0, 0, 0)->set_kick_speed(std::numeric_limits<float>::infinity());
+  ssl::RobotControl negative_kick;
+  move(negative_kick, 4, 0, 0, 0)->set_kick_speed(-1.0F);
+  ssl::RobotControl steep_chip;
+  move(steep_chip, 4, 0, 0, 0)->set_kick_angle(95.0F);
+  for (const auto* c : {&nan_velocity, &inf_kick, &negative_kick, &steep_chip}) {
+    const auto resp = protocol.robot_control(Team::Blue, bytes_of(*c));
+    EXPECT_TRUE(has_error(resp.errors(), error_code::kInvalidCommand));
+    EXPECT_EQ(resp.feedback_size(), 6);
+  }
+  EXPECT_EQ(bad.count("invalid command"), 4u);
+  const RobotCommand& cmd = world.find(Team::Blue, 4)->command;
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.v1), 0.8F);
+  EXPECT_EQ(cmd.kick_speed, 0.0);
+}
+
+TEST_F(RobotControl, WheelVelocitiesAreRefusedAsUnsupported) {
+  ssl::RobotControl c;
+  auto* cmd = c.add_robot_commands();
+  cmd->set_id(0);
+  auto* w = cmd->mutable_move_command()->mutable_wheel_velocity();
+  w->set_front_right(1);
+  w->set_back_right(1);
+  w->set_back_left(1);
+  w->set_front_left(1);
+  const auto resp = protocol.robot_control(Team::Blue, bytes_of(c));
+  ASSERT_EQ(resp.errors_size(), 1);
+  EXPECT_EQ(resp.errors(0).code(), error_code::kUnsupported);
+  EXPECT_EQ(resp.errors(0).unsupported_capability(), ssl::SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY);
+  EXPECT_EQ(world.find(Team::Blue, 0)->command.v1, 0.0);
+}
+
+TEST_F(RobotControl, UndecodableBytesAreCountedAndAnsweredWithAnError) {
+  const std::vector<std::uint8_t> garbage(16, 0xff);
+  const auto resp = protocol.robot_control(Team::Yellow, garbage);
+  ASSERT_EQ(resp.errors_size(), 1);
+  EXPECT_EQ(resp.errors(0).code(), error_code::kInvalidMessage);
+  EXPECT_EQ(bad.count("undecodable robot control"), 1u);
+  // A command without its required id does not decode either.
+  ssl::RobotCommand no_id;
+  no_id.set_kick_speed(1.0F);
+  std::string partial = "\x0a";  // field 1 (robot_commands), length-delimited
+  partial += static_cast<char>(no_id.SerializePartialAsString().size());
+  partial += no_id.SerializePartialAsString();
+  const std::vector<std::uint8_t> partial_bytes(partial.begin(), partial.end());
+  const auto resp2 = protocol.robot_control(Team::Yellow, partial_bytes);
+  EXPECT_TRUE(has_error(resp2.errors(), error_code::kInvalidMessage));
+  EXPECT_EQ(bad.count("undecodable robot control"), 2u);
+  // The answer still says where the team's robots stand.
+  EXPECT_EQ(resp2.feedback_size(), 6);
+}
+
+TEST_F(RobotControl, FeedbackReportsBallContactAtTheDribbler) {
+  Robot* r = world.find(Team::Blue, 0);
+  Ball b;
+  b.pos = r->pos +
+          Vec2::polar(1.0, r->heading) * (world.config().robot.radius + world.config().ball.radius);
+  world.set_ball(b);
+  world.step();
+  const auto resp = protocol.robot_control(Team::Blue, {});  // an empty RobotControl is valid
+  ASSERT_EQ(resp.feedback_size(), 6);
+  EXPECT_TRUE(resp.feedback(0).dribbler_ball_contact());
+  EXPECT_FALSE(resp.feedback(1).dribbler_ball_contact());
+}
+
+TEST_F(SimulatorControl, TeleportsTheBall) {
+  ssl::SimulatorCommand c;
+  auto* t = c.mutable_control()->mutable_teleport_ball();
+  t->set_x(1.0F);
+  t->set_y(-2.0F);
+  t->set_vx(0.5F);
+  t->set_roll(true);
+  const auto resp = protocol.simulator_command(bytes_of(c));
+  EXPECT_EQ(resp.errors_size(), 0);
+  EXPECT_FLOAT_EQ(static_cast<float>(world.ball().pos.x), 1.0F);
+  EXPECT_FLOAT_EQ(static_cast<float>(world.ball().pos.y), -2.0F);
+  EXPECT_FLOAT_EQ(static_cast<float>(world.ball().vel.x), 0.5F);
+  EXPECT_FALSE(world.ball().sliding);
+  // Only y given: x stays, the ball stops.
+  ssl::SimulatorCommand c2;
+  c2.mutable_control()->mutable_teleport_ball()->set_y(1.0F);
+  protocol.simulator_command(bytes_of(c2));
+  EXPECT_FLOAT_EQ(static_cast<float>(world.ball().pos.x), 1.0F);
+  EXPECT_FLOAT_EQ(static_cast<float>(world.ball().pos.y), 1.0F);
+  EXPECT_EQ(world.ball().vel.norm(), 0.0);
+}
+
+TEST_F(SimulatorControl, TeleportSafelyClearsRobotsFromTheBall) {
+  const Vec2 keeper = world.find(Team::Blue, 0)->pos;
+  ssl::SimulatorCommand c;
+  auto* t = c.mutable_control()->mutable_teleport_ball();
+  t->set_x(static_cast<float>(keeper.x + 0.05));
+  t->set_y(static_cast<float>(keeper.y));
+  t->set_teleport_safely(true);
+  EXPECT_EQ(protocol.simulator_command(bytes_of(c)).errors_size(), 0);
+  const double gap = (world.find(Team::Blue, 0)->pos - world.ball().pos).norm();
+  EXPECT_GE(gap, world.config().robot.radius + world.config().ball.radius);
+}
+
+TEST_F(SimulatorControl, TeleportsAddsAndRemovesRobots) {
+  ssl::SimulatorCommand c;
+  auto* move_it = c.mutable_control()->add_teleport_robot();
+  move_it->mutable_id()->set_id(1);
+  move_it->mutable_id()->set_team(ssl::YELLOW);
+  move_it->set_x(-1.0F);
+  move_it->set_y(2.0F);
+  move_it->set_orientation(1.5F);
+  auto* add = c.mutable_control()->add_teleport_robot();
+  add->mutable_id()->set_id(9);
+  add->mutable_id()->set_team(ssl::BLUE);
+  add->set_x(0.5F);
+  add->set_y(0.5F);
+  add->set_present(true);
+  auto* remove = c.mutable_control()->add_teleport_robot();
+  remove->mutable_id()->set_id(5);
+  remove->mutable_id()->set_team(ssl::BLUE);
+  remove->set_present(false);
+  const auto resp = protocol.simulator_command(bytes_of(c));
+  EXPECT_EQ(resp.errors_size(), 0);
+  const Robot* y1 = world.find(Team::Yellow, 1);
+  ASSERT_NE(y1, nullptr);
+  EXPECT_FLOAT_EQ(static_cast<float>(y1->pos.x), -1.0F);
+  EXPECT_FLOAT_EQ(static_cast<float>(y1->pos.y), 2.0F);
+  EXPECT_FLOAT_EQ(static_cast<float>(y1->heading), 1.5F);
+  ASSERT_NE(world.find(Team::Blue, 9), nullptr);
+  EXPECT_EQ(world.find(Team::Blue, 5), nullptr);
+  // The new robot takes commands; the removed one is unknown now.
+  ssl::RobotControl rc;
+  move(rc, 9, 1.0F, 0, 0);
+  move(rc, 5, 1.0F, 0, 0);
+  const auto r2 = protocol.robot_control(Team::Blue, bytes_of(rc));
+  ASSERT_EQ(r2.errors_size(), 1);
+  EXPECT_EQ(r2.errors(0).code(), error_code::kUnknownRobot);
+  EXPECT_EQ(r2.feedback_size(), 6);  // 0..4 and 9
+}
+
+TEST_F(SimulatorControl, InvalidTeleportsAreRefused) {
+  auto refused = [&](auto fill) {
+    ssl::SimulatorCommand c;
+    fill(*c.mutable_control());
+    const Ball before = world.ball();
+    const auto resp = protocol.simulator_command(bytes_of(c));
+    EXPECT_EQ(world.ball().pos.x, before.pos.x);
+    return resp.errors_size() == 1;
+  };
+  EXPECT_TRUE(refused([](ssl::SimulatorControl& c) { c.mutable_teleport_ball()->set_x(kNaN); }));
+  EXPECT_TRUE(refused([](ssl::SimulatorControl& c) { c.mutable_teleport_ball()->set_x(50.0F); }));
+  EXPECT_TRUE(
+      refused([](ssl::SimulatorControl& c) { c.mutable_teleport_ball()->set_by_force(true); }));
+  EXPECT_TRUE(refused([](ssl::SimulatorControl& c) {
+    auto* t = c.add_teleport_robot();
+    t->mutable_id()->set_id(12);  // not on the field, present not set
+    t->mutable_id()->set_team(ssl::BLUE);
+    t->set_x(0);
+    t->set_y(0);
+  }));
+  EXPECT_TRUE(refused([](ssl::SimulatorControl& c) {
+    auto* t = c.add_teleport_robot();
+    t->mutable_id()->set_id(1);  // no team
+    t->set_x(0);
+  }));
+  EXPECT_TRUE(refused([](ssl::SimulatorControl& c) {
+    auto* t = c.add_teleport_robot();
+    t->mutable_id()->set_id(1);
+    t->mutable_id()->set_team(ssl::YELLOW);
+    t->set_y(kNaN);
+  }));
+  EXPECT_TRUE(refused([](ssl::SimulatorControl& c) {
+    auto* t = c.add_teleport_robot();
+    t->mutable_id()->set_id(11);
+    t->mutable_id()->set_team(ssl::YELLOW);
+    t->set_present(true);  // new, but where?
+  }));
+  EXPECT_EQ(bad.count("invalid teleport"), 7u);
+  EXPECT_EQ(world.find(Team::Blue, 12), nullptr);
+  EXPECT_EQ(world.find(Team::Yellow, 11), nullptr);
+}
+
+TEST_F(SimulatorControl, SetsTheSimulationSpeedWithinLimits) {
+  EXPECT_EQ(protocol.simulation_speed(), 1.0);
+  ssl::SimulatorCommand c;
+  c.mutable_control()->set_simulation_speed(2.5F);
+  EXPECT_EQ(protocol.simulator_command(bytes_of(c)).errors_size(), 0);
+  EXPECT_EQ(protocol.simulation_speed(), 2.5);
+  for (float s : {-1.0F, kNaN, 1000.0F}) {
+    c.mutable_control()->set_simulation_speed(s);
+    const auto resp = protocol.simulator_command(bytes_of(c));
+    EXPECT_TRUE(has_error(resp.errors(), error_code::kInvalidSpeed)) << s;
+  }
+  EXPECT_EQ(protocol.simulation_speed(), 2.5);
+  c.mutable_control()->set_simulation_speed(0.0F);  // pause
+  EXPECT_EQ(protocol.simulator_command(bytes_of(c)).errors_size(), 0);
+  EXPECT_EQ(protocol.simulation_speed(), 0.0);
+}
+
+TEST_F(SimulatorControl, UndecodableAndConfigAreAnsweredWithErrors) {
+  const std::vector<std::uint8_t> garbage = {0x0f, 0x01, 0x02, 0x03};
+  auto resp = protocol.simulator_command(garbage);
+  ASSERT_EQ(resp.errors_size(), 1);
+  EXPECT_EQ(resp.errors(0).code(), error_code::kInvalidMessage);
+  ssl::SimulatorCommand c;
+  c.mutable_config()->set_vision_port(10999);
+  resp = protocol.simulator_command(bytes_of(c));
+  ASSERT_EQ(resp.errors_size(), 1);
+  EXPECT_EQ(resp.errors(0).code(), error_code::kUnsupported);
+  EXPECT_EQ(bad.total(), 2u);
+}

@@ -1,0 +1,381 @@
+// The simulated world as a user of the simulator sees it: commanded robots move as commanded, in
+// their own frame; balls roll to a stop where v^2/2a says; robots push the ball and each other
+// without overlapping; the walls keep the ball in; kicks and chips leave the front; same commands,
+// same world.
+#include "tiki/sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace tiki::sim;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+WorldConfig empty_field() {
+  WorldConfig c;
+  c.robots_per_team = 0;
+  return c;
+}
+
+void run(World& w, double seconds) {
+  const auto n = static_cast<int>(std::lround(seconds / w.dt()));
+  for (int i = 0; i < n; ++i) w.step();
+}
+
+Robot& only_robot(World& w, Vec2 pos, double heading) {
+  EXPECT_TRUE(w.add_robot(Team::Blue, 0, pos, heading));
+  return *w.find(Team::Blue, 0);
+}
+
+RobotCommand local(double forward, double left, double angular) {
+  RobotCommand c;
+  c.v1 = forward;
+  c.v2 = left;
+  c.angular = angular;
+  return c;
+}
+
+Ball rolling_ball(Vec2 pos, Vec2 vel) {
+  Ball b;
+  b.pos = pos;
+  b.vel = vel;
+  return b;
+}
+
+}  // namespace
+
+TEST(Robot, ConstantVelocityCoversTheCommandedDistance) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {-3, 0}, 0.0);
+  r.command = local(1.0, 0, 0);
+  run(w, 1.0);
+  // From rest, with the 3 m/s^2 ramp: v t - v^2 / 2a.
+  const double a = w.config().robot.acc_max;
+  const double expected = 1.0 * 1.0 - 1.0 / (2 * a);
+  EXPECT_NEAR(r.pos.x - -3.0, expected, 0.02 * expected);
+  EXPECT_NEAR(r.pos.y, 0.0, 1e-9);
+  EXPECT_NEAR(r.vel.norm(), 1.0, 1e-9);
+  // At speed, one second is one metre.
+  const double x1 = r.pos.x;
+  run(w, 1.0);
+  EXPECT_NEAR(r.pos.x - x1, 1.0, 0.01);
+}
+
+TEST(Robot, AccelerationAndSpeedAreLimited) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {-5, 1}, 0.0);
+  r.command = local(10.0, 0, 0);
+  run(w, 0.5);
+  EXPECT_NEAR(r.vel.x, 0.5 * w.config().robot.acc_max, 0.01);
+  run(w, 1.5);
+  EXPECT_NEAR(r.vel.x, w.config().robot.speed_max, 1e-9);
+  r.command = local(0, 0, 0);
+  run(w, 0.5);
+  EXPECT_NEAR(r.vel.x, w.config().robot.speed_max - 0.5 * w.config().robot.brake_max, 0.01);
+}
+
+TEST(Robot, LocalVelocityIsInTheRobotsFrame) {
+  World w(empty_field());
+  // Facing +y: forward is +y, left is -x.
+  Robot& r = only_robot(w, {-3, -2}, kPi / 2);
+  r.command = local(1.0, 0, 0);
+  run(w, 2.0);
+  EXPECT_NEAR(r.pos.x, -3.0, 1e-6);
+  EXPECT_GT(r.pos.y, -2 + 1.5);
+  r.command = local(0, 1.0, 0);
+  const Vec2 before = r.pos;
+  run(w, 2.0);
+  EXPECT_LT(r.pos.x, before.x - 1.0);
+  // Facing -x (pi): left is -y; a global command ignores the heading.
+  r.heading = kPi;
+  r.vel = {};
+  r.command = local(0, 0.5, 0);
+  const Vec2 b2 = r.pos;
+  run(w, 1.0);
+  EXPECT_LT(r.pos.y, b2.y - 0.3);
+  EXPECT_NEAR(r.pos.x, b2.x, 1e-6);
+  r.command.frame = RobotCommand::Frame::Global;
+  r.command.v1 = 0.5;
+  r.command.v2 = 0;
+  r.vel = {};
+  const Vec2 b3 = r.pos;
+  run(w, 1.0);
+  EXPECT_GT(r.pos.x, b3.x + 0.3);
+}
+
+TEST(Robot, ForwardWhileTurningDrivesACircle) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {0, -1}, 0.0);
+  r.command = local(1.0, 0, 1.0);  // radius v / w = 1 m
+  run(w, 1.0);                     // past both ramps
+  const Vec2 p0 = r.pos;
+  const double h0 = r.heading;
+  // The velocity turns with the robot: it stays tangent to the circle.
+  EXPECT_NEAR(std::atan2(r.vel.y, r.vel.x), h0, 0.02);
+  run(w, kPi);                                  // half a turn
+  EXPECT_NEAR((r.pos - p0).norm(), 2.0, 0.02);  // the diameter
+  EXPECT_NEAR(std::abs(wrap_angle(r.heading - h0)), kPi, 0.02);
+  run(w, kPi);  // the other half brings it back
+  EXPECT_NEAR((r.pos - p0).norm(), 0.0, 0.02);
+}
+
+TEST(Ball, RollsToAStopAtVSquaredOverTwoA) {
+  World w(empty_field());
+  const double v = 1.5, a = w.config().ball.acc_roll;
+  w.set_ball(rolling_ball({-2, 1}, {v, 0}));
+  run(w, v / a - 0.1);
+  EXPECT_GT(w.ball().vel.norm(), 0.0);  // still rolling just before v / a
+  run(w, 0.2);
+  EXPECT_EQ(w.ball().vel.norm(), 0.0);
+  EXPECT_NEAR(w.ball().pos.x - -2.0, v * v / (2 * a), 1e-3);
+  EXPECT_NEAR(w.ball().pos.y, 1.0, 1e-12);
+  run(w, 1.0);
+  EXPECT_NEAR(w.ball().pos.x - -2.0, v * v / (2 * a), 1e-3);  // and stays there
+}
+
+TEST(Ball, KickedBallSlidesThenRollsAsTheGeometryModelSays) {
+  World w(empty_field());
+  const BallParams& p = w.config().ball;
+  const double v0 = 3.0, vs = p.k_switch * v0;
+  Ball b = rolling_ball({-4, -3}, {v0, 0});
+  b.sliding = true;
+  b.switch_speed = vs;
+  w.set_ball(b);
+  run(w, 30.0);
+  const double expected = (v0 * v0 - vs * vs) / (2 * p.acc_slide) + vs * vs / (2 * p.acc_roll);
+  EXPECT_NEAR(w.ball().pos.x - -4.0, expected, 0.01);
+}
+
+TEST(Ball, HitByARobotIsPushedNotOverlapped) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {-0.5, 0.02}, 0.0);
+  r.command = local(1.0, 0, 0);
+  w.set_ball(rolling_ball({0, 0}, {0, 0}));
+  const double reach = w.config().robot.radius + w.config().ball.radius;
+  double min_gap = 1e9;
+  for (int i = 0; i < 300; ++i) {
+    w.step();
+    min_gap = std::min(min_gap, (w.ball().pos - r.pos).norm() - reach);
+  }
+  EXPECT_GE(min_gap, -1e-9);
+  EXPECT_GT(w.ball().pos.x, 0.5);  // the robot carried it on
+  // Once it stops, the ball runs on by itself at the robot's last speed along the normal.
+  r.command = local(0, 0, 0);
+  run(w, 2.0);
+  EXPECT_GT((w.ball().pos - r.pos).norm(), reach + 0.05);
+}
+
+TEST(Ball, ARollingBallStopsAtAStandingRobot) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {1, 0}, kPi);
+  w.set_ball(rolling_ball({0, 0}, {2.0, 0}));
+  run(w, 1.0);
+  const double reach = w.config().robot.radius + w.config().ball.radius;
+  EXPECT_NEAR((w.ball().pos - r.pos).norm(), reach, 1e-6);
+  EXPECT_NEAR(w.ball().vel.x, 0.0, 1e-9);
+  EXPECT_NEAR(r.pos.x, 1.0, 1e-12);  // the ball does not move robots
+}
+
+TEST(Ball, BouncesOffTheWallsAndStaysInside) {
+  World w(empty_field());
+  const Field& f = w.config().field;
+  const double r = w.config().ball.radius;
+  w.set_ball(rolling_ball({0, f.wall_y() - 0.5}, {0, 2.0}));
+  bool bounced = false;
+  for (int i = 0; i < 400; ++i) {
+    w.step();
+    EXPECT_LE(std::abs(w.ball().pos.y), f.wall_y() - r + 1e-9);
+    if (w.ball().vel.y < 0) bounced = true;
+  }
+  EXPECT_TRUE(bounced);
+  // Bounce in x as well, at the end wall.
+  w.set_ball(rolling_ball({f.wall_x() - 0.2, 0}, {3.0, 0}));
+  run(w, 0.5);
+  EXPECT_LT(w.ball().vel.x, 0.0);
+  EXPECT_LE(w.ball().pos.x, f.wall_x() - r);
+}
+
+TEST(Robot, RobotsDoNotOverlap) {
+  World w(empty_field());
+  ASSERT_TRUE(w.add_robot(Team::Blue, 1, {-1, 0}, 0.0));
+  ASSERT_TRUE(w.add_robot(Team::Yellow, 1, {1, 0.05}, kPi));
+  w.find(Team::Blue, 1)->command = local(2.0, 0, 0);
+  w.find(Team::Yellow, 1)->command = local(2.0, 0, 0);
+  double min_dist = 1e9;
+  for (int i = 0; i < 400; ++i) {
+    w.step();
+    min_dist =
+        std::min(min_dist, (w.find(Team::Blue, 1)->pos - w.find(Team::Yellow, 1)->pos).norm());
+  }
+  EXPECT_GE(min_dist, 2 * w.config().robot.radius - 1e-9);
+}
+
+TEST(Robot, RobotsStayInsideTheWalls) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {5.5, 4}, 0.0);
+  r.command = local(3.0, 3.0, 0);
+  run(w, 3.0);
+  EXPECT_NEAR(r.pos.x, w.config().field.wall_x() - w.config().robot.radius, 1e-9);
+  EXPECT_NEAR(r.pos.y, w.config().field.wall_y() - w.config().robot.radius, 1e-9);
+  // Pushed against the wall by another robot, it still stays inside.
+  ASSERT_TRUE(w.add_robot(Team::Yellow, 0, {5.5, 0}, 0.0));
+  ASSERT_TRUE(w.add_robot(Team::Yellow, 1, {5.0, 0}, 0.0));
+  w.find(Team::Yellow, 1)->command = local(3.0, 0, 0);
+  for (int i = 0; i < 600; ++i) {
+    w.step();
+    for (const Robot& o : w.robots()) {
+      EXPECT_LE(o.pos.x, w.config().field.wall_x() - w.config().robot.radius + 1e-9);
+    }
+  }
+  const double gap = (w.find(Team::Yellow, 0)->pos - w.find(Team::Yellow, 1)->pos).norm();
+  EXPECT_GE(gap, 2 * w.config().robot.radius - 0.01);
+}
+
+TEST(Kick, FlatKickLeavesTheFrontAtTheKickSpeed) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {0, 0}, kPi / 2);
+  const double reach = w.config().robot.radius + w.config().ball.radius;
+  w.set_ball(rolling_ball({0, reach + 0.002}, {0, 0}));
+  w.step();
+  EXPECT_TRUE(r.ball_contact);
+  EXPECT_EQ(w.kicks(), 0u);
+  r.command.kick_speed = 4.0;
+  w.step();
+  EXPECT_EQ(w.kicks(), 1u);
+  EXPECT_NEAR(w.ball().vel.x, 0.0, 1e-9);
+  EXPECT_NEAR(w.ball().vel.y, 4.0, 1e-9);
+  EXPECT_TRUE(w.ball().sliding);
+  run(w, 0.5);
+  EXPECT_FALSE(r.ball_contact);
+  EXPECT_EQ(w.kicks(), 1u);  // gone: no second kick
+  // Clamped to the rules' limit.
+  World w2(empty_field());
+  Robot& r2 = only_robot(w2, {0, 0}, 0.0);
+  w2.set_ball(rolling_ball({reach, 0}, {0, 0}));
+  r2.command.kick_speed = 12.0;
+  w2.step();
+  EXPECT_NEAR(w2.ball().vel.x, w2.config().robot.kick_speed_max, 1e-9);
+}
+
+TEST(Kick, OnlyTheFrontKicks) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {0, 0}, 0.0);
+  const double reach = w.config().robot.radius + w.config().ball.radius;
+  w.set_ball(rolling_ball({-reach, 0}, {0, 0}));  // behind the robot
+  r.command.kick_speed = 4.0;
+  w.step();
+  EXPECT_FALSE(r.ball_contact);
+  EXPECT_EQ(w.kicks(), 0u);
+  w.set_ball(rolling_ball(Vec2::polar(1.0, 1.0) * reach, {0, 0}));  // 57 degrees off: the side
+  w.step();
+  EXPECT_EQ(w.kicks(), 0u);
+}
+
+TEST(Kick, ChipFliesOverRobotsAndLandsWhereAParabolaSays) {
+  World w(empty_field());
+  ASSERT_TRUE(w.add_robot(Team::Yellow, 0, {-1.0, 0}, kPi));  // in the way, 1 m ahead
+  Robot& r = only_robot(w, {-2, 0}, 0.0);  // (after the add: robots live in a vector)
+  const double reach = w.config().robot.radius + w.config().ball.radius;
+  w.set_ball(rolling_ball({-2 + reach, 0}, {0, 0}));
+  r.command.kick_speed = 4.0;
+  r.command.kick_angle = kPi / 4;
+  w.step();
+  r.command.kick_speed = 0;
+  double max_z = 0, first_landing = 0;
+  for (int i = 0; i < 400 && first_landing == 0; ++i) {
+    w.step();
+    max_z = std::max(max_z, w.ball().z);
+    if (w.ball().hops > 0) first_landing = w.ball().pos.x - (-2 + reach);
+  }
+  const double g = w.config().ball.gravity;
+  EXPECT_NEAR(max_z, 4.0 * 4.0 / 2 / (2 * g), 0.01);  // (v sin a)^2 / 2g
+  EXPECT_NEAR(first_landing, 4.0 * 4.0 / g, 0.05);    // v^2 sin 2a / g
+  run(w, 10.0);
+  EXPECT_FALSE(w.ball().airborne());
+  EXPECT_GT(w.ball().pos.x, -1.0 + 0.5);  // passed over the robot
+}
+
+TEST(Dribbler, HoldsATouchingBallWhileTheRobotMoves) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {0, 0}, 0.0);
+  const double reach = w.config().robot.radius + w.config().ball.radius;
+  w.set_ball(rolling_ball({reach, 0}, {0, 0}));
+  r.command.dribbler = 500.0;
+  w.step();
+  ASSERT_TRUE(r.ball_contact);
+  r.command.v1 = -0.5;  // backwards: the ball comes along
+  run(w, 1.0);
+  EXPECT_TRUE(r.ball_contact);
+  EXPECT_LT(w.ball().pos.x, reach - 0.2);
+  EXPECT_NEAR((w.ball().pos - r.pos).norm(), reach, w.config().robot.contact_margin);
+}
+
+TEST(World, StartFormationIsOnOwnHalvesWithoutOverlap) {
+  for (Division d : {Division::A, Division::B}) {
+    for (int n = 1; n <= kMaxRobotsPerTeam; ++n) {
+      WorldConfig c;
+      c.field = Field::division(d);
+      c.robots_per_team = n;
+      World w(c);
+      ASSERT_EQ(w.robots().size(), static_cast<std::size_t>(2 * n));
+      for (const Robot& r : w.robots()) {
+        const double side = r.team == Team::Blue ? -1.0 : 1.0;
+        EXPECT_GT(r.pos.x * side, c.field.center_circle_radius) << n;
+        EXPECT_LT(std::abs(r.pos.x), c.field.half_length());
+        EXPECT_LT(std::abs(r.pos.y), c.field.half_width());
+        EXPECT_NEAR(std::cos(r.heading), -side, 1e-9);  // facing the other half
+        for (const Robot& o : w.robots()) {
+          if (&o != &r) {
+            EXPECT_GT((o.pos - r.pos).norm(), 2 * c.robot.radius) << n;
+          }
+        }
+      }
+      EXPECT_EQ(w.ball().pos.x, 0.0);
+      EXPECT_EQ(w.ball().pos.y, 0.0);
+    }
+  }
+}
+
+TEST(World, SameCommandsGiveTheSameWorld) {
+  auto play = [] {
+    World w{WorldConfig{}};
+    for (const Robot& r : w.robots()) {
+      Robot* m = w.find(r.team, r.id);
+      m->command = local(0.3 * (r.id + 1), 0.2 * r.id - 0.5, 0.7 - 0.2 * r.id);
+      m->command.kick_speed = 3.0;
+    }
+    w.set_ball(rolling_ball({0, 0}, {-1.5, 0.4}));
+    for (int i = 0; i < 2000; ++i) w.step();
+    return w;
+  };
+  const World a = play(), b = play();
+  ASSERT_EQ(a.robots().size(), b.robots().size());
+  for (std::size_t i = 0; i < a.robots().size(); ++i) {
+    EXPECT_EQ(a.robots()[i].pos.x, b.robots()[i].pos.x);
+    EXPECT_EQ(a.robots()[i].pos.y, b.robots()[i].pos.y);
+    EXPECT_EQ(a.robots()[i].heading, b.robots()[i].heading);
+  }
+  EXPECT_EQ(a.ball().pos.x, b.ball().pos.x);
+  EXPECT_EQ(a.ball().pos.y, b.ball().pos.y);
+  EXPECT_NEAR(a.time(), 10.0, 1e-9);
+}
+
+TEST(World, RobotsAreAddedAndRemovedById) {
+  World w(empty_field());
+  EXPECT_TRUE(w.add_robot(Team::Yellow, 3, {1, 1}, 0));
+  EXPECT_TRUE(w.add_robot(Team::Blue, 5, {-1, 1}, 0));
+  EXPECT_TRUE(w.add_robot(Team::Blue, 2, {-1, -1}, 0));
+  EXPECT_FALSE(w.add_robot(Team::Blue, 2, {-2, -1}, 0));  // already there
+  EXPECT_FALSE(w.add_robot(Team::Blue, kMaxRobotsPerTeam, {0, 0}, 0));
+  ASSERT_EQ(w.robots().size(), 3u);
+  EXPECT_EQ(w.robots()[0].id, 2);  // blue first, by id
+  EXPECT_EQ(w.robots()[1].id, 5);
+  EXPECT_EQ(w.robots()[2].team, Team::Yellow);
+  EXPECT_TRUE(w.remove_robot(Team::Blue, 5));
+  EXPECT_FALSE(w.remove_robot(Team::Blue, 5));
+  EXPECT_EQ(w.find(Team::Blue, 5), nullptr);
+}
