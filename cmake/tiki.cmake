@@ -26,3 +26,18 @@ function(tiki_test name)
   endif()
   set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
 endfunction()
+
+# A service folder (DESIGN.md §3): the library tiki_<name> (alias tiki::<name>) holding its logic,
+# with its public headers under include/, and the thin main.cpp wiring it up as tiki-<name>.
+function(tiki_service name)
+  cmake_parse_arguments(S "" "" "SOURCES;LIBS;PRIVATE_LIBS" ${ARGN})
+  add_library(tiki_${name} STATIC ${S_SOURCES})
+  target_include_directories(tiki_${name} PUBLIC include)
+  target_link_libraries(tiki_${name} PUBLIC ${S_LIBS} PRIVATE ${S_PRIVATE_LIBS})
+  tiki_warnings(tiki_${name})
+  add_library(tiki::${name} ALIAS tiki_${name})
+  add_executable(tiki-${name} main.cpp)
+  target_link_libraries(tiki-${name} PRIVATE tiki_${name} tiki::common ${S_PRIVATE_LIBS})
+  tiki_warnings(tiki-${name})
+  add_subdirectory(tests)
+endfunction()

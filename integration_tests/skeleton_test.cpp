@@ -76,11 +76,6 @@ TEST(Skeleton, MatchStackWalksRestartsAndReports) {
       truth.blue[static_cast<int>(r.robot_id())] = {r.x() / 1000, r.y() / 1000};
     }
   });
-  auto run_until = [&](auto done, double timeout_s) {
-    const double end = steady_s() + timeout_s;
-    while (!done() && steady_s() < end) loop.run_for(0.02);
-    return done();
-  };
 
   std::vector<std::string> expected = {"sim"};
   for (const char* team : {"blue", "yellow"}) {
@@ -93,11 +88,11 @@ TEST(Skeleton, MatchStackWalksRestartsAndReports) {
     }
     return true;
   };
-  ASSERT_TRUE(run_until(all_running, 60)) << launch.output();
+  ASSERT_TRUE(loop.run_until(all_running, 60)) << launch.output();
   for (const auto& name : expected) EXPECT_GT(status[name].pid, 0u) << name;
 
   // Blue's robot nearest the ball, once the scene is seen.
-  ASSERT_TRUE(run_until([&] { return truth.ball && truth.blue.size() >= 2; }, 10));
+  ASSERT_TRUE(loop.run_until([&] { return truth.ball && truth.blue.size() >= 2; }, 10));
   auto dist_to_ball = [&](int id) {
     const auto& p = truth.blue.at(id);
     return std::hypot(p.first - truth.ball->first, p.second - truth.ball->second);
@@ -109,7 +104,7 @@ TEST(Skeleton, MatchStackWalksRestartsAndReports) {
   const double start = dist_to_ball(nearest);
   RecordProperty("start_distance_mm", static_cast<int>(start * 1000));
   const double t0 = steady_s();
-  ASSERT_TRUE(run_until([&] { return dist_to_ball(nearest) < 0.2; }, 40))
+  ASSERT_TRUE(loop.run_until([&] { return dist_to_ball(nearest) < 0.2; }, 40))
       << "robot " << nearest << " still " << dist_to_ball(nearest) << " m from the ball";
   RecordProperty("reach_ms", static_cast<int>((steady_s() - t0) * 1000));
 
@@ -118,11 +113,11 @@ TEST(Skeleton, MatchStackWalksRestartsAndReports) {
   const std::uint32_t old_pid = status[victim].pid;
   ASSERT_EQ(::kill(static_cast<pid_t>(old_pid), SIGKILL), 0);
   const double t_kill = steady_s();
-  ASSERT_TRUE(run_until([&] { return !status[victim].alive || status[victim].pid != old_pid; }, 5));
+  ASSERT_TRUE(loop.run_until([&] { return !status[victim].alive || status[victim].pid != old_pid; }, 5));
   const double noticed = steady_s() - t_kill;
   RecordProperty("noticed_ms", static_cast<int>(noticed * 1000));
   EXPECT_LT(noticed, 2.0);
-  ASSERT_TRUE(run_until([&] { return status[victim].alive && status[victim].pid != old_pid; }, 20))
+  ASSERT_TRUE(loop.run_until([&] { return status[victim].alive && status[victim].pid != old_pid; }, 20))
       << launch.output();
   EXPECT_TRUE(launch.wait_line(victim + " (pid " + std::to_string(old_pid) + ")", 5).has_value())
       << "the launcher did not report the death";

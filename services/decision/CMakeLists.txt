@@ -1,11 +1,2 @@
-add_library(tiki_decision STATIC src/simple_play.cpp)
-target_include_directories(tiki_decision PUBLIC include)
-target_link_libraries(tiki_decision PUBLIC tiki::common tiki::model)
-tiki_warnings(tiki_decision)
-add_library(tiki::decision ALIAS tiki_decision)
-
-add_executable(tiki-decision main.cpp)
-target_link_libraries(tiki-decision PRIVATE tiki::decision)
-tiki_warnings(tiki-decision)
-
-add_subdirectory(tests)
+# tiki-decision: world/state, game/referee, pass/map -> decision/intent.
+tiki_service(decision SOURCES src/simple_play.cpp LIBS tiki::common tiki::model)

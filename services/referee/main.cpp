@@ -4,6 +4,7 @@
 #include "tiki/common/clock.hpp"
 #include "tiki/common/json.hpp"
 #include "tiki/common/service.hpp"
+#include "tiki/common/team.hpp"
 #include "tiki/common/udp.hpp"
 #include "tiki/referee/decoder.hpp"
 
@@ -16,11 +17,8 @@ int main(int argc, char** argv) {
   auto& defend_pos = cfg.add("defend_positive_x", false, "-",
                              "our half until the game controller says (blue_team_on_positive_half)");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
-    if (color() != "blue" && color() != "yellow") {
-      throw tiki::ConfigError("our_color must be blue or yellow, not '" + color() + "'");
-    }
     tiki::referee::Settings settings;
-    settings.our_color = color() == "blue" ? tiki_msg_TEAM_BLUE : tiki_msg_TEAM_YELLOW;
+    settings.our_color = tiki::team_color(color());
     settings.default_we_defend_positive_x = defend_pos();
     tiki::BadInput bad("referee " + group() + ":" + std::to_string(port()));
     tiki::referee::Decoder decoder(settings, bad);

@@ -3,6 +3,7 @@
 
 #include "tiki/common/clock.hpp"
 #include "tiki/common/service.hpp"
+#include "tiki/common/team.hpp"
 #include "tiki/worldmodel/world_builder.hpp"
 
 int main(int argc, char** argv) {
@@ -14,11 +15,8 @@ int main(int argc, char** argv) {
                                  "a camera frame older than this (vs the newest) is left out");
   auto& keep_lost = cfg.add("keep_lost_s", 0.5, "s", "how long an object not seen is kept");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
-    if (color() != "blue" && color() != "yellow") {
-      throw tiki::ConfigError("our_color must be blue or yellow, not '" + color() + "'");
-    }
     tiki::worldmodel::Settings s;
-    s.our_color = color() == "blue" ? tiki_msg_TEAM_BLUE : tiki_msg_TEAM_YELLOW;
+    s.our_color = tiki::team_color(color());
     s.default_defend_positive_x = defend_pos();
     s.camera_timeout_s = camera_timeout();
     s.keep_lost_s = keep_lost();

@@ -170,6 +170,12 @@ void Loop::run() {
   impl_->receivers.clear();
 }
 
+bool Loop::run_until(const std::function<bool()>& done, double timeout_s) {
+  const double end = steady_s() + timeout_s;
+  while (!done() && !stopped() && steady_s() < end) run_for(std::min(0.01, end - steady_s()));
+  return done();
+}
+
 void Loop::run_for(double duration_s) {
   const double end = duration_s >= 0 ? steady_s() + duration_s : 0.0;
   std::vector<dds_attach_t> fired(impl_->handlers.size() + 1);

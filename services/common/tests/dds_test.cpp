@@ -18,14 +18,6 @@ using test::Proc;
 
 namespace {
 
-// Runs the loop until done() is true or timeout_s passed; returns done().
-template <class Done>
-bool run_until(Loop& loop, Done done, double timeout_s) {
-  const double end = steady_s() + timeout_s;
-  while (!done() && steady_s() < end) loop.run_for(0.01);
-  return done();
-}
-
 }  // namespace
 
 TEST(Dds, TypedSamplesCrossBetweenProcesses) {
@@ -45,7 +37,7 @@ TEST(Dds, TypedSamplesCrossBetweenProcesses) {
       if (robots > 0) x = view(s->ours)[0].pos.x;
     }
   });
-  ASSERT_TRUE(run_until(loop, [&] { return ids.size() >= 20; }, 10));
+  ASSERT_TRUE(loop.run_until([&] { return ids.size() >= 20; }, 10));
   EXPECT_EQ(robots, 1);
   EXPECT_DOUBLE_EQ(x, 1.5);
   for (std::size_t i = 1; i < ids.size(); ++i) EXPECT_GT(ids[i], ids[i - 1]);
@@ -64,7 +56,7 @@ TEST(Dds, LateReaderGetsTransientLocalState) {
       if (s.valid()) got = std::move(s);
     }
   });
-  ASSERT_TRUE(run_until(loop, [&] { return got.has_value(); }, 10));
+  ASSERT_TRUE(loop.run_until([&] { return got.has_value(); }, 10));
   EXPECT_DOUBLE_EQ((*got)->field_length, 12.0);
   ASSERT_EQ(view((*got)->lines).size(), 1u);
   EXPECT_EQ(str(view((*got)->lines)[0].name), "TopTouchLine");
@@ -157,16 +149,16 @@ TEST(Dds, StandbyDeciderTakesOverWhenPrimaryIsKilled) {
   ASSERT_TRUE(primary.wait_line("ready", 10).has_value());
   dds::Participant p(0);
   IntentWatch watch(p);
-  ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("primary"); }, 10));
+  ASSERT_TRUE(watch.loop.run_until([&] { return watch.all_from("primary"); }, 10));
   // While the primary lives, no sample of the weaker standby is delivered.
   watch.deciders.clear();
-  run_until(watch.loop, [] { return false; }, 0.3);
+  watch.loop.run_until([] { return false; }, 0.3);
   EXPECT_EQ(watch.deciders, std::set<std::string>{"primary"});
 
   const double t_kill = steady_s();
   primary.signal(SIGKILL);
   primary.wait_exit(5);
-  ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("standby"); }, 5));
+  ASSERT_TRUE(watch.loop.run_until([&] { return watch.all_from("standby"); }, 5));
   const double takeover = steady_s() - t_kill;
   RecordProperty("takeover_ms", static_cast<int>(takeover * 1000));
   EXPECT_LT(takeover, 1.0) << "standby took " << takeover << " s";
@@ -179,10 +171,10 @@ TEST(Dds, StandbyDeciderTakesOverWhenPrimaryStopsWriting) {
   ASSERT_TRUE(primary.wait_line("ready", 10).has_value());
   dds::Participant p(0);
   IntentWatch watch(p);
-  ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("primary"); }, 10));
+  ASSERT_TRUE(watch.loop.run_until([&] { return watch.all_from("primary"); }, 10));
   const double t_pause = steady_s();
   primary.signal(SIGUSR1);  // alive, but silent
-  ASSERT_TRUE(run_until(watch.loop, [&] { return watch.all_from("standby"); }, 5));
+  ASSERT_TRUE(watch.loop.run_until([&] { return watch.all_from("standby"); }, 5));
   EXPECT_LT(steady_s() - t_pause, 1.0);
 }
 
@@ -204,6 +196,6 @@ TEST(Dds, OneLoopWaitsOnSeveralDomains) {
   wa.write(st);
   set_str(st.name, "on-4");
   wb.write(st);
-  ASSERT_TRUE(run_until(loop, [&] { return seen.size() == 2; }, 5));
+  ASSERT_TRUE(loop.run_until([&] { return seen.size() == 2; }, 5));
   EXPECT_EQ(seen, (std::set<std::string>{"on-3", "on-4"}));
 }

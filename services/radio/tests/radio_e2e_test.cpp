@@ -100,11 +100,8 @@ class Rig {
     });
   }
 
-  template <class Done>
-  bool run_until(Done done, double timeout_s) {
-    const double end = steady_s() + timeout_s;
-    while (!done() && steady_s() < end) loop_.run_for(0.005);
-    return done();
+  bool run_until(const std::function<bool()>& done, double timeout_s) {
+    return loop_.run_until(done, timeout_s);
   }
   void run_for(double s) { loop_.run_for(s); }
   void write_once(const tiki_msg_RobotCommand& c) { commands_.write(c); }

@@ -27,13 +27,6 @@ namespace ssl = tiki::ssl;
 
 namespace {
 
-template <class Done>
-bool run_until(Loop& loop, Done done, double timeout_s) {
-  const double end = steady_s() + timeout_s;
-  while (!done() && steady_s() < end) loop.run_for(0.01);
-  return done();
-}
-
 template <class Message>
 std::vector<std::uint8_t> bytes_of(const Message& m) {
   const std::string s = m.SerializeAsString();
@@ -103,11 +96,9 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
     if (r.ParseFromArray(b.data(), static_cast<int>(b.size()))) control_reply = r;
   });
 
-  ASSERT_TRUE(run_until(
-      loop, [&] { return sim_status; }, 15))
+  ASSERT_TRUE(loop.run_until([&] { return sim_status; }, 15))
       << "no system/status from tiki-sim";
-  ASSERT_TRUE(run_until(
-      loop, [&] { return robot0.size() >= 3; }, 5))
+  ASSERT_TRUE(loop.run_until([&] { return robot0.size() >= 3; }, 5))
       << "no vision of blue 0";
   const Seen start = robot0.back();
   EXPECT_NEAR(start.x, -5700.0F, 1.0F);  // the keeper, in mm
@@ -121,8 +112,7 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
   v->set_left(0.0F);
   v->set_angular(0.0F);
   const Endpoint blue_port{"127.0.0.1", 10301};
-  ASSERT_TRUE(run_until(
-      loop,
+  ASSERT_TRUE(loop.run_until(
       [&] {
         if (!team_reply) team.send_to(bytes_of(cmd), blue_port);
         return team_reply.has_value();
@@ -135,8 +125,7 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
 
   // Seen moving: one metre per second along +x once at speed.
   std::optional<double> t_moving;
-  ASSERT_TRUE(run_until(
-      loop,
+  ASSERT_TRUE(loop.run_until(
       [&] {
         for (const auto& s : robot0) {
           if (!t_moving && s.x > start.x + 1.0F) t_moving = s.t;
@@ -166,8 +155,7 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
     RecordProperty("camera" + std::to_string(cam) + "_rate_mHz",
                    static_cast<int>(std::lround(rate * 1000)));
   }
-  EXPECT_TRUE(run_until(
-      loop, [&] { return geometry; }, 4))
+  EXPECT_TRUE(loop.run_until([&] { return geometry; }, 4))
       << "no geometry within 3 s";
   EXPECT_EQ(undecodable, 0);
 
@@ -177,13 +165,11 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
   tb->set_x(1.0F);
   tb->set_y(-2.0F);
   control.send_to(bytes_of(tp), Endpoint{"127.0.0.1", 10300});
-  ASSERT_TRUE(run_until(
-      loop, [&] { return control_reply.has_value(); }, 2))
+  ASSERT_TRUE(loop.run_until([&] { return control_reply.has_value(); }, 2))
       << "no SimulatorResponse";
   EXPECT_EQ(control_reply->errors_size(), 0);
   const double replied = steady_s();
-  ASSERT_TRUE(run_until(
-      loop, [&] { return last_ball_cam1 && std::abs(last_ball_cam1->x - 1000.0F) < 1.0F; }, 2))
+  ASSERT_TRUE(loop.run_until([&] { return last_ball_cam1 && std::abs(last_ball_cam1->x - 1000.0F) < 1.0F; }, 2))
       << "the teleported ball is not seen";
   RecordProperty("teleport_seen_us", static_cast<int>((steady_s() - replied) * 1e6));
   EXPECT_LT(steady_s() - replied, 0.1);  // in the next frames
@@ -193,20 +179,17 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
   const std::vector<std::uint8_t> garbage(8, 0xff);
   control_reply.reset();
   control.send_to(garbage, Endpoint{"127.0.0.1", 10300});
-  ASSERT_TRUE(run_until(
-      loop, [&] { return control_reply.has_value(); }, 2));
+  ASSERT_TRUE(loop.run_until([&] { return control_reply.has_value(); }, 2));
   EXPECT_EQ(control_reply->errors_size(), 1);
   const std::size_t frames = frame_times[1].size();
-  EXPECT_TRUE(run_until(
-      loop, [&] { return frame_times[1].size() > frames + 5; }, 2));
+  EXPECT_TRUE(loop.run_until([&] { return frame_times[1].size() > frames + 5; }, 2));
 
   // Twice as fast: simulation time runs at 2 s per real second.
   ssl::SimulatorCommand fast;
   fast.mutable_control()->set_simulation_speed(2.0F);
   control_reply.reset();
   control.send_to(bytes_of(fast), Endpoint{"127.0.0.1", 10300});
-  ASSERT_TRUE(run_until(
-      loop, [&] { return control_reply.has_value(); }, 2));
+  ASSERT_TRUE(loop.run_until([&] { return control_reply.has_value(); }, 2));
   EXPECT_EQ(control_reply->errors_size(), 0);
   loop.run_for(0.1);  // frames sent before the change drain
   const double real0 = steady_s(), sim0 = frame_times[1].back();

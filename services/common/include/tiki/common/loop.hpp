@@ -45,6 +45,9 @@ class Loop {
   void run();
   // Runs for at most duration_s (tests and tools).
   void run_for(double duration_s);
+  // Runs until done() is true (checked after every wake-up, at least every 10 ms) or timeout_s
+  // passed; returns done(). For tests and tools that wait for an event.
+  bool run_until(const std::function<bool()>& done, double timeout_s);
   // Thread-safe.
   void stop();
   bool stopped() const;
