@@ -11,6 +11,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev
   iproute2 util-linux procps
+  # The robot firmware's cross build and its tests on an emulated Cortex-M7 (firmware/).
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-system-arm
 )
 
 missing=()
