@@ -1,8 +1,7 @@
 # tiki-passsearch: world/state -> pass/map.
 # Every parameter: value  # unit, default: meaning. Flags (--name=value) override this file.
 shard: 0/1  # K/N, default 0/1: this process's share of the search out of N
-robot_speed: 3  # m/s, default 3: how fast a robot is assumed to move (live)
-ball_deceleration: 0.3  # m/s^2, default 0.3: rolling deceleration of the ball (live)
+# physics: <deploy>/config/physics.yaml  # path, default <deploy>/config/physics.yaml: the shared physics parameters (ball, robot classes)
 arrival_speed: 1.5  # m/s, default 1.5: ball speed wanted at the receiver (live)
 min_margin: 0.2  # s, default 0.2: how much earlier a teammate must be (live)
 domain: 0  # -, default 0: DDS domain id of our team's stack

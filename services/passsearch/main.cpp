@@ -2,18 +2,22 @@
 #include <spdlog/spdlog.h>
 
 #include "tiki/common/clock.hpp"
+#include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/passsearch/direct_pass.hpp"
 
 int main(int argc, char** argv) {
   tiki::Config cfg("passsearch", "finds the passes a teammate wins, for every world state");
   auto& shard = cfg.add("shard", "0/1", "K/N", "this process's share of the search out of N");
-  auto& robot_speed = cfg.add("robot_speed", 3.0, "m/s", "how fast a robot is assumed to move", true);
-  auto& decel = cfg.add("ball_deceleration", 0.3, "m/s^2", "rolling deceleration of the ball", true);
+  auto& physics = cfg.add("physics", tiki::default_physics_path(), "path",
+                          "the shared physics parameters (ball, robot classes)");
   auto& arrival = cfg.add("arrival_speed", 1.5, "m/s", "ball speed wanted at the receiver", true);
   auto& margin = cfg.add("min_margin", 0.2, "s", "how much earlier a teammate must be", true);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     tiki::passsearch::Settings s;
+    const tiki::Physics phys = tiki::load_physics(physics());
+    s.ball_deceleration = phys.ball.acc_roll;
+    s.robot_speed = phys.theirs.max_speed;
     if (!tiki::passsearch::parse_shard(shard(), s.shard, s.shard_count)) {
       throw tiki::ConfigError("--shard must be K/N with 0 <= K < N <= 64, not '" + shard() + "'");
     }
@@ -27,8 +31,6 @@ int main(int argc, char** argv) {
         if (w.valid()) newest = &w;
       }
       if (newest == nullptr) return;
-      s.robot_speed = robot_speed();
-      s.ball_deceleration = decel();
       s.arrival_speed = arrival();
       s.min_margin = margin();
       const double t0 = tiki::steady_s();

@@ -7,3 +7,4 @@ target_compile_definitions(dds_test PRIVATE TIKI_DDS_PEER="$<TARGET_FILE:dds_pee
 add_dependencies(dds_test dds_peer)
 
 tiki_test(config_test SOURCES config_test.cpp LIBS tiki::common)
+tiki_test(physics_test SOURCES physics_test.cpp LIBS tiki::common)

@@ -31,6 +31,8 @@ struct InterceptorT {
   }
 };
 
+using Interceptor = InterceptorT<double>;
+
 template <class T>
 struct SbipLimitsT {
   FieldT<T> field;

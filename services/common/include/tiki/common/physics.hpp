@@ -1,0 +1,33 @@
+// The physics parameters every predicting process shares: one ball and two robot classes (ours,
+// theirs), from one file (deploy/config/physics.yaml); the vision's ball models override the
+// ball's when they are sent. Also the field from the vision geometry.
+#pragma once
+
+#include <string>
+
+#include "tiki/idl/topics.hpp"
+#include "tiki/model/ball.hpp"
+#include "tiki/model/field.hpp"
+#include "tiki/model/robot.hpp"
+
+namespace tiki {
+
+struct Physics {
+  model::BallParams ball;
+  model::RobotParams ours;
+  model::RobotParams theirs;
+};
+
+std::string default_physics_path();
+
+// Strict: unknown sections or keys, values that are not positive numbers: ConfigError naming them.
+Physics load_physics(const std::string& path = default_physics_path());
+
+// The ball models the vision sends (SSL_GeometryModels) replace the configured values.
+void apply_ball_models(model::BallParams& ball, const tiki_msg_BallModels& models);
+
+// Our frame's field from the vision geometry (already in metres; the vision filled in the defense
+// area when the sender left it out).
+model::Field field_from(const tiki_msg_FieldGeometry& g);
+
+}  // namespace tiki

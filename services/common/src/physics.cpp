@@ -1,0 +1,121 @@
+#include "tiki/common/physics.hpp"
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "tiki/common/config.hpp"
+
+namespace tiki {
+
+namespace {
+
+using Fields = std::vector<std::pair<const char*, double*>>;
+
+Fields ball_fields(model::BallParams& b) {
+  return {{"radius", &b.radius},
+          {"acc_slide", &b.acc_slide},
+          {"acc_roll", &b.acc_roll},
+          {"k_switch", &b.k_switch},
+          {"max_speed", &b.max_speed},
+          {"gravity", &b.gravity},
+          {"chip_damping_xy_first", &b.chip_damping_xy_first},
+          {"chip_damping_xy_others", &b.chip_damping_xy_others},
+          {"chip_damping_z", &b.chip_damping_z},
+          {"chip_min_hop_height", &b.chip_min_hop_height}};
+}
+
+Fields robot_fields(model::RobotParams& r) {
+  return {{"radius", &r.radius},           {"height", &r.height},
+          {"max_speed", &r.max_speed},     {"max_accel", &r.max_accel},
+          {"max_brake", &r.max_brake},     {"reaction_time", &r.reaction_time},
+          {"dribbler_reach", &r.dribbler_reach}};
+}
+
+void read_section(const YAML::Node& node, const std::string& section, Fields fields,
+                  const std::string& path) {
+  if (!node) return;
+  if (!node.IsMap()) throw ConfigError(path + ": " + section + " must be a map");
+  for (const auto& kv : node) {
+    const auto key = kv.first.as<std::string>();
+    double* target = nullptr;
+    for (auto& [name, ptr] : fields) {
+      if (key == name) target = ptr;
+    }
+    if (target == nullptr) throw ConfigError(path + ": unknown parameter " + section + "." + key);
+    double v = 0;
+    try {
+      v = kv.second.as<double>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(path + ": " + section + "." + key + " must be a number");
+    }
+    if (!std::isfinite(v) || v < 0) {
+      throw ConfigError(path + ": " + section + "." + key + " must be a number >= 0");
+    }
+    *target = v;
+  }
+}
+
+}  // namespace
+
+std::string default_physics_path() { return TIKI_DEPLOY_DIR "/config/physics.yaml"; }
+
+Physics load_physics(const std::string& path) {
+  Physics p;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+  if (root && !root.IsNull()) {
+    if (!root.IsMap()) throw ConfigError(path + ": expected sections ball, ours, theirs");
+    for (const auto& kv : root) {
+      const auto s = kv.first.as<std::string>();
+      if (s != "ball" && s != "ours" && s != "theirs") {
+        throw ConfigError(path + ": unknown section '" + s + "' (ball, ours, theirs)");
+      }
+    }
+    read_section(root["ball"], "ball", ball_fields(p.ball), path);
+    read_section(root["ours"], "ours", robot_fields(p.ours), path);
+    read_section(root["theirs"], "theirs", robot_fields(p.theirs), path);
+  }
+  if (!(p.ball.k_switch > 0 && p.ball.k_switch <= 1)) throw ConfigError(path + ": ball.k_switch must be in (0, 1]");
+  for (double v : {p.ball.acc_slide, p.ball.acc_roll, p.ball.gravity, p.ours.max_speed, p.ours.max_accel,
+                   p.ours.max_brake, p.theirs.max_speed, p.theirs.max_accel, p.theirs.max_brake}) {
+    if (!(v > 0)) throw ConfigError(path + ": decelerations, speeds and accelerations must be > 0");
+  }
+  return p;
+}
+
+void apply_ball_models(model::BallParams& ball, const tiki_msg_BallModels& m) {
+  if (m.has_straight_two_phase && std::isfinite(m.acc_slide) && std::isfinite(m.acc_roll) &&
+      m.acc_slide != 0 && m.acc_roll != 0 && m.k_switch > 0 && m.k_switch <= 1) {
+    ball.acc_slide = std::abs(m.acc_slide);
+    ball.acc_roll = std::abs(m.acc_roll);
+    ball.k_switch = m.k_switch;
+  }
+  if (m.has_chip_fixed_loss && m.damping_xy_first_hop > 0 && m.damping_xy_first_hop <= 1 &&
+      m.damping_xy_other_hops > 0 && m.damping_xy_other_hops <= 1 && m.damping_z >= 0 &&
+      m.damping_z < 1) {
+    ball.chip_damping_xy_first = m.damping_xy_first_hop;
+    ball.chip_damping_xy_others = m.damping_xy_other_hops;
+    ball.chip_damping_z = m.damping_z;
+  }
+}
+
+model::Field field_from(const tiki_msg_FieldGeometry& g) {
+  model::Field f = g.field_length >= 10.5 ? model::Field::division_a() : model::Field::division_b();
+  if (g.field_length > 0) f.length = g.field_length;
+  if (g.field_width > 0) f.width = g.field_width;
+  if (g.goal_width > 0) f.goal_width = g.goal_width;
+  if (g.goal_depth > 0) f.goal_depth = g.goal_depth;
+  if (g.penalty_area_depth > 0) f.defense_depth = g.penalty_area_depth;
+  if (g.penalty_area_width > 0) f.defense_width = g.penalty_area_width;
+  if (g.boundary_width > 0) f.boundary = g.boundary_width;
+  return f;
+}
+
+}  // namespace tiki

@@ -1,0 +1,85 @@
+// The shared physics file, the vision's ball models, and the field from geometry.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "tiki/common/config.hpp"
+#include "tiki/common/physics.hpp"
+
+using namespace tiki;
+
+namespace {
+std::string write_file(const std::string& text) {
+  char name[] = "/tmp/tiki-physics-XXXXXX";
+  close(mkstemp(name));
+  std::ofstream(name) << text;
+  return name;
+}
+}  // namespace
+
+TEST(Physics, TheShippedFileHoldsTheModelDefaults) {
+  const Physics p = load_physics();
+  const model::BallParams b;
+  const model::RobotParams r;
+  EXPECT_DOUBLE_EQ(p.ball.acc_slide, b.acc_slide);
+  EXPECT_DOUBLE_EQ(p.ball.acc_roll, b.acc_roll);
+  EXPECT_NEAR(p.ball.k_switch, b.k_switch, 1e-15);
+  EXPECT_DOUBLE_EQ(p.ball.chip_damping_z, b.chip_damping_z);
+  EXPECT_DOUBLE_EQ(p.ours.max_speed, r.max_speed);
+  EXPECT_DOUBLE_EQ(p.theirs.reaction_time, r.reaction_time);
+}
+
+TEST(Physics, OverridesAndStrictness) {
+  auto f = write_file("ball:\n  acc_roll: 0.4\ntheirs:\n  max_speed: 3.5\n");
+  const Physics p = load_physics(f);
+  EXPECT_DOUBLE_EQ(p.ball.acc_roll, 0.4);
+  EXPECT_DOUBLE_EQ(p.theirs.max_speed, 3.5);
+  EXPECT_DOUBLE_EQ(p.ours.max_speed, 3.0);
+  std::remove(f.c_str());
+  for (const char* bad : {"ball:\n  acc_rol: 0.4\n", "robots:\n  x: 1\n", "ours:\n  max_speed: fast\n",
+                          "ours:\n  max_speed: -1\n", "ball:\n  k_switch: 1.5\n"}) {
+    f = write_file(bad);
+    EXPECT_THROW(load_physics(f), ConfigError) << bad;
+    std::remove(f.c_str());
+  }
+  EXPECT_THROW(load_physics("/nonexistent.yaml"), ConfigError);
+}
+
+TEST(Physics, VisionBallModelsReplaceTheConfiguredOnes) {
+  model::BallParams b;
+  tiki_msg_BallModels m{};
+  m.has_straight_two_phase = true;  // grSim sends these (negative: decelerations)
+  m.acc_slide = -14;
+  m.acc_roll = -0.7;
+  m.k_switch = 0.7;
+  m.has_chip_fixed_loss = true;
+  m.damping_xy_first_hop = 0.6;
+  m.damping_xy_other_hops = 0.96;
+  m.damping_z = 0.42;
+  apply_ball_models(b, m);
+  EXPECT_DOUBLE_EQ(b.acc_slide, 14);
+  EXPECT_DOUBLE_EQ(b.acc_roll, 0.7);
+  EXPECT_DOUBLE_EQ(b.k_switch, 0.7);
+  EXPECT_DOUBLE_EQ(b.chip_damping_z, 0.42);
+  // Nonsense is ignored.
+  m.k_switch = 3;
+  m.damping_z = 1.5;
+  apply_ball_models(b, m);
+  EXPECT_DOUBLE_EQ(b.k_switch, 0.7);
+  EXPECT_DOUBLE_EQ(b.chip_damping_z, 0.42);
+}
+
+TEST(Physics, FieldFromGeometry) {
+  tiki_msg_FieldGeometry g{};
+  g.field_length = 9;
+  g.field_width = 6;
+  g.goal_width = 1;
+  g.penalty_area_depth = 1;
+  g.penalty_area_width = 2;
+  const auto f = field_from(g);
+  EXPECT_EQ(f.length, 9);
+  EXPECT_EQ(f.defense_width, 2);
+  EXPECT_EQ(f.goal_depth, 0.18);  // not sent: the division's
+}
