@@ -126,9 +126,10 @@ TEST(Sbip, FindsAShortWindowACoarseStepMisses) {
 TEST(Sbip, RulesLimitWhereTheBallMayBeTaken) {
   Interceptor r;
   SbipLimitsT<double> lim;
-  // Standing in their defense area, in the ball's way: only the keeper may take it there.
-  r.pos = {5.0, 0.0};
-  const auto ball = FlatBall::kick(kBall, {2.0, 0}, 3.0, 0.0);
+  // Deep in their defense area, in a fast ball's way: only the keeper may take it there (the
+  // others cannot get out in time to take it before it enters).
+  r.pos = {5.7, 0.0};
+  const auto ball = FlatBall::kick(kBall, {3.5, 0}, 6.0, 0.0);
   EXPECT_FALSE(sbip(ball, kBall, r, lim).found);
   r.keeper = true;
   const auto k = sbip(ball, kBall, r, lim);
@@ -136,16 +137,17 @@ TEST(Sbip, RulesLimitWhereTheBallMayBeTaken) {
   EXPECT_GT(k.point.x, 4.2);
   // A ball out of the field cannot be taken: a robot behind the touch line waits in vain.
   r.keeper = false;
-  r.pos = {0, 4.7};
+  r.pos = {3.0, 4.7};
   const auto out = FlatBall::kick(kBall, {0, 3.0}, 4.0, std::numbers::pi / 2);
   EXPECT_FALSE(sbip(out, kBall, r, lim).found);
   // A chip flies over a robot standing under its path; it is taken after it lands.
-  r.pos = {1.0, 0.0};
-  const auto chip = ChipBall::kick(kBall, {0, 0}, 5.0, std::numbers::pi / 4, 0.0);
+  r.pos = {0.5, 0.0};
+  const auto chip = ChipBall::kick(kBall, {0, 0}, 3.0, std::numbers::pi / 4, 0.0);
+  ASSERT_GT(chip.height(0.5 / chip.hop[0].vxy), r.params.height);  // over the robot's head
   const auto c = sbip(chip, kBall, r, lim);
   ASSERT_TRUE(c.found);
   EXPECT_LT(chip.height(c.t), r.params.height);
-  EXPECT_GT(c.point.x, 1.0);
+  EXPECT_GT(c.point.x, 0.5);
   // A ball at rest is taken when the robot gets there.
   const auto rest = FlatBall::from_state(kBall, {2, 1}, {0, 0}, 0);
   r.pos = {0, 1};

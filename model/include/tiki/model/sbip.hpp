@@ -3,9 +3,8 @@
 //
 // f(t) = T_robot(ball(t)) - t; the robot intercepts at the first allowed t with f(t) <= 0. The
 // search is a branch and bound over time that cannot skip a window: on [a, b] the ball sweeps the
-// segment ball(a)..ball(b), and no robot gets anywhere on it sooner than a lower bound from the
-// distance alone (reaction time, then the best straight-line acceleration); an interval whose bound
-// exceeds b is dropped, any other is split until it is shorter than eps. Allowed times exclude
+// segment ball(a)..ball(b); an interval is dropped when bounds prove the robot late everywhere on
+// it (first_in), any other is split until it is shorter than eps. Allowed times exclude
 // what the rules or the ball forbid: after the ball leaves the field, ball positions in a defense
 // area (for all but the keeper), a chip flying above the robot, before t_min.
 #pragma once
@@ -111,41 +110,56 @@ TIKI_HD T robot_time(const InterceptorT<T>& r, T reach, Vec2T<T> p) {
   return time_to_reach(r.params, r.pos, r.vel, p - d * (reach / dist));
 }
 
-// Lower bound of robot_time over the segment p..q.
+// An upper bound of |grad robot_time| over points at least dist_min from the robot's drift point
+// (robot_motion.hpp derives it for time_to_reach; shifting the target by the reach contracts).
 template <class T>
-TIKI_HD T robot_time_bound(const InterceptorT<T>& r, T reach, Vec2T<T> p, Vec2T<T> q) {
-  if (distance_to_segment(r.pos, p, q) <= reach) return T(0);
-  const Vec2T<T> drift = r.pos + r.vel * r.params.reaction_time;
-  const T d = distance_to_segment(drift, p, q) - reach;
-  return r.params.reaction_time + min_time_for_distance(r.params, r.vel.norm(), d);
+TIKI_HD T robot_time_slope(const RobotParamsT<T>& r, T speed0, T dist_min) {
+  const T a = r.max_accel, b = r.max_brake;
+  const T k = max_of(max_of(T(1) / a, T(1) / b + T(1) / std::sqrt(a * b)),
+                     (T(1) + speed0 / r.max_speed) / b);
+  return max_of(T(1) / r.max_speed, T(1) / std::sqrt(T(2) * a * dist_min)) + k * speed0 / dist_min;
 }
 
-// The first t in [lo, hi] with f(t) <= 0 for the ball at ball.position(t); found = false if none.
+// The first t in [lo, hi] with robot_time(ball(t)) <= t; found = false if none. An interval
+// [a, b] is dropped when no time in it can work, by either bound:
+//  - distance: no robot gets onto the segment ball(a)..ball(b) before robot_time_bound;
+//  - slope: robot_time changes by at most L per metre of the segment, so between the values at
+//    the ends it stays above (g(a) + g(b) - L (s(b) - s(a))) / 2 (only where robot_time is
+//    continuous: the segment keeps out of the reach circle and off the drift point).
 template <class T, class Ball>
 TIKI_HD SbipResultT<T> first_in(const Ball& ball, const InterceptorT<T>& r, T reach, T lo, T hi,
                                 T eps) {
-  T sa[kStack], sb[kStack];
+  struct Span {
+    T a, b, ga, gb;
+  };
+  Span st[kStack];
   int top = 0;
-  sa[top] = lo;
-  sb[top] = hi;
-  ++top;
+  const T speed0 = r.vel.norm();
+  const Vec2T<T> drift = r.pos + r.vel * r.params.reaction_time;
+  st[top++] = {lo, hi, robot_time(r, reach, ball.position(lo)), robot_time(r, reach, ball.position(hi))};
   while (top > 0) {
-    --top;
-    const T a = sa[top], b = sb[top];
-    const Vec2T<T> pa = ball.position(a), pb = ball.position(b);
-    if (robot_time_bound(r, reach, pa, pb) > b) continue;
-    if (robot_time(r, reach, pa) <= a) return {true, a, pa};
-    if (b - a <= eps || top + 2 > kStack) {
-      if (robot_time(r, reach, pb) <= b) return {true, b, pb};
+    const Span sp = st[--top];
+    const Vec2T<T> pa = ball.position(sp.a);
+    if (sp.ga <= sp.a) return {true, sp.a, pa};
+    const Vec2T<T> pb = ball.position(sp.b);
+    const T near_robot = distance_to_segment(r.pos, pa, pb);
+    if (near_robot > reach) {
+      const T d = distance_to_segment(drift, pa, pb) - reach;
+      if (r.params.reaction_time + min_time_for_distance(r.params, speed0, d) > sp.b) continue;
+      if (d > T(0)) {
+        const T len = (pb - pa).norm();
+        const T slope = robot_time_slope(r.params, speed0, d);
+        if (T(0.5) * (sp.ga + sp.gb - slope * len) > sp.b) continue;
+      }
+    }
+    if (sp.b - sp.a <= eps || top + 2 > kStack) {
+      if (sp.gb <= sp.b) return {true, sp.b, pb};
       continue;
     }
-    const T m = T(0.5) * (a + b);
-    sa[top] = m;  // right half below, left half on top: the earlier one is searched first
-    sb[top] = b;
-    ++top;
-    sa[top] = a;
-    sb[top] = m;
-    ++top;
+    const T m = T(0.5) * (sp.a + sp.b);
+    const T gm = robot_time(r, reach, ball.position(m));
+    st[top++] = {m, sp.b, gm, sp.gb};  // the later half below, the earlier one searched first
+    st[top++] = {sp.a, m, sp.ga, gm};
   }
   return {};
 }
@@ -190,23 +204,28 @@ TIKI_HD SbipResultT<T> first_over(const Ball& ball, const InterceptorT<T>& r, T 
   return {};
 }
 
-}  // namespace sbip_detail
-
+// Every allowed time: the flat ball's, and the chip's limited to its touch windows.
 template <class T>
-TIKI_HD SbipResultT<T> sbip(const FlatBallT<T>& ball, const BallParamsT<T>& bp,
-                            const InterceptorT<T>& r, const SbipLimitsT<T>& lim) {
-  const auto iv = sbip_detail::allowed_times(ball, ball.s_stop, r, lim);
-  return sbip_detail::first_over(ball, r, r.reach(bp), iv, lim.eps);
+TIKI_HD Intervals<T> allowed(const FlatBallT<T>& ball, const InterceptorT<T>& r,
+                             const SbipLimitsT<T>& lim) {
+  return allowed_times(ball, ball.s_stop, r, lim);
+}
+template <class T>
+TIKI_HD Intervals<T> allowed(const ChipBallT<T>& ball, const InterceptorT<T>& r,
+                             const SbipLimitsT<T>& lim) {
+  Intervals<T> iv = allowed_times(ball, ball.s_stop(), r, lim);
+  T wa[kMaxIntervals], wb[kMaxIntervals];
+  iv.keep(wa, wb, ball.touch_windows(r.params.height, wa, wb, kMaxIntervals));
+  return iv;
 }
 
-template <class T>
-TIKI_HD SbipResultT<T> sbip(const ChipBallT<T>& ball, const BallParamsT<T>& bp,
-                            const InterceptorT<T>& r, const SbipLimitsT<T>& lim) {
-  auto iv = sbip_detail::allowed_times(ball, ball.s_stop(), r, lim);
-  T wa[sbip_detail::kMaxIntervals], wb[sbip_detail::kMaxIntervals];
-  const int m = ball.touch_windows(r.params.height, wa, wb, sbip_detail::kMaxIntervals);
-  iv.keep(wa, wb, m);
-  return sbip_detail::first_over(ball, r, r.reach(bp), iv, lim.eps);
+}  // namespace sbip_detail
+
+// Ball: FlatBallT<T> or ChipBallT<T>.
+template <class T, class Ball>
+TIKI_HD SbipResultT<T> sbip(const Ball& ball, const BallParamsT<T>& bp, const InterceptorT<T>& r,
+                            const SbipLimitsT<T>& lim) {
+  return sbip_detail::first_over(ball, r, r.reach(bp), sbip_detail::allowed(ball, r, lim), lim.eps);
 }
 
 // Every window [a, b] in which the robot is early (f <= 0) within the allowed times, up to
@@ -217,14 +236,7 @@ TIKI_HD int early_windows(const Ball& ball, const BallParamsT<T>& bp, const Inte
                           const SbipLimitsT<T>& lim, T* wa, T* wb, int max_windows,
                           T step_s = T(0.005)) {
   const T reach = r.reach(bp);
-  sbip_detail::Intervals<T> iv;
-  if constexpr (requires { ball.touch_windows(T(0), wa, wb, 0); }) {
-    iv = sbip_detail::allowed_times(ball, ball.s_stop(), r, lim);
-    T ta[sbip_detail::kMaxIntervals], tb[sbip_detail::kMaxIntervals];
-    iv.keep(ta, tb, ball.touch_windows(r.params.height, ta, tb, sbip_detail::kMaxIntervals));
-  } else {
-    iv = sbip_detail::allowed_times(ball, ball.s_stop, r, lim);
-  }
+  const sbip_detail::Intervals<T> iv = sbip_detail::allowed(ball, r, lim);
   int n = 0;
   for (int i = 0; i < iv.n && n < max_windows; ++i) {
     T from = iv.a[i];

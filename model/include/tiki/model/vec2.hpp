@@ -38,18 +38,25 @@ struct Vec2T {
 using Vec2 = Vec2T<double>;
 using Vec2f = Vec2T<float>;
 
-TIKI_HD inline double distance(Vec2 a, Vec2 b) { return (a - b).norm(); }
+template <class T>
+TIKI_HD T distance(Vec2T<T> a, Vec2T<T> b) {
+  return (a - b).norm();
+}
 
 // Distance from p to the segment a-b.
-TIKI_HD inline double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double l2 = ab.norm2();
-  double t = l2 > 0 ? (p - a).dot(ab) / l2 : 0.0;
-  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+template <class T>
+TIKI_HD T distance_to_segment(Vec2T<T> p, Vec2T<T> a, Vec2T<T> b) {
+  const Vec2T<T> ab = b - a;
+  const T l2 = ab.norm2();
+  T t = l2 > T(0) ? (p - a).dot(ab) / l2 : T(0);
+  t = t < T(0) ? T(0) : (t > T(1) ? T(1) : t);
   return (p - (a + ab * t)).norm();
 }
 
 // Angle wrapped into [-pi, pi].
-TIKI_HD inline double wrap_angle(double a) { return std::remainder(a, 2.0 * 3.14159265358979323846); }
+template <class T>
+TIKI_HD T wrap_angle(T a) {
+  return std::remainder(a, T(2.0 * 3.14159265358979323846));
+}
 
 }  // namespace tiki::model
