@@ -5,7 +5,7 @@ add_library(tiki::model ALIAS tiki_model)
 
 tiki_test(model_test SOURCES tests/ball_test.cpp tests/passing_test.cpp tests/field_test.cpp
           tests/sbip_test.cpp LIBS tiki::model TIMEOUT 600)
-include(tests/CMakeLists.motion.cmake)
+tiki_test(model_robot_motion_test SOURCES tests/robot_motion_test.cpp LIBS tiki::model)
 
 # The same headers compiled by nvcc: a kernel for the GPU, and nvcc's host build compared with g++'s.
 if(TIKI_HAVE_CUDA)

@@ -289,28 +289,45 @@ double slope_bound(const RobotParams& r, double speed, double D) {
   return std::max(1 / vm, 1 / std::sqrt(2 * a * D)) + K * speed / D;
 }
 
+// Robot classes with the braking limit above, below and equal to the speeding-up one.
+RobotParams robot_class(int i) {
+  RobotParams r;  // 3 m/s, 3 and 5 m/s^2
+  if (i == 1) r = {0.09, 0.15, 2.0, 4.5, 3.0, 0.1, 0.0};
+  if (i == 2) r = {0.09, 0.15, 4.0, 2.0, 2.0, 0.0, 0.0};
+  return r;
+}
+
 TEST(TimeToReach, ContinuousAlongRays) {
   // No jump between neighbouring points of a ray beyond what the documented slope bound allows
-  // (a jump would not shrink with the step); a ray through p1 is the documented exception.
+  // (SBIP prunes with that bound); half the rays pass close by p1, a ray through p1 is the
+  // documented exception.
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> unit(0, 1);
   const double ds = 1e-3;
-  for (int k = 0; k < 1000; ++k) {
-    const Scene s = random_scene(rng);
-    const Vec2 origin = s.target;
+  double tightest = 0;  // the largest jump seen, as a fraction of what the bound allows
+  for (int k = 0; k < 3000; ++k) {
+    const RobotParams r = robot_class(k % 3);
+    const Scene s = random_scene(rng, 1.2 * r.max_speed);
+    const Vec2 p1 = s.p0 + s.v0 * r.reaction_time;
     const Vec2 dir = Vec2::polar(1, 6.283185307179586 * unit(rng));
-    const Vec2 p1 = s.p0 + s.v0 * kRobot.reaction_time;
-    double prev = time_to_reach(kRobot, s.p0, s.v0, origin);
+    const Vec2 beside = Vec2{-dir.y, dir.x} * (0.1 * unit(rng));  // passes p1 this close
+    const Vec2 origin = k % 2 == 0 ? s.target : p1 - dir * (4 * unit(rng)) + beside;
+    double prev = time_to_reach(r, s.p0, s.v0, origin);
     for (double sv = ds; sv <= 8; sv += ds) {
       const Vec2 q0 = origin + dir * (sv - ds), q1 = origin + dir * sv;
-      const double t = time_to_reach(kRobot, s.p0, s.v0, q1);
+      const double t = time_to_reach(r, s.p0, s.v0, q1);
       const double D = distance_to_segment(p1, q0, q1);
-      if (D < 1e-3) { prev = t; continue; }  // passing within a millimetre of p1
-      ASSERT_LE(std::fabs(t - prev), slope_bound(kRobot, s.v0.norm(), D) * ds * (1 + 1e-6) + 1e-12)
-          << k << " s " << sv;
+      if (D < 1e-3) {  // passing within a millimetre of p1
+        prev = t;
+        continue;
+      }
+      const double allowed = slope_bound(r, s.v0.norm(), D) * ds;
+      ASSERT_LE(std::fabs(t - prev), allowed * (1 + 1e-6) + 1e-12) << k << " s " << sv;
+      tightest = std::max(tightest, std::fabs(t - prev) / allowed);
       prev = t;
     }
   }
+  RecordProperty("tightest_fraction_of_bound", std::to_string(tightest));
 }
 
 TEST(TimeToReach, NonDecreasingAlongRaysFromTheDriftPoint) {
