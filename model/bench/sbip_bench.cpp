@@ -38,26 +38,26 @@ const std::vector<Scene<T>>& scenes() {
 }
 
 template <class T>
-void BM_SbipFlat(benchmark::State& state) {
-  const BallParamsT<T> b = BallParams{}.as<T>();
-  const SbipLimitsT<T> lim;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const auto& sc = scenes<T>()[i++ & 1023];
-    const auto ball = FlatBallT<T>::kick(b, sc.origin, sc.speed, sc.angle);
-    benchmark::DoNotOptimize(sbip(ball, b, sc.robot, lim));
-  }
+FlatBallT<T> flat(const BallParamsT<T>& b, const Scene<T>& sc) {
+  return FlatBallT<T>::kick(b, sc.origin, sc.speed, sc.angle);
+}
+template <class T>
+ChipBallT<T> chip(const BallParamsT<T>& b, const Scene<T>& sc) {
+  return ChipBallT<T>::kick(b, sc.origin, sc.speed, T(0.7), sc.angle);
 }
 
-template <class T>
-void BM_SbipChip(benchmark::State& state) {
+template <class T, bool Chip>
+void BM_Sbip(benchmark::State& state) {
   const BallParamsT<T> b = BallParams{}.as<T>();
   const SbipLimitsT<T> lim;
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& sc = scenes<T>()[i++ & 1023];
-    const auto ball = ChipBallT<T>::kick(b, sc.origin, sc.speed, T(0.7), sc.angle);
-    benchmark::DoNotOptimize(sbip(ball, b, sc.robot, lim));
+    if constexpr (Chip) {
+      benchmark::DoNotOptimize(sbip(chip(b, sc), b, sc.robot, lim));
+    } else {
+      benchmark::DoNotOptimize(sbip(flat(b, sc), b, sc.robot, lim));
+    }
   }
 }
 
@@ -69,7 +69,7 @@ void BM_Reference1msFlat(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& sc = scenes<T>()[i++ & 1023];
-    const auto ball = FlatBallT<T>::kick(b, sc.origin, sc.speed, sc.angle);
+    const auto ball = flat(b, sc);
     const T reach = sc.robot.reach(b);
     T found = never<T>();
     for (T t = 0; t < lim.t_max; t += T(0.001)) {
@@ -86,10 +86,10 @@ void BM_Reference1msFlat(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SbipFlat<float>);
-BENCHMARK(BM_SbipFlat<double>);
-BENCHMARK(BM_SbipChip<float>);
-BENCHMARK(BM_SbipChip<double>);
+BENCHMARK(BM_Sbip<float, false>)->Name("BM_SbipFlat<float>");
+BENCHMARK(BM_Sbip<double, false>)->Name("BM_SbipFlat<double>");
+BENCHMARK(BM_Sbip<float, true>)->Name("BM_SbipChip<float>");
+BENCHMARK(BM_Sbip<double, true>)->Name("BM_SbipChip<double>");
 BENCHMARK(BM_Reference1msFlat<float>);
 BENCHMARK(BM_Reference1msFlat<double>);
 // main() is in robot_motion_bench.cpp (one program for all of model/).

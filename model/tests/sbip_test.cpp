@@ -45,13 +45,34 @@ double brute_force(const Ball& ball, const Interceptor& r, const SbipLimitsT<dou
 
 }  // namespace
 
+// SBIP and the scan agree on one scene (counted in found), or SBIP found a window shorter than the
+// scan's step (counted in tiny, after checking it is real).
+template <class Ball>
+void compare(const Ball& ball, const Interceptor& r, const SbipLimitsT<double>& lim, int scene,
+             int& found, int& tiny) {
+  const auto got = sbip(ball, kBall, r, lim);
+  const double want = brute_force(ball, r, lim);
+  if (got.found && got.t < want - 1e-3) {
+    ASSERT_TRUE(allowed(ball, r, lim, got.t, r.params.height)) << scene;
+    ASSERT_LE(sbip_detail::robot_time(r, r.reach(kBall), ball.position(got.t)), got.t + 1e-9);
+    ++tiny;
+    return;
+  }
+  ASSERT_EQ(got.found, want < never<double>()) << "scene " << scene << " brute " << want
+                                               << " sbip " << got.t;
+  if (got.found) {
+    ++found;
+    ASSERT_NEAR(got.t, want, 1e-3) << "scene " << scene;
+  }
+}
+
 TEST(Sbip, AgreesWithBruteForceOnRandomScenes) {
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> x(-6, 6), y(-4.5, 4.5), angle(-std::numbers::pi, std::numbers::pi),
       speed(0.5, 6.5), vel(-2, 2), unit(0, 1);
   SbipLimitsT<double> lim;
   lim.t_max = 3.0;
-  int found = 0, earlier_tiny_window = 0;
+  int found = 0, tiny = 0;
   for (int i = 0; i < 10000; ++i) {
     Interceptor r;
     r.pos = {x(rng), y(rng)};
@@ -59,42 +80,18 @@ TEST(Sbip, AgreesWithBruteForceOnRandomScenes) {
     r.keeper = unit(rng) < 0.1;
     lim.t_min = unit(rng) < 0.2 ? 0.3 * unit(rng) : 0.0;
     const Vec2 origin{x(rng) * 0.8, y(rng) * 0.8};
-    const bool chip = unit(rng) < 0.4;
-    SbipResultT<double> got;
-    double want = 0;
-    if (chip) {
-      const auto ball = ChipBall::kick(kBall, origin, speed(rng), 0.2 + unit(rng), angle(rng));
-      got = sbip(ball, kBall, r, lim);
-      want = brute_force(ball, r, lim);
-      if (got.found && got.t < want - 1e-3) {
-        // Only a window shorter than the scan's step may be found earlier; check it is real.
-        ASSERT_TRUE(allowed(ball, r, lim, got.t, r.params.height)) << i;
-        ASSERT_LE(sbip_detail::robot_time(r, r.reach(kBall), ball.position(got.t)), got.t + 1e-9);
-        ++earlier_tiny_window;
-        continue;
-      }
+    if (unit(rng) < 0.4) {
+      compare(ChipBall::kick(kBall, origin, speed(rng), 0.2 + unit(rng), angle(rng)), r, lim, i, found,
+              tiny);
     } else {
-      const auto ball = FlatBall::kick(kBall, origin, speed(rng), angle(rng));
-      got = sbip(ball, kBall, r, lim);
-      want = brute_force(ball, r, lim);
-      if (got.found && got.t < want - 1e-3) {
-        ASSERT_TRUE(allowed(ball, r, lim, got.t, r.params.height)) << i;
-        ASSERT_LE(sbip_detail::robot_time(r, r.reach(kBall), ball.position(got.t)), got.t + 1e-9);
-        ++earlier_tiny_window;
-        continue;
-      }
+      compare(FlatBall::kick(kBall, origin, speed(rng), angle(rng)), r, lim, i, found, tiny);
     }
-    ASSERT_EQ(got.found, want < never<double>()) << "scene " << i << " chip " << chip
-                                                 << " brute " << want << " sbip " << got.t;
-    if (got.found) {
-      ++found;
-      ASSERT_NEAR(got.t, want, 1e-3) << "scene " << i << " chip " << chip;
-    }
+    if (HasFatalFailure()) return;
   }
   RecordProperty("intercepted", found);
-  RecordProperty("tiny_windows", earlier_tiny_window);
+  RecordProperty("tiny_windows", tiny);
   EXPECT_GT(found, 3000);
-  EXPECT_LT(earlier_tiny_window, 50);
+  EXPECT_LT(tiny, 50);
 }
 
 TEST(Sbip, FindsAShortWindowACoarseStepMisses) {
