@@ -268,4 +268,27 @@ json to_json(const tiki_msg_ParameterUpdate& m) {
           {"t", m.t},                  {"sender", str(m.sender)}};
 }
 
+json to_json(const tiki_msg_SimTruth& m) {
+  return {{"step", m.step},
+          {"t_sim", m.t_sim},
+          {"t", m.t},
+          {"ball",
+           {{"pos", vec(m.ball.pos)}, {"z", m.ball.z}, {"vel", vec(m.ball.vel)}, {"vz", m.ball.vz}}},
+          {"robots", list(m.robots, [](const tiki_msg_TruthRobot& r) -> json {
+             return {{"team", name_of(r.team)},
+                     {"id", r.id},
+                     {"pos", vec(r.pos)},
+                     {"orientation", r.orientation},
+                     {"vel", vec(r.vel)},
+                     {"angular_vel", r.angular_vel},
+                     {"ball_contact", r.ball_contact}};
+           })},
+          {"kicks", m.kicks},
+          {"last_kick_team", name_of(m.last_kick_team)},
+          {"last_kick_id", m.last_kick_id},
+          {"last_kick_speed", m.last_kick_speed},
+          {"last_touch_team", name_of(m.last_touch_team)},
+          {"last_touch_id", m.last_touch_id}};
+}
+
 }  // namespace tiki

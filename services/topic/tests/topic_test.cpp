@@ -153,6 +153,21 @@ void fill(tiki_msg_ServiceStatus& m) {
   m.errors = 3;
   set_str(m.message, "no packets for 2 s");
 }
+void fill(tiki_msg_SimTruth& m) {
+  m.step = 777;
+  m.t_sim = 3.885;
+  m.ball.pos = {1.25, -0.5};
+  m.ball.z = 0.08;
+  tiki_msg_TruthRobot r{};
+  r.team = tiki_msg_TEAM_YELLOW;
+  r.id = 4;
+  r.pos = {-2.0, 1.5};
+  r.ball_contact = true;
+  push(m.robots, r);
+  m.kicks = 3;
+  m.last_kick_team = tiki_msg_TEAM_BLUE;
+  m.last_kick_speed = 5.5;
+}
 void fill(tiki_msg_ParameterUpdate& m) {
   set_str(m.service, "skills");
   set_str(m.name, "gain");

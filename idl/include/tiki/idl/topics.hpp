@@ -10,6 +10,7 @@ extern "C" {
 #include "control.h"
 #include "game.h"
 #include "pass.h"
+#include "sim.h"
 #include "system.h"
 #include "vision.h"
 #include "world.h"
@@ -77,9 +78,14 @@ inline constexpr Topic<tiki_msg_ServiceStatus> system_status{
 inline constexpr Topic<tiki_msg_ParameterUpdate> system_parameter{
     "system/parameter", &tiki_msg_ParameterUpdate_desc, state()};  // keyed by service and name
 
+// The simulator's ground truth (test rig only: the game controller, tests, benchmarks).
+inline constexpr Topic<tiki_msg_SimTruth> sim_truth{
+    "sim/truth", &tiki_msg_SimTruth_desc, stream()};
+
 // Every topic, for tools that handle them all (tiki-topic, the recorder, the viewer).
 inline constexpr auto all = std::make_tuple(vision_frame, vision_geometry, game_referee, world_state,
                                             pass_map, decision_intent, control_command,
-                                            radio_feedback, system_status, system_parameter);
+                                            radio_feedback, system_status, system_parameter,
+                                            sim_truth);
 
 }  // namespace tiki::topics

@@ -17,6 +17,7 @@ nlohmann::json to_json(const tiki_msg_RobotCommand& m);
 nlohmann::json to_json(const tiki_msg_RobotFeedback& m);
 nlohmann::json to_json(const tiki_msg_ServiceStatus& m);
 nlohmann::json to_json(const tiki_msg_ParameterUpdate& m);
+nlohmann::json to_json(const tiki_msg_SimTruth& m);
 
 // Names of enum values, as the JSON shows them.
 const char* name_of(tiki_msg_TeamColor v);
