@@ -42,5 +42,6 @@ enable_testing()
 
 add_subdirectory(idl)
 add_subdirectory(model)
+add_subdirectory(firmware)
 add_subdirectory(services)
 add_subdirectory(integration_tests)

@@ -79,9 +79,19 @@ CommandTable::Tick CommandTable::tick(double now_s) {
       }
       e.pending_kick = Kick::None;  // a kick is never sent late
       out.stop = true;
+      out.halt = halted_;
       t.robots.push_back(out);
       continue;
     }
+    if (halted_) {
+      e.pending_kick = Kick::None;  // a kick asked for before or during HALT never goes out
+      out.stop = true;
+      out.halt = true;
+      out.charge = charge_ && charge_in_halt_;
+      t.robots.push_back(out);
+      continue;
+    }
+    out.charge = charge_;
     out.forward_mps = e.cmd.vel_forward;
     out.left_mps = e.cmd.vel_left;
     out.angular_radps = e.cmd.vel_angular;

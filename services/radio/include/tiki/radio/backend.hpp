@@ -32,6 +32,8 @@ struct RobotOutput {
   double dribbler = 0;        // 0..1 of the dribbler's top speed
   bool stop = false;          // its command went stale: everything above is zero
   double t_issued = 0;        // s (now_s clock), the command's t_issued; 0 for a stop
+  bool charge = false;        // the kicker may charge (fresh command, not halted, charging on)
+  bool halt = false;          // stopped because the game is halted (a robot radio says so too)
 };
 
 // What one robot reported, as radio/feedback carries it.

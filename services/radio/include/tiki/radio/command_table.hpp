@@ -35,6 +35,16 @@ class CommandTable {
   CommandTable(const CommandTable&) = delete;
   CommandTable& operator=(const CommandTable&) = delete;
   void set_limits(const Limits& limits) { limits_ = limits; }
+  // HALT (game/referee): every robot is sent a stop, pending kicks are dropped, until it ends.
+  // Commands are still taken (and age) meanwhile.
+  void set_halt(bool halted) { halted_ = halted; }
+  bool halted() const { return halted_; }
+  // Whether robots with a fresh command may charge their kickers (and whether they may during a
+  // HALT).
+  void set_charging(bool charge, bool charge_in_halt) {
+    charge_ = charge;
+    charge_in_halt_ = charge_in_halt;
+  }
   const Limits& limits() const { return limits_; }
 
   struct Accepted {
@@ -50,7 +60,8 @@ class CommandTable {
     std::vector<RobotOutput> robots;          // every robot ever heard of, by id
     std::vector<std::uint8_t> went_stale;     // robots whose command timed out on this tick
   };
-  // What to send at steady time now_s. A pending kick goes out here, and only here.
+  // What to send at steady time now_s. A pending kick goes out here, and only here. While halted
+  // every robot gets a stop (halt set), fresh or not.
   Tick tick(double now_s);
 
   // Robots heard of so far.
@@ -67,6 +78,9 @@ class CommandTable {
     double received = 0;  // steady s
   };
   Limits limits_;
+  bool halted_ = false;
+  bool charge_ = true;
+  bool charge_in_halt_ = false;
   BadInput bad_{"control/command"};
   std::array<Entry, kMaxRobotId + 1> robots_{};
 };
