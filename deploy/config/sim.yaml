@@ -1,34 +1,25 @@
 # tiki-sim: the field simulator. SSL simulation protocol in (UDP), SSL-Vision wrapper packets out
 # (UDP multicast), like grSim and the ER-Force simulator.
 # Every parameter: value  # unit, default: meaning. Flags (--name=value) override this file.
+# The ball and the robots' size and motion limits are not here: they come from the shared physics
+# file (deploy/config/physics.yaml: ball, and the "ours" class for every robot of both teams), so
+# the sim moves them as every other process predicts them; its ball numbers also go out as the
+# vision geometry's ball models.
 
 # --- World ---
 division: A                   # -, default A: field size, A (12 x 9 m) or B (9 x 6 m)
 robots_per_team: 6            # -, default 6: robots of each team at the start (0..16), ids 0..N-1
-blue_on_positive_half: false  # -, default false: blue starts on (and defends) the +x half
+blue_on_positive_half: false  # -, default false: blue starts on (and defends) the +x half; false: the -x half
 step_hz: 200                  # Hz, default 200: physics steps per simulated second
-simulation_speed: 1           # -, default 1: simulated seconds per real second at the start (0 pauses)
+simulation_speed: 1           # -, default 1: simulated seconds per real second at the start (0 pauses; the control port can change it)
+# physics: <deploy>/config/physics.yaml  # path, default <deploy>/config/physics.yaml: the shared physics parameters: the ball, and the 'ours' robot class for every robot of both teams
 
-# --- Robots ---
-robot_radius_m: 0.09                # m, default 0.09: robot radius
-robot_height_m: 0.15                # m, default 0.15: robot height (a higher ball flies over)
-robot_acc_mps2: 3                   # m/s^2, default 3: acceleration limit
-robot_brake_mps2: 3                 # m/s^2, default 3: braking limit
-robot_speed_max_mps: 3              # m/s, default 3: speed limit
-robot_angular_acc_radps2: 30        # rad/s^2, default 30: angular acceleration limit
-robot_angular_speed_max_radps: 10   # rad/s, default 10: angular speed limit
-kick_speed_max_mps: 6.5             # m/s, default 6.5: kick speeds are clamped here (the rules' limit)
-robot_front_half_angle_rad: 0.45    # rad, default 0.45: half the angle of the front (dribbler, kicker) seen from the centre
-
-# --- Ball (these numbers also go out as the vision geometry's ball models) ---
-ball_radius_m: 0.0215               # m, default 0.0215: ball radius
-ball_acc_slide_mps2: 3              # m/s^2, default 3: deceleration of a kicked ball while it slides
-ball_acc_roll_mps2: 0.3             # m/s^2, default 0.3: deceleration of a rolling ball
-ball_k_switch: 0.7142857142857143   # -, default 5/7: a kicked ball rolls below this share of the kick speed
-ball_wall_restitution: 0.5          # -, default 0.5: share of its speed towards a wall kept after a bounce
-chip_damping_xy_first_hop: 0.75     # -, default 0.75: ground speed kept at a chip's first bounce
-chip_damping_xy_other_hops: 0.95    # -, default 0.95: ground speed kept at later bounces
-chip_damping_z: 0.5                 # -, default 0.5: vertical speed kept at a bounce
+# --- What only the simulator needs (turning, the kicker, the front, the walls) ---
+robot_angular_acc_radps2: 30        # rad/s^2, default 30: robot angular acceleration limit
+robot_angular_speed_max_radps: 10   # rad/s, default 10: robot angular speed limit
+kick_speed_max_mps: 0               # m/s, default 0: kick speeds are clamped here; 0: the physics file's ball max_speed (the rules' limit)
+robot_front_half_angle_rad: 0.45    # rad, default 0.45: half the angle of the robot's front (dribbler, kicker) seen from its centre
+ball_wall_restitution: 0.5          # -, default 0.5: share of its speed towards a wall the ball keeps after bouncing
 
 # --- Vision ---
 camera_count: 4                     # -, default 4: cameras, 1..8 (4: quadrants numbered as grSim does)

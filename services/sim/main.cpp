@@ -11,6 +11,7 @@
 
 #include "tiki/common/bad_input.hpp"
 #include "tiki/common/clock.hpp"
+#include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/common/udp.hpp"
 #include "tiki/sim/protocol.hpp"
@@ -37,8 +38,8 @@ std::vector<std::uint8_t> encode(const Message& m) {
 int main(int argc, char** argv) {
   using namespace tiki;
   Config cfg("sim", "field simulator: SSL simulation protocol in, SSL-Vision packets out");
-  const sim::RobotParams rp;
-  const sim::BallParams bp;
+  const sim::SimRobotParams rp;
+  const sim::SimBallParams bp;
   const sim::VisionConfig vc;
 
   auto& division = cfg.add("division", "A", "-", "field size: A (12 x 9 m) or B (9 x 6 m)");
@@ -50,39 +51,23 @@ int main(int argc, char** argv) {
   auto& speed0 = cfg.add("simulation_speed", 1.0, "-",
                          "simulated seconds per real second at the start (0 pauses; the control "
                          "port can change it)");
+  auto& physics = cfg.add("physics", default_physics_path(), "path",
+                          "the shared physics parameters: the ball, and the 'ours' robot class for "
+                          "every robot of both teams");
 
-  auto& robot_radius = cfg.add("robot_radius_m", rp.radius, "m", "robot radius");
-  auto& robot_height =
-      cfg.add("robot_height_m", rp.height, "m", "robot height (a higher ball flies over)");
-  auto& robot_acc = cfg.add("robot_acc_mps2", rp.acc_max, "m/s^2", "robot acceleration limit");
-  auto& robot_brake = cfg.add("robot_brake_mps2", rp.brake_max, "m/s^2", "robot braking limit");
-  auto& robot_speed = cfg.add("robot_speed_max_mps", rp.speed_max, "m/s", "robot speed limit");
+  // Only what the shared physics file does not hold: turning, the kicker, the front, the walls.
   auto& robot_wacc = cfg.add("robot_angular_acc_radps2", rp.angular_acc_max, "rad/s^2",
                              "robot angular acceleration limit");
   auto& robot_wmax = cfg.add("robot_angular_speed_max_radps", rp.angular_speed_max, "rad/s",
                              "robot angular speed limit");
-  auto& kick_max =
-      cfg.add("kick_speed_max_mps", rp.kick_speed_max, "m/s", "kick speeds are clamped here");
+  auto& kick_max = cfg.add("kick_speed_max_mps", rp.kick_speed_max, "m/s",
+                           "kick speeds are clamped here; 0: the physics file's ball max_speed "
+                           "(the rules' limit)");
   auto& front_angle =
       cfg.add("robot_front_half_angle_rad", rp.front_half_angle, "rad",
               "half the angle of the robot's front (dribbler, kicker) seen from its centre");
-
-  auto& ball_radius = cfg.add("ball_radius_m", bp.radius, "m", "ball radius");
-  auto& ball_slide = cfg.add("ball_acc_slide_mps2", bp.acc_slide, "m/s^2",
-                             "deceleration of a kicked ball while it slides");
-  auto& ball_roll =
-      cfg.add("ball_acc_roll_mps2", bp.acc_roll, "m/s^2", "deceleration of a rolling ball");
-  auto& ball_k =
-      cfg.add("ball_k_switch", bp.k_switch, "-",
-              "a kicked ball rolls once its speed falls below this share of the kick speed");
   auto& ball_wall = cfg.add("ball_wall_restitution", bp.wall_restitution, "-",
                             "share of its speed towards a wall the ball keeps after bouncing");
-  auto& chip_first = cfg.add("chip_damping_xy_first_hop", bp.chip_damping_xy_first_hop, "-",
-                             "ground speed kept at a chip's first bounce");
-  auto& chip_other = cfg.add("chip_damping_xy_other_hops", bp.chip_damping_xy_other_hops, "-",
-                             "ground speed kept at later bounces");
-  auto& chip_z =
-      cfg.add("chip_damping_z", bp.chip_damping_z, "-", "vertical speed kept at a bounce");
 
   auto& cameras = cfg.add("camera_count", vc.camera_count, "-",
                           "cameras (1..8; 4: quadrants in grSim's numbering)");
@@ -111,33 +96,25 @@ int main(int argc, char** argv) {
   auto& vision_interface = cfg.add("vision_interface", "lo", "-", "interface vision is sent on");
 
   return run_service(cfg, argc, argv, [&](Service& svc) {
-    sim::WorldConfig wc;
+    sim::Division div = sim::Division::A;
     if (division() == "A" || division() == "a")
-      wc.field = sim::Field::division(sim::Division::A);
+      div = sim::Division::A;
     else if (division() == "B" || division() == "b")
-      wc.field = sim::Field::division(sim::Division::B);
+      div = sim::Division::B;
     else
       throw std::invalid_argument("division must be A or B, not '" + division() + "'");
+    const Physics phys = load_physics(physics());
+    sim::WorldConfig wc = sim::WorldConfig::division(div);
+    wc.robot = phys.ours;
+    wc.ball = phys.ball;
     wc.robots_per_team = robots_per_team();
     wc.blue_on_positive_half = blue_positive();
     wc.step_hz = step_hz();
-    wc.robot.radius = robot_radius();
-    wc.robot.height = robot_height();
-    wc.robot.acc_max = robot_acc();
-    wc.robot.brake_max = robot_brake();
-    wc.robot.speed_max = robot_speed();
-    wc.robot.angular_acc_max = robot_wacc();
-    wc.robot.angular_speed_max = robot_wmax();
-    wc.robot.kick_speed_max = kick_max();
-    wc.robot.front_half_angle = front_angle();
-    wc.ball.radius = ball_radius();
-    wc.ball.acc_slide = ball_slide();
-    wc.ball.acc_roll = ball_roll();
-    wc.ball.k_switch = ball_k();
-    wc.ball.wall_restitution = ball_wall();
-    wc.ball.chip_damping_xy_first_hop = chip_first();
-    wc.ball.chip_damping_xy_other_hops = chip_other();
-    wc.ball.chip_damping_z = chip_z();
+    wc.robot_sim.angular_acc_max = robot_wacc();
+    wc.robot_sim.angular_speed_max = robot_wmax();
+    wc.robot_sim.kick_speed_max = kick_max();
+    wc.robot_sim.front_half_angle = front_angle();
+    wc.ball_sim.wall_restitution = ball_wall();
     if (!(vision_hz() > 0)) throw std::invalid_argument("vision_rate_hz must be positive");
     if (!(speed0() >= 0 && speed0() <= sim::kMaxSimulationSpeed)) {
       throw std::invalid_argument("simulation_speed must be 0..100");
@@ -237,9 +214,10 @@ int main(int argc, char** argv) {
     });
 
     spdlog::info(
-        "division {} field, {} robots a team, {} Hz steps; control {}:{}, blue {}, yellow {}; "
-        "vision {}:{} on {} at {} Hz from {} cameras",
-        division(), wc.robots_per_team, wc.step_hz, bind_address(), control_port(), blue_port(),
+        "division {} field, {} robots a team, {} Hz steps, physics {}; control {}:{}, blue {}, "
+        "yellow {}; vision {}:{} on {} at {} Hz from {} cameras",
+        division(), wc.robots_per_team, wc.step_hz, physics(), bind_address(), control_port(),
+        blue_port(),
         yellow_port(), vision_address(), vision_port(), vision_interface(), vision_hz(),
         vision.cameras().size());
     svc.run();

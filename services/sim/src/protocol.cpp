@@ -177,7 +177,7 @@ void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::SimulatorResponse&
   Ball b = world_.ball();
   if (t.has_x()) b.pos.x = t.x();
   if (t.has_y()) b.pos.y = t.y();
-  if (std::abs(b.pos.x) > f.wall_x() - r || std::abs(b.pos.y) > f.wall_y() - r || t.z() < 0) {
+  if (std::abs(b.pos.x) > wall_x(f) - r || std::abs(b.pos.y) > wall_y(f) - r || t.z() < 0) {
     return refuse(
         error_code::kInvalidTeleport,
         fmt::format("({:.3f}, {:.3f}, {:.3f}) m is outside the walls", b.pos.x, b.pos.y, t.z()));
@@ -231,7 +231,7 @@ void Protocol::teleport_robot(const ssl::TeleportRobot& t, ssl::SimulatorRespons
   const Field& f = world_.config().field;
   const double r = world_.config().robot.radius;
   const Vec2 pos{t.has_x() ? t.x() : robot->pos.x, t.has_y() ? t.y() : robot->pos.y};
-  if (std::abs(pos.x) > f.wall_x() - r || std::abs(pos.y) > f.wall_y() - r) {
+  if (std::abs(pos.x) > wall_x(f) - r || std::abs(pos.y) > wall_y(f) - r) {
     return refuse(error_code::kInvalidTeleport,
                   fmt::format("({:.3f}, {:.3f}) m is outside the walls", pos.x, pos.y));
   }

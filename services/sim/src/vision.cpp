@@ -53,10 +53,10 @@ std::vector<Camera> make_cameras(const Field& field, const VisionConfig& config)
       const double x0 = -hl + field.length * c / cols, x1 = -hl + field.length * (c + 1) / cols;
       const double y0 = -hw + field.width * r / rows, y1 = -hw + field.width * (r + 1) / rows;
       // Outer regions reach the walls, so a ball or robot in the boundary is still seen.
-      cam.x_min = c == 0 ? -field.wall_x() : x0 - half_overlap;
-      cam.x_max = c == cols - 1 ? field.wall_x() : x1 + half_overlap;
-      cam.y_min = r == 0 ? -field.wall_y() : y0 - half_overlap;
-      cam.y_max = r == rows - 1 ? field.wall_y() : y1 + half_overlap;
+      cam.x_min = c == 0 ? -wall_x(field) : x0 - half_overlap;
+      cam.x_max = c == cols - 1 ? wall_x(field) : x1 + half_overlap;
+      cam.y_min = r == 0 ? -wall_y(field) : y0 - half_overlap;
+      cam.y_max = r == rows - 1 ? wall_y(field) : y1 + half_overlap;
       cam.position = {(x0 + x1) / 2, (y0 + y1) / 2};
       cam.height = config.camera_height;
       cam.image_width = config.image_width;
@@ -99,25 +99,26 @@ double VisionBuilder::noise(double sigma) {
 
 ssl::SSL_GeometryData VisionBuilder::geometry() const {
   const Field& f = world_.field;
+  const FieldMarkings& marks = world_.markings;
   ssl::SSL_GeometryData g;
   auto* fs = g.mutable_field();
   fs->set_field_length(static_cast<std::int32_t>(std::lround(f.length * kMm)));
   fs->set_field_width(static_cast<std::int32_t>(std::lround(f.width * kMm)));
   fs->set_goal_width(static_cast<std::int32_t>(std::lround(f.goal_width * kMm)));
   fs->set_goal_depth(static_cast<std::int32_t>(std::lround(f.goal_depth * kMm)));
-  fs->set_boundary_width(static_cast<std::int32_t>(std::lround(f.boundary_width * kMm)));
+  fs->set_boundary_width(static_cast<std::int32_t>(std::lround(f.boundary * kMm)));
   fs->set_penalty_area_depth(static_cast<std::int32_t>(std::lround(f.defense_depth * kMm)));
   fs->set_penalty_area_width(static_cast<std::int32_t>(std::lround(f.defense_width * kMm)));
   fs->set_center_circle_radius(
-      static_cast<std::int32_t>(std::lround(f.center_circle_radius * kMm)));
-  fs->set_line_thickness(static_cast<std::int32_t>(std::lround(f.line_thickness * kMm)));
+      static_cast<std::int32_t>(std::lround(marks.center_circle_radius * kMm)));
+  fs->set_line_thickness(static_cast<std::int32_t>(std::lround(marks.line_thickness * kMm)));
   fs->set_goal_center_to_penalty_mark(
-      static_cast<std::int32_t>(std::lround(f.penalty_mark_distance * kMm)));
+      static_cast<std::int32_t>(std::lround(marks.penalty_mark_distance * kMm)));
   fs->set_ball_radius(mm(world_.ball.radius));
   fs->set_max_robot_radius(mm(world_.robot.radius));
 
   // Lines are given along their centres, with the outer edge on the field's edge (as SSL-Vision).
-  const double t = f.line_thickness;
+  const double t = marks.line_thickness;
   const double lx = f.half_length() - t / 2, ly = f.half_width() - t / 2;
   const double px = lx - f.defense_depth, py = f.defense_width / 2;
   using ssl::SSL_FieldShapeType;
@@ -140,7 +141,7 @@ ssl::SSL_GeometryData VisionBuilder::geometry() const {
   auto* arc = fs->add_field_arcs();
   arc->set_name("CenterCircle");
   set_point(arc->mutable_center(), 0, 0);
-  arc->set_radius(mm(f.center_circle_radius - t / 2));
+  arc->set_radius(mm(marks.center_circle_radius - t / 2));
   arc->set_a1(0.0F);
   arc->set_a2(static_cast<float>(2 * std::numbers::pi));
   arc->set_thickness(mm(t));
@@ -169,14 +170,16 @@ ssl::SSL_GeometryData VisionBuilder::geometry() const {
     c->set_pixel_image_height(cam.image_height);
   }
 
-  const BallParams& b = world_.ball;
+  // The ball models are the very parameters the world moves the ball with (model::BallParams, from
+  // the physics file); the league sends decelerations negative.
+  const model::BallParams& b = world_.ball;
   auto* two_phase = g.mutable_models()->mutable_straight_two_phase();
   two_phase->set_acc_slide(-b.acc_slide);
   two_phase->set_acc_roll(-b.acc_roll);
   two_phase->set_k_switch(b.k_switch);
   auto* chip = g.mutable_models()->mutable_chip_fixed_loss();
-  chip->set_damping_xy_first_hop(b.chip_damping_xy_first_hop);
-  chip->set_damping_xy_other_hops(b.chip_damping_xy_other_hops);
+  chip->set_damping_xy_first_hop(b.chip_damping_xy_first);
+  chip->set_damping_xy_other_hops(b.chip_damping_xy_others);
   chip->set_damping_z(b.chip_damping_z);
   return g;
 }

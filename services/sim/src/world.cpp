@@ -4,6 +4,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "tiki/model/ball_chip.hpp"
+#include "tiki/model/ball_flat.hpp"
+
 namespace tiki::sim {
 
 namespace {
@@ -25,17 +28,17 @@ Vec2 normal_between(Vec2 a, Vec2 b, Vec2 fallback) {
 
 }  // namespace
 
-Field Field::division(Division d) {
-  Field f;
-  if (d == Division::B) {
-    f.length = 9.0;
-    f.width = 6.0;
-    f.goal_width = 1.0;
-    f.defense_depth = 1.0;
-    f.defense_width = 2.0;
-    f.penalty_mark_distance = 6.0;
-  }
-  return f;
+FieldMarkings FieldMarkings::division(Division d) {
+  FieldMarkings m;
+  if (d == Division::B) m.penalty_mark_distance = 6.0;
+  return m;
+}
+
+WorldConfig WorldConfig::division(Division d) {
+  WorldConfig c;
+  c.field = field_of(d);
+  c.markings = FieldMarkings::division(d);
+  return c;
 }
 
 Vec2 World::formation(const Field& field, int index, int count, bool positive_half) {
@@ -64,17 +67,24 @@ World::World(WorldConfig config) : config_(std::move(config)) {
   if (config_.robots_per_team < 0 || config_.robots_per_team > kMaxRobotsPerTeam) {
     throw std::invalid_argument("robots per team must be 0.." + std::to_string(kMaxRobotsPerTeam));
   }
-  const RobotParams& r = config_.robot;
-  const BallParams& b = config_.ball;
-  for (double v : {r.radius, r.height, r.acc_max, r.brake_max, r.speed_max, r.angular_acc_max,
-                   r.angular_speed_max, b.radius, b.gravity}) {
-    if (!(v > 0)) throw std::invalid_argument("robot and ball sizes and limits must be positive");
+  const model::RobotParams& r = config_.robot;
+  const SimRobotParams& rs = config_.robot_sim;
+  const model::BallParams& b = config_.ball;
+  const Field& f = config_.field;
+  for (double v : {f.length, f.width, r.radius, r.height, r.max_accel, r.max_brake, r.max_speed,
+                   rs.angular_acc_max, rs.angular_speed_max, b.radius, b.gravity, b.acc_slide,
+                   b.acc_roll, b.k_switch}) {
+    if (!(v > 0)) {
+      throw std::invalid_argument(
+          "field, robot and ball sizes, limits and decelerations must be positive");
+    }
   }
-  for (double v : {r.kick_speed_max, r.front_half_angle, r.contact_margin, b.acc_slide, b.acc_roll,
-                   b.k_switch, b.wall_restitution, b.chip_damping_xy_first_hop,
-                   b.chip_damping_xy_other_hops, b.chip_damping_z, b.min_hop_speed}) {
-    if (!(v >= 0)) throw std::invalid_argument("ball and kick parameters must not be negative");
+  for (double v : {f.boundary, rs.kick_speed_max, rs.front_half_angle, rs.contact_margin,
+                   config_.ball_sim.wall_restitution, b.max_speed, b.chip_damping_xy_first,
+                   b.chip_damping_xy_others, b.chip_damping_z, b.chip_min_hop_height}) {
+    if (!(v >= 0)) throw std::invalid_argument("kick and bounce parameters must not be negative");
   }
+  if (b.k_switch > 1) throw std::invalid_argument("ball k_switch must be in (0, 1]");
   dt_ = 1.0 / config_.step_hz;
   for (Team team : {Team::Blue, Team::Yellow}) {
     const bool positive = (team == Team::Blue) == config_.blue_on_positive_half;
@@ -135,20 +145,21 @@ void World::step() {
 }
 
 void World::move_robots() {
-  const RobotParams& p = config_.robot;
+  const model::RobotParams& p = config_.robot;
+  const SimRobotParams& ps = config_.robot_sim;
   for (auto& r : robots_) {
     const RobotCommand& c = r.command;
     // A local command is in the robot's frame as it turns, so rotate it by the current heading.
     Vec2 target = c.frame == RobotCommand::Frame::Local ? Vec2{c.v1, c.v2}.rotated(r.heading)
                                                         : Vec2{c.v1, c.v2};
     const double speed = target.norm();
-    if (speed > p.speed_max) target = target * (p.speed_max / speed);
+    if (speed > p.max_speed) target = target * (p.max_speed / speed);
     const Vec2 dv = target - r.vel;
-    const double limit = (target.norm() < r.vel.norm() ? p.brake_max : p.acc_max) * dt_;
+    const double limit = (target.norm() < r.vel.norm() ? p.max_brake : p.max_accel) * dt_;
     const double dv_norm = dv.norm();
     r.vel += dv_norm > limit ? dv * (limit / dv_norm) : dv;
-    const double w_target = std::clamp(c.angular, -p.angular_speed_max, p.angular_speed_max);
-    r.angular = approach(r.angular, w_target, p.angular_acc_max * dt_);
+    const double w_target = std::clamp(c.angular, -ps.angular_speed_max, ps.angular_speed_max);
+    r.angular = approach(r.angular, w_target, ps.angular_acc_max * dt_);
 
     r.pos += r.vel * dt_;
     r.heading = wrap_angle(r.heading + r.angular * dt_);
@@ -158,14 +169,14 @@ void World::move_robots() {
 
 void World::keep_inside(Robot& r) const {
   // The walls stop a robot (no bounce).
-  const double wall_x = config_.field.wall_x() - config_.robot.radius;
-  const double wall_y = config_.field.wall_y() - config_.robot.radius;
-  if (std::abs(r.pos.x) > wall_x) {
-    r.pos.x = std::copysign(wall_x, r.pos.x);
+  const double wx = wall_x(config_.field) - config_.robot.radius;
+  const double wy = wall_y(config_.field) - config_.robot.radius;
+  if (std::abs(r.pos.x) > wx) {
+    r.pos.x = std::copysign(wx, r.pos.x);
     if (r.vel.x * r.pos.x > 0) r.vel.x = 0;
   }
-  if (std::abs(r.pos.y) > wall_y) {
-    r.pos.y = std::copysign(wall_y, r.pos.y);
+  if (std::abs(r.pos.y) > wy) {
+    r.pos.y = std::copysign(wy, r.pos.y);
     if (r.vel.y * r.pos.y > 0) r.vel.y = 0;
   }
 }
@@ -200,71 +211,81 @@ void World::separate_robots() {
 }
 
 void World::move_ball() {
-  const BallParams& p = config_.ball;
+  double left = dt_;
+  if (ball_.airborne()) fly_ball(left);
+  if (!ball_.airborne() && left > 0) roll_ball(left);
+}
+
+// model::ChipBall's flight: a parabola at constant ground speed; each landing keeps the
+// dampings' share of the speeds, and once the next hop would be lower than chip_min_hop_height
+// (or after the model's last hop) the ball rolls. Landings happen at their exact time within the
+// step, so the stepped ball lands where the closed form does; `left` is what remains of the step
+// after the last landing.
+void World::fly_ball(double& left) {
+  const model::BallParams& p = config_.ball;
   Ball& b = ball_;
-  if (b.airborne()) {
-    b.pos += b.vel * dt_;
-    b.z += b.vz * dt_ - 0.5 * p.gravity * dt_ * dt_;
-    b.vz -= p.gravity * dt_;
-    if (b.z <= 0.0) {
-      b.z = 0.0;
-      const double damping_xy =
-          b.hops == 0 ? p.chip_damping_xy_first_hop : p.chip_damping_xy_other_hops;
-      b.vel = b.vel * damping_xy;
-      b.vz = -b.vz * p.chip_damping_z;
-      ++b.hops;
-      if (b.vz < p.min_hop_speed) {
-        b.vz = 0.0;  // the hops are over: it rolls like a flat ball
-        b.sliding = false;
-      }
+  while (left > 0 && b.airborne()) {
+    // The later root of z + vz t - g t^2 / 2 = 0.
+    const double t_land =
+        (b.vz + std::sqrt(b.vz * b.vz + 2 * p.gravity * std::max(b.z, 0.0))) / p.gravity;
+    if (t_land > left) {
+      b.pos += b.vel * left;
+      b.z = std::max(0.0, b.z + (b.vz - 0.5 * p.gravity * left) * left);
+      b.vz -= p.gravity * left;
+      left = 0;
+      return;
     }
-    return;
-  }
-  const double speed = b.vel.norm();
-  if (speed <= 0.0) return;
-  const Vec2 dir = b.vel * (1.0 / speed);
-  double v = speed, left = dt_, travelled = 0.0;
-  if (b.sliding) {
-    // Slides down to the switch speed (possibly within this step), then rolls for the rest.
-    const double t_switch = std::max(0.0, (v - b.switch_speed) / p.acc_slide);
-    const double t = std::min(left, t_switch);
-    travelled += (v - p.acc_slide * t / 2) * t;
-    v -= p.acc_slide * t;
-    left -= t;
-    if (t_switch <= t) b.sliding = false;
-  }
-  if (!b.sliding && left > 0) {
-    const double t = std::min(left, v / p.acc_roll);  // stops at v^2 / 2a
-    travelled += (v - p.acc_roll * t / 2) * t;
-    v -= p.acc_roll * t;
-  }
-  // Exact for piecewise constant deceleration.
-  b.pos += dir * travelled;
-  b.vel = dir * std::max(0.0, v);
-  if (v <= 1e-12) {
-    b.vel = {};
-    b.sliding = false;
+    b.pos += b.vel * t_land;
+    left -= t_land;
+    b.z = 0.0;
+    b.vel = b.vel * (b.hops == 0 ? p.chip_damping_xy_first : p.chip_damping_xy_others);
+    // Landing speed: vz - g t_land (downwards); the bounce keeps chip_damping_z of it.
+    b.vz = (p.gravity * t_land - b.vz) * p.chip_damping_z;
+    ++b.hops;
+    if (b.hops >= model::ChipBall::kMaxHops ||
+        b.vz * b.vz < 2 * p.gravity * p.chip_min_hop_height) {
+      b.vz = 0.0;  // the hops are over: it rolls like a flat ball (no sliding)
+      b.sliding = false;
+    }
   }
 }
 
-void World::ball_walls() {
-  const BallParams& p = config_.ball;
+// model::FlatBall's two phases in closed form over the step: it slides down to the switch speed
+// (possibly within this step), then rolls to a stop. Exact, so any step size lands on the model.
+void World::roll_ball(double left) {
   Ball& b = ball_;
-  const double wx = config_.field.wall_x() - p.radius;
-  const double wy = config_.field.wall_y() - p.radius;
+  const double speed = b.vel.norm();
+  if (speed <= 0.0) {
+    b.vel = {};
+    b.sliding = false;
+    return;
+  }
+  const auto flat = model::FlatBall::from_state(config_.ball, b.pos, b.vel,
+                                                b.sliding ? b.switch_speed : speed);
+  b.pos = flat.position(left);
+  b.vel = flat.velocity(left);
+  b.sliding = flat.sliding_at(left);
+}
+
+void World::ball_walls() {
+  const double restitution = config_.ball_sim.wall_restitution;
+  Ball& b = ball_;
+  const double wx = wall_x(config_.field) - config_.ball.radius;
+  const double wy = wall_y(config_.field) - config_.ball.radius;
   if (std::abs(b.pos.x) > wx) {
     b.pos.x = std::copysign(2 * wx - std::abs(b.pos.x), b.pos.x);
-    if (b.vel.x * b.pos.x > 0) b.vel.x = -b.vel.x * p.wall_restitution;
+    if (b.vel.x * b.pos.x > 0) b.vel.x = -b.vel.x * restitution;
   }
   if (std::abs(b.pos.y) > wy) {
     b.pos.y = std::copysign(2 * wy - std::abs(b.pos.y), b.pos.y);
-    if (b.vel.y * b.pos.y > 0) b.vel.y = -b.vel.y * p.wall_restitution;
+    if (b.vel.y * b.pos.y > 0) b.vel.y = -b.vel.y * restitution;
   }
 }
 
 void World::ball_robots() {
-  const RobotParams& rp = config_.robot;
-  const BallParams& bp = config_.ball;
+  const model::RobotParams& rp = config_.robot;
+  const SimRobotParams& rs = config_.robot_sim;
+  const model::BallParams& bp = config_.ball;
   Ball& b = ball_;
   const double reach = rp.radius + bp.radius;
   for (auto& r : robots_) {
@@ -281,13 +302,13 @@ void World::ball_robots() {
         b.sliding = false;
       }
     }
-    if (b.airborne() || dist > reach + rp.contact_margin) continue;
+    if (b.airborne() || dist > reach + rs.contact_margin) continue;
     const double off_front = std::abs(wrap_angle(std::atan2(n.y, n.x) - r.heading));
-    if (off_front > rp.front_half_angle) continue;
+    if (off_front > rs.front_half_angle) continue;
     r.ball_contact = true;
     const RobotCommand& c = r.command;
     if (c.kick_speed > 0.0) {
-      const double speed = std::min(c.kick_speed, rp.kick_speed_max);
+      const double speed = std::min(c.kick_speed, config_.kick_speed_limit());
       const double flat = speed * std::cos(c.kick_angle);
       b.vel = Vec2::polar(1.0, r.heading) * flat;
       b.vz = speed * std::sin(c.kick_angle);

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "ssl_vision_wrapper.pb.h"
+#include "tiki/common/physics.hpp"
 
 using namespace tiki::sim;
 namespace ssl = tiki::ssl;
@@ -224,9 +225,38 @@ TEST(Vision, GeometryDescribesTheFieldInMillimetres) {
   EXPECT_DOUBLE_EQ(g.models().chip_fixed_loss().damping_z(), w.config().ball.chip_damping_z);
 }
 
+TEST(Vision, BallModelsAreTheSharedBallTheWorldMovesWith) {
+  // The physics file's ball (what every predicting process loads), then one with other numbers.
+  for (const bool from_file : {true, false}) {
+    WorldConfig c = one_robot_field();
+    c.ball = tiki::load_physics().ball;
+    if (!from_file) {
+      c.ball.acc_slide = 4.5;
+      c.ball.acc_roll = 0.35;
+      c.ball.k_switch = 0.65;
+      c.ball.chip_damping_xy_first = 0.7;
+      c.ball.chip_damping_xy_others = 0.9;
+      c.ball.chip_damping_z = 0.45;
+      c.ball.radius = 0.0213;
+    }
+    World w(c);
+    VisionBuilder v(c, VisionConfig{});
+    const auto g = v.geometry();
+    const auto& two_phase = g.models().straight_two_phase();
+    const auto& chip = g.models().chip_fixed_loss();
+    EXPECT_DOUBLE_EQ(two_phase.acc_slide(), -c.ball.acc_slide) << from_file;
+    EXPECT_DOUBLE_EQ(two_phase.acc_roll(), -c.ball.acc_roll) << from_file;
+    EXPECT_DOUBLE_EQ(two_phase.k_switch(), c.ball.k_switch) << from_file;
+    EXPECT_DOUBLE_EQ(chip.damping_xy_first_hop(), c.ball.chip_damping_xy_first) << from_file;
+    EXPECT_DOUBLE_EQ(chip.damping_xy_other_hops(), c.ball.chip_damping_xy_others) << from_file;
+    EXPECT_DOUBLE_EQ(chip.damping_z(), c.ball.chip_damping_z) << from_file;
+    EXPECT_FLOAT_EQ(g.field().ball_radius(), static_cast<float>(c.ball.radius * 1000.0));
+    EXPECT_LT(two_phase.acc_slide(), 0.0);  // the league's sign
+  }
+}
+
 TEST(Vision, DivisionBAndOtherCameraCounts) {
-  WorldConfig c;
-  c.field = Field::division(Division::B);
+  WorldConfig c = WorldConfig::division(Division::B);
   World w(c);
   for (int n : {1, 2, 6, 8}) {
     VisionConfig vc;
@@ -238,6 +268,8 @@ TEST(Vision, DivisionBAndOtherCameraCounts) {
     EXPECT_EQ(g.field().field_length(), 9000);
     EXPECT_EQ(g.field().field_width(), 6000);
     EXPECT_EQ(g.field().goal_width(), 1000);
+    EXPECT_EQ(g.field().penalty_area_depth(), 1000);
+    EXPECT_EQ(g.field().goal_center_to_penalty_mark(), 6000);
     EXPECT_EQ(g.calib_size(), n);
     // Every robot is seen by at least one camera.
     std::map<std::pair<int, std::uint32_t>, int> seen;

@@ -53,8 +53,8 @@ TEST(Robot, ConstantVelocityCoversTheCommandedDistance) {
   Robot& r = only_robot(w, {-3, 0}, 0.0);
   r.command = local(1.0, 0, 0);
   run(w, 1.0);
-  // From rest, with the 3 m/s^2 ramp: v t - v^2 / 2a.
-  const double a = w.config().robot.acc_max;
+  // From rest, with the acceleration ramp: v t - v^2 / 2a.
+  const double a = w.config().robot.max_accel;
   const double expected = 1.0 * 1.0 - 1.0 / (2 * a);
   EXPECT_NEAR(r.pos.x - -3.0, expected, 0.02 * expected);
   EXPECT_NEAR(r.pos.y, 0.0, 1e-9);
@@ -70,12 +70,12 @@ TEST(Robot, AccelerationAndSpeedAreLimited) {
   Robot& r = only_robot(w, {-5, 1}, 0.0);
   r.command = local(10.0, 0, 0);
   run(w, 0.5);
-  EXPECT_NEAR(r.vel.x, 0.5 * w.config().robot.acc_max, 0.01);
+  EXPECT_NEAR(r.vel.x, 0.5 * w.config().robot.max_accel, 0.01);
   run(w, 1.5);
-  EXPECT_NEAR(r.vel.x, w.config().robot.speed_max, 1e-9);
+  EXPECT_NEAR(r.vel.x, w.config().robot.max_speed, 1e-9);
   r.command = local(0, 0, 0);
   run(w, 0.5);
-  EXPECT_NEAR(r.vel.x, w.config().robot.speed_max - 0.5 * w.config().robot.brake_max, 0.01);
+  EXPECT_NEAR(r.vel.x, w.config().robot.max_speed - 0.5 * w.config().robot.max_brake, 0.01);
 }
 
 TEST(Robot, LocalVelocityIsInTheRobotsFrame) {
@@ -139,7 +139,7 @@ TEST(Ball, RollsToAStopAtVSquaredOverTwoA) {
 
 TEST(Ball, KickedBallSlidesThenRollsAsTheGeometryModelSays) {
   World w(empty_field());
-  const BallParams& p = w.config().ball;
+  const tiki::model::BallParams& p = w.config().ball;
   const double v0 = 3.0, vs = p.k_switch * v0;
   Ball b = rolling_ball({-4, -3}, {v0, 0});
   b.sliding = true;
@@ -184,19 +184,19 @@ TEST(Ball, BouncesOffTheWallsAndStaysInside) {
   World w(empty_field());
   const Field& f = w.config().field;
   const double r = w.config().ball.radius;
-  w.set_ball(rolling_ball({0, f.wall_y() - 0.5}, {0, 2.0}));
+  w.set_ball(rolling_ball({0, wall_y(f) - 0.5}, {0, 2.0}));
   bool bounced = false;
   for (int i = 0; i < 400; ++i) {
     w.step();
-    EXPECT_LE(std::abs(w.ball().pos.y), f.wall_y() - r + 1e-9);
+    EXPECT_LE(std::abs(w.ball().pos.y), wall_y(f) - r + 1e-9);
     if (w.ball().vel.y < 0) bounced = true;
   }
   EXPECT_TRUE(bounced);
   // Bounce in x as well, at the end wall.
-  w.set_ball(rolling_ball({f.wall_x() - 0.2, 0}, {3.0, 0}));
+  w.set_ball(rolling_ball({wall_x(f) - 0.2, 0}, {3.0, 0}));
   run(w, 0.5);
   EXPECT_LT(w.ball().vel.x, 0.0);
-  EXPECT_LE(w.ball().pos.x, f.wall_x() - r);
+  EXPECT_LE(w.ball().pos.x, wall_x(f) - r);
 }
 
 TEST(Robot, RobotsDoNotOverlap) {
@@ -219,8 +219,8 @@ TEST(Robot, RobotsStayInsideTheWalls) {
   Robot& r = only_robot(w, {5.5, 4}, 0.0);
   r.command = local(3.0, 3.0, 0);
   run(w, 3.0);
-  EXPECT_NEAR(r.pos.x, w.config().field.wall_x() - w.config().robot.radius, 1e-9);
-  EXPECT_NEAR(r.pos.y, w.config().field.wall_y() - w.config().robot.radius, 1e-9);
+  EXPECT_NEAR(r.pos.x, wall_x(w.config().field) - w.config().robot.radius, 1e-9);
+  EXPECT_NEAR(r.pos.y, wall_y(w.config().field) - w.config().robot.radius, 1e-9);
   // Pushed against the wall by another robot, it still stays inside.
   ASSERT_TRUE(w.add_robot(Team::Yellow, 0, {5.5, 0}, 0.0));
   ASSERT_TRUE(w.add_robot(Team::Yellow, 1, {5.0, 0}, 0.0));
@@ -228,7 +228,7 @@ TEST(Robot, RobotsStayInsideTheWalls) {
   for (int i = 0; i < 600; ++i) {
     w.step();
     for (const Robot& o : w.robots()) {
-      EXPECT_LE(o.pos.x, w.config().field.wall_x() - w.config().robot.radius + 1e-9);
+      EXPECT_LE(o.pos.x, wall_x(w.config().field) - w.config().robot.radius + 1e-9);
     }
   }
   const double gap = (w.find(Team::Yellow, 0)->pos - w.find(Team::Yellow, 1)->pos).norm();
@@ -252,13 +252,22 @@ TEST(Kick, FlatKickLeavesTheFrontAtTheKickSpeed) {
   run(w, 0.5);
   EXPECT_FALSE(r.ball_contact);
   EXPECT_EQ(w.kicks(), 1u);  // gone: no second kick
-  // Clamped to the rules' limit.
+  // Clamped to the rules' limit (the shared ball's max_speed) ...
   World w2(empty_field());
   Robot& r2 = only_robot(w2, {0, 0}, 0.0);
   w2.set_ball(rolling_ball({reach, 0}, {0, 0}));
   r2.command.kick_speed = 12.0;
   w2.step();
-  EXPECT_NEAR(w2.ball().vel.x, w2.config().robot.kick_speed_max, 1e-9);
+  EXPECT_NEAR(w2.ball().vel.x, w2.config().ball.max_speed, 1e-9);
+  // ... or to the kicker's own limit when one is set.
+  WorldConfig c3 = empty_field();
+  c3.robot_sim.kick_speed_max = 8.0;
+  World w3(c3);
+  Robot& r3 = only_robot(w3, {0, 0}, 0.0);
+  w3.set_ball(rolling_ball({reach, 0}, {0, 0}));
+  r3.command.kick_speed = 12.0;
+  w3.step();
+  EXPECT_NEAR(w3.ball().vel.x, 8.0, 1e-9);
 }
 
 TEST(Kick, OnlyTheFrontKicks) {
@@ -311,20 +320,19 @@ TEST(Dribbler, HoldsATouchingBallWhileTheRobotMoves) {
   run(w, 1.0);
   EXPECT_TRUE(r.ball_contact);
   EXPECT_LT(w.ball().pos.x, reach - 0.2);
-  EXPECT_NEAR((w.ball().pos - r.pos).norm(), reach, w.config().robot.contact_margin);
+  EXPECT_NEAR((w.ball().pos - r.pos).norm(), reach, w.config().robot_sim.contact_margin);
 }
 
 TEST(World, StartFormationIsOnOwnHalvesWithoutOverlap) {
   for (Division d : {Division::A, Division::B}) {
     for (int n = 1; n <= kMaxRobotsPerTeam; ++n) {
-      WorldConfig c;
-      c.field = Field::division(d);
+      WorldConfig c = WorldConfig::division(d);
       c.robots_per_team = n;
       World w(c);
       ASSERT_EQ(w.robots().size(), static_cast<std::size_t>(2 * n));
       for (const Robot& r : w.robots()) {
         const double side = r.team == Team::Blue ? -1.0 : 1.0;
-        EXPECT_GT(r.pos.x * side, c.field.center_circle_radius) << n;
+        EXPECT_GT(r.pos.x * side, c.markings.center_circle_radius) << n;
         EXPECT_LT(std::abs(r.pos.x), c.field.half_length());
         EXPECT_LT(std::abs(r.pos.y), c.field.half_width());
         EXPECT_NEAR(std::cos(r.heading), -side, 1e-9);  // facing the other half

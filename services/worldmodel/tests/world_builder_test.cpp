@@ -36,40 +36,47 @@ struct Frame {
   }
 };
 
+worldmodel::Settings settings(tiki_msg_TeamColor ours, bool defend_positive_x) {
+  worldmodel::Settings s;
+  s.our_color = ours;
+  s.default_defend_positive_x = defend_positive_x;
+  return s;
+}
+
 }  // namespace
 
 TEST(WorldBuilder, PublishesOncePerCycleOfLiveCameras) {
   worldmodel::WorldBuilder w({});
   EXPECT_TRUE(w.add_frame(*Frame(0, 1.000).s));   // the only camera known so far
-  w.build();
+  w.build(0);
   EXPECT_FALSE(w.add_frame(*Frame(1, 1.004).s));  // camera 0 has not sent again
   EXPECT_TRUE(w.add_frame(*Frame(0, 1.016).s));
-  w.build();
+  w.build(0);
   EXPECT_FALSE(w.add_frame(*Frame(0, 1.032).s));  // camera 1 is live and has not sent
   EXPECT_TRUE(w.add_frame(*Frame(1, 1.036).s));
-  w.build();
+  w.build(0);
   // Camera 1 falls silent: after the timeout, camera 0 alone completes a cycle.
   EXPECT_TRUE(w.add_frame(*Frame(0, 1.250).s));
 }
 
 TEST(WorldBuilder, FusesOverlappingCamerasAndSplitsTeams) {
-  worldmodel::WorldBuilder w({tiki_msg_TEAM_YELLOW, false, 0.1, 0.5, 0.3});
+  worldmodel::WorldBuilder w(settings(tiki_msg_TEAM_YELLOW, false));
   w.add_frame(*Frame(0, 2.0).robot(true, 3, 1.00, 0.0, 0.1).robot(false, 4, -2.0, 1.0, 0).ball(0.5, 0.5));
   w.add_frame(*Frame(1, 2.001).robot(true, 3, 1.02, 0.0, 0.1).ball(0.51, 0.5));
-  auto s = w.build();
+  auto s = w.build(0);
   ASSERT_EQ(view(s->ours).size(), 1u);    // we are yellow
   ASSERT_EQ(view(s->theirs).size(), 1u);
   EXPECT_EQ(view(s->ours)[0].id, 4);
-  EXPECT_NEAR(view(s->theirs)[0].pos.x, 1.01, 1e-9);
-  EXPECT_NEAR(s->ball.pos.x, 0.505, 1e-9);
+  EXPECT_NEAR(view(s->theirs)[0].pos.x, 1.01, 2e-3);
+  EXPECT_NEAR(s->ball.pos.x, 0.505, 2e-3);
   EXPECT_TRUE(s->ball.visible);
   EXPECT_EQ(s->frame_id, 1u);
 }
 
 TEST(WorldBuilder, MirrorsWhenWeDefendPositiveX) {
-  worldmodel::WorldBuilder w({tiki_msg_TEAM_BLUE, true, 0.1, 0.5, 0.3});
+  worldmodel::WorldBuilder w(settings(tiki_msg_TEAM_BLUE, true));
   w.add_frame(*Frame(0, 1.0).robot(true, 0, 4.0, 1.0, 0.0).ball(-1.0, 2.0));
-  auto s = w.build();
+  auto s = w.build(0);
   EXPECT_TRUE(s->flipped);
   ASSERT_EQ(view(s->ours).size(), 1u);
   EXPECT_DOUBLE_EQ(view(s->ours)[0].pos.x, -4.0);
@@ -81,22 +88,17 @@ TEST(WorldBuilder, MirrorsWhenWeDefendPositiveX) {
   r.we_defend_positive_x = false;
   w.set_referee(r);
   w.add_frame(*Frame(0, 1.016).robot(true, 0, 4.0, 1.0, 0.0));
-  EXPECT_FALSE(w.build()->flipped);
+  EXPECT_FALSE(w.build(0)->flipped);
 }
 
-TEST(WorldBuilder, VelocityFromMotionAndLostRobotsDropped) {
-  worldmodel::WorldBuilder w({tiki_msg_TEAM_BLUE, false, 0.1, 0.5, 1.0});
+TEST(WorldBuilder, LostRobotsAreKeptBrieflyThenDropped) {
+  worldmodel::WorldBuilder w(settings(tiki_msg_TEAM_BLUE, false));
   w.add_frame(*Frame(0, 1.0).robot(true, 2, 0.0, 0.0, 0.0));
-  w.build();
-  w.add_frame(*Frame(0, 1.1).robot(true, 2, 0.1, 0.0, 0.0));
-  auto s = w.build();
-  ASSERT_EQ(view(s->ours).size(), 1u);
-  EXPECT_NEAR(view(s->ours)[0].vel.x, 1.0, 1e-6);
-  // Not seen: kept (not visible) for keep_lost_s, then gone.
+  w.build(0);
   w.add_frame(*Frame(0, 1.3));
-  s = w.build();
+  auto s = w.build(0);
   ASSERT_EQ(view(s->ours).size(), 1u);
   EXPECT_FALSE(view(s->ours)[0].visible);
   w.add_frame(*Frame(0, 1.7));
-  EXPECT_TRUE(view(w.build()->ours).empty());
+  EXPECT_TRUE(view(w.build(0)->ours).empty());
 }

@@ -1,9 +1,11 @@
 // The simulated field: robots of both teams and one ball, advanced in fixed steps. SI units
-// throughout (m, s, rad, m/s, rad/s). Deliberately simple physics (a later issue deepens it):
-// robots track their commanded velocity under acceleration limits; the ball slides, then rolls,
-// with constant decelerations (the two-phase model the vision geometry announces), flies under
-// gravity after a chip; contacts are resolved by pushing circles apart. No randomness: the same
-// commands give the same world, step for step.
+// throughout (m, s, rad, m/s, rad/s). The physics are model/'s, with the parameters every other
+// process predicts with (deploy/config/physics.yaml): robots track their commanded velocity
+// under model::RobotParams' limits; on the ground the ball follows model::FlatBall's two phases
+// (slide, then roll) in closed form within each step, in the air model::ChipBall's flight and
+// hops (landings at their exact time inside a step); what model/ does not cover (contacts,
+// walls, dribbler, turning, the kicker) is the simulator's own, in SimRobotParams and
+// SimBallParams. No randomness: the same commands give the same world, step for step.
 #pragma once
 
 #include <cmath>
@@ -11,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "tiki/model/ball.hpp"
+#include "tiki/model/field.hpp"
+#include "tiki/model/robot.hpp"
 #include "tiki/model/vec2.hpp"
 
 namespace tiki::sim {
@@ -27,53 +32,37 @@ using model::wrap_angle;  // into [-pi, pi]
 
 enum class Division : std::uint8_t { A, B };
 
-// The playing field and its markings [m]. Sizes follow the league's rules per division.
-struct Field {
-  double length = 12.0;     // between the goal lines
-  double width = 9.0;       // between the touch lines
-  double goal_width = 1.8;  // between the posts
-  double goal_depth = 0.18;
-  double boundary_width = 0.3;  // from the touch/goal lines out to the walls
-  double defense_depth = 1.8;   // defense (penalty) area, from the goal line
-  double defense_width = 3.6;
+// The field's sizes are model/'s (playing area, goals, defense areas, boundary).
+using Field = model::Field;
+inline Field field_of(Division d) {
+  return d == Division::A ? Field::division_a() : Field::division_b();
+}
+// Where the walls stand, at the boundary's outer edge (the ball bounces there, robots stop there).
+inline double wall_x(const Field& f) { return f.half_length() + f.boundary; }
+inline double wall_y(const Field& f) { return f.half_width() + f.boundary; }
+
+// The markings the vision geometry describes and model::Field has no use for [m].
+struct FieldMarkings {
   double center_circle_radius = 0.5;
   double line_thickness = 0.01;
   double penalty_mark_distance = 8.0;  // from the goal centre
-
-  static Field division(Division d);
-  double half_length() const { return length / 2; }
-  double half_width() const { return width / 2; }
-  // Where the walls stand (the ball bounces there, robots stop there).
-  double wall_x() const { return half_length() + boundary_width; }
-  double wall_y() const { return half_width() + boundary_width; }
+  static FieldMarkings division(Division d);
 };
 
-// One struct of robot physics, shared by every robot.
-struct RobotParams {
-  double radius = 0.09;             // m
-  double height = 0.15;             // m; a ball higher than this flies over
-  double acc_max = 3.0;             // m/s^2, speeding up
-  double brake_max = 3.0;           // m/s^2, slowing down
-  double speed_max = 3.0;           // m/s
+// What only the simulator needs of a robot; its size and motion limits are model::RobotParams.
+struct SimRobotParams {
   double angular_acc_max = 30.0;    // rad/s^2
   double angular_speed_max = 10.0;  // rad/s
-  double kick_speed_max = 6.5;      // m/s; the rules' limit
+  // m/s the kicker reaches at most; 0: the ball's max_speed (the rules' limit, physics file).
+  double kick_speed_max = 0.0;
   double front_half_angle = 0.45;   // rad, half the angle of the flat front (dribbler, kicker)
   double contact_margin = 0.005;    // m, gap up to which the ball counts as touching the front
 };
 
-// One struct of ball physics (the same numbers go out in the vision geometry's ball models).
-struct BallParams {
-  double radius = 0.0215;         // m
-  double acc_slide = 3.0;         // m/s^2 (magnitude) while sliding after a kick
-  double acc_roll = 0.3;          // m/s^2 (magnitude) while rolling
-  double k_switch = 5.0 / 7.0;    // sliding turns to rolling below this share of the kick speed
+// What only the simulator needs of the ball; its motion is model::BallParams (the same numbers
+// go out as the vision geometry's ball models).
+struct SimBallParams {
   double wall_restitution = 0.5;  // share of the normal speed kept at a wall
-  double chip_damping_xy_first_hop = 0.75;
-  double chip_damping_xy_other_hops = 0.95;
-  double chip_damping_z = 0.5;
-  double gravity = 9.81;       // m/s^2
-  double min_hop_speed = 0.1;  // m/s; a bounce slower than this ends the hops
 };
 
 // What a robot was last told to do (it keeps doing it until told otherwise, as simulators do).
@@ -106,17 +95,27 @@ struct Ball {
   double vz = 0.0;            // m/s
   bool sliding = false;       // sliding phase of a flat kick (decelerates with acc_slide)
   double switch_speed = 0.0;  // m/s at which sliding becomes rolling
-  int hops = 0;               // bounces since the chip
+  int hops = 0;               // landings since the chip
   bool airborne() const { return z > 0.0 || vz > 0.0; }
 };
 
 struct WorldConfig {
-  Field field;
-  RobotParams robot;
-  BallParams ball;
+  Field field = Field::division_a();
+  FieldMarkings markings;
+  model::RobotParams robot;  // every robot of both teams (the physics file's "ours" class)
+  SimRobotParams robot_sim;
+  model::BallParams ball;
+  SimBallParams ball_sim;
   int robots_per_team = 6;
   double step_hz = 200.0;
   bool blue_on_positive_half = false;  // false: blue defends the -x goal
+
+  // A division's field and markings, with model/'s default physics.
+  static WorldConfig division(Division d);
+  // The speed a kick is clamped to.
+  double kick_speed_limit() const {
+    return robot_sim.kick_speed_max > 0 ? robot_sim.kick_speed_max : ball.max_speed;
+  }
 };
 
 class World {
@@ -154,6 +153,8 @@ class World {
   void keep_inside(Robot& r) const;
   void separate_robots();
   void move_ball();
+  void fly_ball(double& left);
+  void roll_ball(double left);
   void ball_walls();
   void ball_robots();
 

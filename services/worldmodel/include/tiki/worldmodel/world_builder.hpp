@@ -1,6 +1,6 @@
-// Camera frames -> one world state in our frame (we always attack +x). This first version fuses the
-// cameras' newest frames without a filter: robots seen by several cameras are averaged, velocities
-// are smoothed finite differences, and an object that vanishes is kept briefly.
+// Camera frames -> one world state in our frame (we always attack +x). Every camera's frame feeds
+// the filters (tracks.hpp) in capture-time order; a state is published once per vision cycle,
+// predicted to the moment of publishing. Robots and the ball not seen are kept briefly, then dropped.
 #pragma once
 
 #include <array>
@@ -9,6 +9,8 @@
 #include <optional>
 
 #include "tiki/common/dds.hpp"
+#include "tiki/model/ball.hpp"
+#include "tiki/worldmodel/tracks.hpp"
 
 namespace tiki::worldmodel {
 
@@ -17,53 +19,51 @@ using WorldSample = dds::Sample<tiki_msg_WorldState>;
 struct Settings {
   tiki_msg_TeamColor our_color = tiki_msg_TEAM_BLUE;
   bool default_defend_positive_x = false;  // until the referee says which half we defend
-  double camera_timeout_s = 0.1;  // a camera's frame older than this (vs the newest) is left out
+  double camera_timeout_s = 0.1;  // a camera silent this long no longer holds a cycle back
   double keep_lost_s = 0.5;       // a robot or ball not seen is kept this long, then dropped
-  double velocity_smoothing = 0.3;  // weight of the newest finite difference
+  double max_prediction_s = 0.1;  // the state is predicted at most this far past the newest frame
+  FilterSettings filter;
+  model::BallParams ball;
+  double robot_radius = 0.09;     // m, for holding the ball at a dribbler
 };
 
 class WorldBuilder {
  public:
   explicit WorldBuilder(Settings s) : settings_(s) {}
 
-  // Adds a camera frame. True when every live camera (one that sent within camera_timeout_s) has
-  // sent a frame since the last build(): the moment to publish, once per vision cycle.
+  // Adds a camera frame. True when every live camera has sent a frame since the last build():
+  // the moment to publish, once per vision cycle.
   bool add_frame(const tiki_msg_VisionFrame& f);
   void set_referee(const tiki_msg_RefereeState& r);
   void set_feedback(const tiki_msg_RobotFeedback& f);
+  void set_ball_params(const model::BallParams& b) { settings_.ball = b; }
 
-  // The state from the newest frames, in our frame.
-  WorldSample build();
+  // The state, in our frame, predicted to t_now (host clock; at most max_prediction_s past the
+  // newest frame).
+  WorldSample build(double t_now);
   bool flipped() const;
+  // Kicks detected since the start.
+  std::uint64_t kicks() const { return kicks_; }
 
  private:
-  struct Track {
-    tiki_msg_Vec2 pos{};
-    double orientation = 0;
-    tiki_msg_Vec2 vel{};
-    double angular_vel = 0;
-    double t_seen = -1e9;  // capture time it was last seen
-    double confidence = 0;
-    bool fresh = false;     // seen in the current frames
-  };
-  struct CameraFrame {
-    double t_capture = 0;
-    std::vector<tiki_msg_VisionBall> balls;
-    std::vector<tiki_msg_VisionRobot> blue, yellow;
+  struct Camera {
+    double t_capture = -1e9;
     bool used = false;  // sent since the last build()
   };
-  void update_robots(bool blue, double t);
-  void update_ball(double t);
-  void update_track(Track& tr, tiki_msg_Vec2 pos, double orientation, double t, double confidence);
+  void update_ball(const tiki_msg_VisionFrame& f);
+  double nearest_robot(Vec2 p, double t, int* team_id) const;
 
   Settings settings_;
-  std::map<std::uint32_t, CameraFrame> cameras_;
+  std::map<std::uint32_t, Camera> cameras_;
   std::optional<bool> referee_defend_positive_x_;
-  std::array<Track, 16> blue_{}, yellow_{};
-  Track ball_{};
+  std::array<RobotTrack, 16> blue_{}, yellow_{};
+  BallTrack ball_;
   std::array<bool, 16> ball_in_dribbler_{};
   double t_newest_ = -1e9;
   std::uint64_t frame_id_ = 0;
+  std::uint64_t kicks_ = 0;
+  int last_touch_ = -100;     // our id, -(their id + 1), -100 unknown (as BallState says)
+  double t_kick_ = 0, kick_speed_ = 0;
 };
 
 }  // namespace tiki::worldmodel
