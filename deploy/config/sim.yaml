@@ -30,6 +30,7 @@ geometry_period_s: 3                # s, default 3: simulated time between geome
 vision_position_noise_m: 0          # m, default 0: std. dev. of Gaussian noise on detected positions (live)
 vision_orientation_noise_rad: 0     # rad, default 0: std. dev. of Gaussian noise on robot headings (live)
 seed: 1                             # -, default 1: noise generator seed (same seed, same noise)
+truth_rate_hz: 100  # Hz, default 100: how often the ground truth goes out on sim/truth (simulated time)
 
 # --- Network (defaults stay on loopback) ---
 bind_address: 127.0.0.1             # IPv4, default 127.0.0.1: address the simulation-protocol ports listen on

@@ -15,6 +15,7 @@
 #include "tiki/common/service.hpp"
 #include "tiki/common/udp.hpp"
 #include "tiki/sim/protocol.hpp"
+#include "tiki/sim/truth.hpp"
 #include "tiki/sim/vision.hpp"
 #include "tiki/sim/world.hpp"
 
@@ -85,6 +86,8 @@ int main(int argc, char** argv) {
       cfg.add("vision_orientation_noise_rad", vc.orientation_noise, "rad",
               "standard deviation of Gaussian noise on detected robot headings", true);
   auto& seed = cfg.add("seed", 1, "-", "noise generator seed (same seed, same noise)");
+  auto& truth_hz = cfg.add("truth_rate_hz", 100.0, "Hz",
+                           "how often the ground truth goes out on sim/truth (simulated time)");
 
   auto& bind_address = cfg.add("bind_address", "127.0.0.1", "IPv4",
                                "address the simulation-protocol ports listen on");
@@ -188,6 +191,9 @@ int main(int argc, char** argv) {
     double owed = 0.0;
     double last = steady_s();
     const double tick = 1.0 / wc.step_hz;
+    tiki::dds::Writer<tiki_msg_SimTruth> truth(svc.participant(), tiki::topics::sim_truth);
+    double next_truth = 0.0;
+    const double truth_period = 1.0 / std::max(1.0, truth_hz());
     svc.loop().every(tick, [&] {
       const double now = steady_s();
       owed += (now - last) * protocol.simulation_speed();
@@ -200,6 +206,10 @@ int main(int argc, char** argv) {
           send_vision();
           next_vision += vision_period;
           if (next_vision < world.time()) next_vision = world.time() + vision_period;
+        }
+        if (world.time() + 1e-9 >= next_truth) {
+          truth.write(*tiki::sim::ground_truth(world, tiki::now_s()));
+          next_truth = world.time() + truth_period;
         }
         if (steady_s() > deadline) break;
       }

@@ -301,11 +301,13 @@ void World::ball_robots() {
         b.vel += n * closing;
         b.sliding = false;
       }
+      last_touch_ = {r.team, r.id};
     }
     if (b.airborne() || dist > reach + rs.contact_margin) continue;
     const double off_front = std::abs(wrap_angle(std::atan2(n.y, n.x) - r.heading));
     if (off_front > rs.front_half_angle) continue;
     r.ball_contact = true;
+    last_touch_ = {r.team, r.id};
     const RobotCommand& c = r.command;
     if (c.kick_speed > 0.0) {
       const double speed = std::min(c.kick_speed, config_.kick_speed_limit());
@@ -316,6 +318,8 @@ void World::ball_robots() {
       b.switch_speed = bp.k_switch * flat;
       b.hops = 0;
       ++kicks_;
+      last_kick_ = {r.team, r.id};
+      last_kick_speed_ = speed;
     } else if (c.dribbler > 0.0) {
       // Held at the front: kept touching, moving with the robot's body at the contact point.
       const Vec2 arm = n * reach;

@@ -56,6 +56,18 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
     }
   });
 
+  // Ground truth on sim/truth.
+  dds::Reader<tiki_msg_SimTruth> truth(participant, topics::sim_truth);
+  std::optional<tiki_msg_TruthBall> truth_ball;
+  std::size_t truth_robots = 0;
+  loop.on_data(truth, [&](std::vector<dds::Sample<tiki_msg_SimTruth>>& samples) {
+    for (auto& s : samples) {
+      if (!s.valid()) continue;
+      truth_ball = s->ball;
+      truth_robots = view(s->robots).size();
+    }
+  });
+
   // Vision: every frame, per camera; blue robot 0 and the ball as seen.
   UdpSocket vision = UdpSocket::multicast_receiver("224.5.23.2", 10020, "lo");
   std::map<std::uint32_t, std::vector<double>> frame_times;
@@ -174,6 +186,10 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
   RecordProperty("teleport_seen_us", static_cast<int>((steady_s() - replied) * 1e6));
   EXPECT_LT(steady_s() - replied, 0.1);  // in the next frames
   EXPECT_NEAR(last_ball_cam1->y, -2000.0F, 1.0F);
+  // The ground truth says the same, with every robot of both teams.
+  ASSERT_TRUE(loop.run_until([&] { return truth_ball && std::abs(truth_ball->pos.x - 1.0) < 1e-6; }, 2));
+  EXPECT_NEAR(truth_ball->pos.y, -2.0, 1e-6);
+  EXPECT_EQ(truth_robots, 12u);
 
   // A bad packet is answered with an error and the simulator carries on.
   const std::vector<std::uint8_t> garbage(8, 0xff);

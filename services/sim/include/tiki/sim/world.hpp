@@ -144,6 +144,14 @@ class World {
   bool remove_robot(Team team, int id);
   // Kicks so far (tests and the log).
   std::uint64_t kicks() const { return kicks_; }
+  // Who kicked last and how hard, and who touched the ball last (kick, dribble or push).
+  struct Touch {
+    Team team = Team::Blue;
+    int id = -1;  // -1: nobody yet
+  };
+  const Touch& last_kick() const { return last_kick_; }
+  double last_kick_speed() const { return last_kick_speed_; }
+  const Touch& last_touch() const { return last_touch_; }
 
   // The start formation: robot `index` of `count`, for a team on the given side.
   static Vec2 formation(const Field& field, int index, int count, bool positive_half);
@@ -163,6 +171,8 @@ class World {
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::uint64_t kicks_ = 0;
+  Touch last_kick_, last_touch_;
+  double last_kick_speed_ = 0.0;
   Ball ball_;
   std::vector<Robot> robots_;
 };
