@@ -122,3 +122,24 @@ TEST(RefereeDecoder, MalformedPacketsAreCountedAndDropped) {
   EXPECT_EQ(bad.count("unparsable packet"), 3u);
   EXPECT_TRUE(d.decode(good, 1.0, "gc"));
 }
+
+TEST(RefereeDecoder, BothColoursOnBothSides) {
+  BadInput bad("test");
+  for (bool blue_positive : {false, true}) {
+    for (auto color : {tiki_msg_TEAM_BLUE, tiki_msg_TEAM_YELLOW}) {
+      referee::Decoder d({color, false, 5.0}, bad);
+      auto r = packet(ssl::Referee::PREPARE_KICKOFF_BLUE, 1);
+      r.set_blue_team_on_positive_half(blue_positive);
+      auto s = d.decode(bytes(r), 1.0, "gc");
+      ASSERT_TRUE(s);
+      const bool blue = color == tiki_msg_TEAM_BLUE;
+      EXPECT_EQ((*s)->we_defend_positive_x, blue == blue_positive);
+      EXPECT_EQ((*s)->command, blue ? tiki_msg_CMD_OUR_KICKOFF_PREPARE : tiki_msg_CMD_THEIR_KICKOFF_PREPARE);
+      EXPECT_EQ(str((*s)->ours.name), blue ? "Blues" : "Yellows");
+      EXPECT_EQ((*s)->our_color, color);
+    }
+  }
+  // Without the field, the configured half holds.
+  referee::Decoder d({tiki_msg_TEAM_BLUE, true, 5.0}, bad);
+  EXPECT_TRUE((*d.decode(bytes(packet(ssl::Referee::STOP, 1)), 1.0, "gc"))->we_defend_positive_x);
+}
