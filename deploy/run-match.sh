@@ -6,5 +6,12 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-120}
 "$root/deploy/build.sh"
-exec "$root/deploy/netns-run.sh" "$root/build/bin/tiki-launch" "$root/deploy/stacks/match.yaml" \
-  --duration "$seconds" --log_dir "$root/build/logs/match"
+logs="$root/build/logs/match"
+rm -f "$logs/summary.json"
+"$root/deploy/netns-run.sh" "$root/build/bin/tiki-launch" "$root/deploy/stacks/match.yaml" \
+  --duration "$seconds" --log_dir "$logs"
+if [ -f "$logs/summary.json" ]; then
+  echo "match summary ($logs/summary.json):"
+  cat "$logs/summary.json"
+  echo
+fi

@@ -4,11 +4,11 @@ target_include_directories(skeleton_test PRIVATE ${CMAKE_SOURCE_DIR}/services/co
 target_compile_definitions(skeleton_test PRIVATE
   TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
-add_dependencies(skeleton_test tiki-launch tiki-sim tiki-vision tiki-referee tiki-worldmodel
+add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-skills tiki-radio)
 
 # Every service's configuration file loads and names only parameters the service knows.
-foreach(svc sim vision referee worldmodel passsearch decision skills radio topic)
+foreach(svc sim gc vision referee worldmodel passsearch decision skills radio topic)
   add_test(NAME config_file_${svc} COMMAND tiki-${svc} --print_config)
 endforeach()
 add_test(NAME config_file_launch COMMAND tiki-launch ${TIKI_DEPLOY_DIR}/stacks/match.yaml --print_config)

@@ -1,7 +1,8 @@
-// The walking skeleton, in a private network namespace: tiki-launch starts the match stack (tiki-sim
-// and two teams of seven processes on DDS domains 1 and 2). What a user checks:
+// The walking skeleton, in a private network namespace: tiki-launch starts the match stack (tiki-sim,
+// tiki-gc and two teams of seven processes on DDS domains 1 and 2). What a user checks:
 //  - every process reports system/status;
-//  - blue's robot nearest the ball drives to within 0.2 m of it, as the simulator sees it;
+//  - once the game controller starts the game, blue's robot nearest the ball drives to within
+//    0.2 m of it, as the simulator sees it;
 //  - a process killed is noticed (its status goes not-alive) and the launcher restarts it.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -77,7 +78,7 @@ TEST(Skeleton, MatchStackWalksRestartsAndReports) {
     }
   });
 
-  std::vector<std::string> expected = {"sim"};
+  std::vector<std::string> expected = {"sim", "gc"};
   for (const char* team : {"blue", "yellow"}) {
     for (const auto& p : kTeamProcesses) expected.push_back(std::string(team) + "-" + p);
   }

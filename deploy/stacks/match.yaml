@@ -1,11 +1,14 @@
-# A whole simulated match on one host: tiki-sim stands in for the field (domain 0), and the blue
-# and yellow stacks run on DDS domains 1 and 2, as independent as two teams at a venue.
-# Without a game controller both deciders play (play_without_referee).
+# A whole simulated match on one host: tiki-sim stands in for the field and tiki-gc for the game
+# controller (both on domain 0); the blue and yellow stacks run on DDS domains 1 and 2, as
+# independent as two teams at a venue. tiki-gc writes the match summary when the stack stops.
 name: match
 processes:
   - name: sim
     program: tiki-sim
     args: []
+  - name: gc
+    program: tiki-gc
+    args: ["--summary={log_dir}/summary.json"]
   # --- blue team, DDS domain 1 ------------------------------------------------------------
   - name: blue-vision
     program: tiki-vision
@@ -21,7 +24,7 @@ processes:
     args: ["--domain=1"]
   - name: blue-decision
     program: tiki-decision
-    args: ["--domain=1", "--play_without_referee=true"]
+    args: ["--domain=1"]
   - name: blue-skills
     program: tiki-skills
     args: ["--domain=1"]
@@ -43,7 +46,7 @@ processes:
     args: ["--domain=2"]
   - name: yellow-decision
     program: tiki-decision
-    args: ["--domain=2", "--play_without_referee=true"]
+    args: ["--domain=2"]
   - name: yellow-skills
     program: tiki-skills
     args: ["--domain=2"]

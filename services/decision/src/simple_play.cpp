@@ -11,7 +11,7 @@ using model::Vec2;
 
 namespace {
 
-constexpr double kStopSpeed = 1.5;      // m/s, the rule in STOP
+constexpr double kStopSpeed = 1.2;      // m/s: the rule allows 1.5 in STOP; keep a margin
 constexpr double kStopDistance = 0.65;  // m, 0.5 m from the ball plus a margin
 
 // Formation spots in our half, as fractions of the half-length and half-width (x < 0 is ours).

@@ -87,7 +87,14 @@ bool Supervisor::spawn(Proc& p, double now) {
   const ProcessSpec& s = *p.spec;
   std::vector<std::string> args;
   args.push_back(s.path);
-  args.insert(args.end(), s.args.begin(), s.args.end());
+  for (std::string a : s.args) {
+    // "{log_dir}" in an argument names the launcher's log folder (e.g. for a match summary).
+    for (auto at = a.find("{log_dir}"); at != std::string::npos; at = a.find("{log_dir}", at)) {
+      a.replace(at, 9, log_dir_);
+      at += log_dir_.size();
+    }
+    args.push_back(std::move(a));
+  }
   args.push_back("--instance=" + s.name);
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());

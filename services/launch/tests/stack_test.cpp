@@ -320,3 +320,17 @@ TEST(Supervisor, EnvironmentIsPassed) {
       5));
   sup.stop_all(1.0);
 }
+
+TEST(Supervisor, LogDirIsSubstitutedInArguments) {
+  TempDir dir;
+  // sh -c SCRIPT ARG0: the argument after the script becomes $0.
+  Stack s = sh_stack({{"where", "echo \"summary at $0\"; exec sleep 30"}});
+  s.processes[0].args.push_back("{log_dir}/summary.json");
+  Supervisor with_arg(s, dir.path);
+  with_arg.start_all(steady_s());
+  ASSERT_TRUE(tick_until(with_arg, [&] {
+    return read_file(dir.path + "/where.log").find("summary at " + dir.path + "/summary.json") !=
+           std::string::npos;
+  }, 5));
+  with_arg.stop_all(1.0);
+}
