@@ -1,5 +1,5 @@
 # tiki-worldmodel: vision/frame, game/referee, radio/feedback -> world/state.
-tiki_service(worldmodel SOURCES src/tracks.cpp src/world_builder.cpp LIBS tiki::common tiki::model)
+tiki_service(worldmodel SOURCES src/chip.cpp src/tracks.cpp src/world_builder.cpp LIBS tiki::common tiki::model)
 
 # Accuracy against the simulator's truth: a program, not a test (README: benchmarks).
 add_executable(worldmodel_bench bench/accuracy_bench.cpp)

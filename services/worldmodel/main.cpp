@@ -55,10 +55,11 @@ int main(int argc, char** argv) {
         spdlog::info("sides changed: league frame {}mirrored", flipped ? "" : "not ");
       }
     });
-    // The ball models the vision sends replace the configured ones.
+    // The camera positions, and the ball models the vision sends (they replace the configured ones).
     svc.loop().on_data(geometry, [&](auto& samples) {
       for (auto& g : samples) {
         if (!g.valid()) continue;
+        world.set_geometry(*g);
         tiki::model::BallParams b = phys.ball;
         tiki::apply_ball_models(b, g->ball_models);
         if (b.acc_slide != s.ball.acc_slide || b.acc_roll != s.ball.acc_roll ||

@@ -57,10 +57,12 @@ model::FlatBall motion(const BallTrack& b, const model::BallParams& ball) {
 }  // namespace
 
 Vec2 BallTrack::pos_at(double t_to, const model::BallParams& ball) const {
+  if (flying_at(t_to)) return flight->position(t_to - t_flight0);
   return motion(*this, ball).position(t_to - t);
 }
 
 Vec2 BallTrack::vel_at(double t_to, const model::BallParams& ball) const {
+  if (flying_at(t_to)) return flight->velocity(t_to - t_flight0);
   return motion(*this, ball).velocity(t_to - t);
 }
 
@@ -80,6 +82,7 @@ void BallTrack::predict_to(double t_to, const model::BallParams& ball, const Fil
 }
 
 void BallTrack::hold(Vec2 at, double t_now) {
+  flight.reset();
   x.reset(at.x, 0, 0.02, 0.1);
   y.reset(at.y, 0, 0.02, 0.1);
   sliding = false;
@@ -97,25 +100,40 @@ std::optional<Kick> BallTrack::measure(Vec2 z, double t_meas, double nearest_rob
     initialised = true;
     return std::nullopt;
   }
+  if (flight) {
+    if (flying_at(t_meas)) {  // in the air: the flight model holds; the detections were fitted
+      t_seen = std::max(t_seen, t_meas);
+      return std::nullopt;
+    }
+    // Landed and rolling: the ground filter takes over from the model's roll.
+    const double tau = t_meas - t_flight0;
+    const Vec2 p = flight->position(tau), v = flight->velocity(tau);
+    x.reset(p.x, v.x, 0.01, 0.2);
+    y.reset(p.y, v.y, 0.01, 0.2);
+    sliding = false;
+    t = t_meas;
+    flight.reset();
+  }
   const Vec2 before = pos();
   const double t_before = t;
   const double speed_before = vel().norm();
   predict_to(t_meas, ball, s);
   const double d = std::hypot(x.innovation(z.x), y.innovation(z.y));
+  // A kick: near a robot, the ball suddenly much faster than it was, beyond the noise.
+  const double dt = t_meas - t_before;
+  const Vec2 v_kick = dt > 1e-4 ? (z - before) / dt : Vec2{};
+  if (nearest_robot < s.kick_robot_distance && dt > 1e-4 && d > 4 * sp &&
+      v_kick.norm() > speed_before + s.kick_speed_jump && t_meas - t_kick > s.kick_refractory) {
+    // Start again from the kick, sliding until k_switch of its speed.
+    x.reset(z.x, v_kick.x, sp, 0.5);
+    y.reset(z.y, v_kick.y, sp, 0.5);
+    sliding = true;
+    switch_speed = ball.k_switch * v_kick.norm();
+    t = t_seen = t_kick = t_meas;
+    outliers = 0;
+    return Kick{t_meas, v_kick.norm(), before};
+  }
   if (outlier(x.nis(z.x, sp), y.nis(z.y, sp), d, s)) {
-    const double dt = t_meas - t_before;
-    const Vec2 v_kick = dt > 1e-4 ? (z - before) / dt : Vec2{};
-    if (nearest_robot < s.kick_robot_distance && dt > 1e-4 &&
-        v_kick.norm() > speed_before + s.kick_speed_jump) {
-      // A kick: start again from the kick, sliding until k_switch of its speed.
-      x.reset(z.x, v_kick.x, sp, 0.5);
-      y.reset(z.y, v_kick.y, sp, 0.5);
-      sliding = true;
-      switch_speed = ball.k_switch * v_kick.norm();
-      t = t_seen = t_meas;
-      outliers = 0;
-      return Kick{t_meas, v_kick.norm(), before};
-    }
     if (++outliers < s.outliers_to_reset) return std::nullopt;
     initialised = false;
     outliers = 0;

@@ -52,6 +52,16 @@ double WorldBuilder::nearest_robot(Vec2 p, double t, int* who) const {
   return best;
 }
 
+void WorldBuilder::set_geometry(const tiki_msg_FieldGeometry& g) {
+  for (const auto& c : view(g.cameras)) {
+    if (!c.has_derived_position || c.derived_z <= 0) continue;
+    Camera& cam = cameras_[c.camera_id];
+    cam.calibrated = true;
+    cam.position = {c.derived_x, c.derived_y};
+    cam.height = c.derived_z;
+  }
+}
+
 void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
   const auto balls = view(f.balls);
   if (balls.empty()) return;
@@ -76,7 +86,29 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
     last_touch_ = kicker;
     t_kick_ = kick->t;
     kick_speed_ = kick->speed;
+    // The kick happened between the last detection before it and this one.
+    fitting_ = true;
+    since_kick_.clear();
+    t_kick0_ = kick->t - 0.5 * (kick->t - ball_t_before_);
+    p_kick0_ = kick->pos;
   }
+  ball_t_before_ = f.t_capture;
+  if (!fitting_) return;
+  const Camera& cam = cameras_[f.camera_id];
+  since_kick_.push_back({f.t_capture, vec(pick->pos), pick->z, cam.calibrated, cam.position, cam.height});
+  // Fitted once there are enough detections to tell, and again with twice as many (a better flight).
+  if (since_kick_.size() != kChipFrames && since_kick_.size() != 2 * kChipFrames) return;
+  if (since_kick_.size() == 2 * kChipFrames) fitting_ = false;
+  const KickFit fit = fit_kick(since_kick_, t_kick0_, p_kick0_, bp, settings_.filter.ball_sigma_pos);
+  if (!fit.chip) {
+    fitting_ = false;
+    return;
+  }
+  if (!ball_.flight) chips_++;
+  const double speed = std::hypot(fit.speed_xy, fit.speed_z);
+  ball_.start_flight(model::ChipBall::kick(bp, p_kick0_, speed, std::atan2(fit.speed_z, fit.speed_xy),
+                                           fit.direction),
+                     t_kick0_);
 }
 
 void WorldBuilder::set_referee(const tiki_msg_RefereeState& r) {
@@ -144,6 +176,11 @@ WorldSample WorldBuilder::build(double t_now) {
   if (ball_.initialised && t - ball_.t_seen < settings_.keep_lost_s) {
     w->ball.pos = fpos(ball_.pos_at(t, bp));
     w->ball.vel = fpos(ball_.vel_at(t, bp));
+    w->ball.z = ball_.height_at(t);
+    if (ball_.flying_at(t)) {
+      const double e = 1e-3;
+      w->ball.vz = (ball_.height_at(t + e) - ball_.height_at(t - e)) / (2 * e);
+    }
     w->ball.visible = t_newest_ - ball_.t_seen < 0.05;
     w->ball.confidence = 1.0;
   }

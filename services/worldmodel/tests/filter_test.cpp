@@ -229,3 +229,65 @@ TEST(BallFilter, PicksTheCandidateItTracksAndHoldsABallInTheDribbler) {
   EXPECT_NEAR(s->ball.pos.y, 2.0, 0.01);
   EXPECT_TRUE(view(s->ours)[0].has_ball);
 }
+
+namespace {
+
+// A kick by robot 5 standing behind the ball at the origin; the detections as a camera at (cx, cy)
+// 4 m up reports them: a ball in the air lands on the ground plane along the camera's ray (unless
+// the vision reports the height: simulators).
+struct KickScene {
+  worldmodel::WorldBuilder w{{}};
+  Noise noise;
+  double t = 0;
+  Vec2 camera{1.5, 1.0};
+  explicit KickScene(bool calibrated) {
+    dds::Sample<tiki_msg_FieldGeometry> g(&tiki_msg_FieldGeometry_desc);
+    tiki_msg_CameraCalibration c{};
+    c.camera_id = 0;
+    c.has_derived_position = calibrated;
+    c.derived_x = camera.x;
+    c.derived_y = camera.y;
+    c.derived_z = 4.0;
+    push(g->cameras, c);
+    w.set_geometry(*g);
+    for (; t < 0.5; t += kDt) see({noise(), noise()}, 0, false);
+  }
+  void see(Vec2 p, double z, bool report_z) {
+    auto f = frame(0, t);
+    add_robot(f, 5, {-0.12, 0}, 0);
+    const Vec2 seen = report_z ? p : camera + (p - camera) * (4.0 / (4.0 - z));
+    add_ball(f, {seen.x + noise(), seen.y + noise()});
+    if (report_z) view_mut(f->balls)[0].z = z;
+    w.add_frame(*f);
+  }
+};
+
+}  // namespace
+
+TEST(BallFilter, AChipIsToldFromAFlatKickAndItsFlightFollowed) {
+  // 4 m/s at 45 degrees towards +x: in the air for 0.58 s, up to 0.41 m.
+  for (bool report_z : {false, true}) {
+    KickScene s(true);
+    const double t_kick = s.t - kDt / 2;
+    const auto chip = model::ChipBall::kick(kBall, {0, 0}, 4.0, std::numbers::pi / 4, 0.0);
+    tiki_msg_BallState ball{};
+    for (int k = 0; k < 20; ++k, s.t += kDt) {
+      const double tau = s.t - t_kick;
+      s.see(chip.position(tau), chip.height(tau), report_z);
+      ball = s.w.build(s.t)->ball;
+    }
+    EXPECT_EQ(s.w.kicks(), 1u) << report_z;
+    ASSERT_EQ(s.w.chips(), 1u) << report_z;
+    // Mid-flight, the state knows the ball's height and where it really is.
+    const double tau = s.t - kDt - t_kick;
+    EXPECT_NEAR(ball.z, chip.height(tau), 0.05) << report_z;
+    EXPECT_NEAR(ball.pos.x, chip.position(tau).x, 0.05) << report_z;
+  }
+  // A flat kick is not a chip.
+  KickScene s(true);
+  const double t_kick = s.t - kDt / 2;
+  const auto flat = model::FlatBall::kick(kBall, {0, 0}, 4.0, 0.0);
+  for (int k = 0; k < 20; ++k, s.t += kDt) s.see(flat.position(s.t - t_kick), 0, false);
+  EXPECT_EQ(s.w.kicks(), 1u);
+  EXPECT_EQ(s.w.chips(), 0u);
+}

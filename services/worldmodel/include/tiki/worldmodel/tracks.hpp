@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "tiki/model/ball.hpp"
+#include "tiki/model/ball_chip.hpp"
 #include "tiki/model/vec2.hpp"
 #include "tiki/worldmodel/kalman.hpp"
 
@@ -26,6 +27,8 @@ struct FilterSettings {
   int outliers_to_reset = 4;          // this many outliers in a row: an id swap or a teleport; reset
   double kick_speed_jump = 1.0;       // m/s: a ball this much faster than predicted near a robot is kicked
   double kick_robot_distance = 0.3;   // m from a robot's centre
+  double kick_refractory = 0.2;       // s after a kick in which no new kick is seen (a chip rising
+                                      // seems to speed up through the camera)
 };
 
 struct RobotTrack {
@@ -51,7 +54,7 @@ struct Kick {
 
 struct BallTrack {
   Kalman1D x, y;
-  double t = -1e9, t_seen = -1e9;
+  double t = -1e9, t_seen = -1e9, t_kick = -1e9;
   bool sliding = false;     // after a kick, until the speed falls to switch_speed; rolling otherwise
   double switch_speed = 0;  // m/s
   int outliers = 0;
@@ -69,6 +72,16 @@ struct BallTrack {
   Vec2 vel() const { return {x.v, y.v}; }
   // Holds the ball at a point (in a dribbler), at rest.
   void hold(Vec2 at, double t_now);
+
+  // A chip detected after the fact: from t0 the ball flies as the model says until it rolls.
+  void start_flight(const model::ChipBall& chip, double t0) {
+    flight = chip;
+    t_flight0 = t0;
+  }
+  bool flying_at(double t_at) const { return flight && t_at - t_flight0 < flight->t_roll; }
+  double height_at(double t_at) const { return flying_at(t_at) ? flight->height(t_at - t_flight0) : 0.0; }
+  std::optional<model::ChipBall> flight;
+  double t_flight0 = 0;
 };
 
 }  // namespace tiki::worldmodel

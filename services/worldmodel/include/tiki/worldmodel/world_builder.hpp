@@ -10,6 +10,7 @@
 
 #include "tiki/common/dds.hpp"
 #include "tiki/model/ball.hpp"
+#include "tiki/worldmodel/chip.hpp"
 #include "tiki/worldmodel/tracks.hpp"
 
 namespace tiki::worldmodel {
@@ -37,18 +38,24 @@ class WorldBuilder {
   void set_referee(const tiki_msg_RefereeState& r);
   void set_feedback(const tiki_msg_RobotFeedback& f);
   void set_ball_params(const model::BallParams& b) { settings_.ball = b; }
+  // The cameras' positions (calibration), for seeing a ball in the air as the cameras do.
+  void set_geometry(const tiki_msg_FieldGeometry& g);
 
   // The state, in our frame, predicted to t_now (host clock; at most max_prediction_s past the
   // newest frame).
   WorldSample build(double t_now);
   bool flipped() const;
-  // Kicks detected since the start.
+  // Kicks detected since the start, and how many of them were chips.
   std::uint64_t kicks() const { return kicks_; }
+  std::uint64_t chips() const { return chips_; }
 
  private:
   struct Camera {
     double t_capture = -1e9;
     bool used = false;  // sent since the last build()
+    bool calibrated = false;
+    Vec2 position;      // m, from the calibration
+    double height = 0;  // m
   };
   void update_ball(const tiki_msg_VisionFrame& f);
   double nearest_robot(Vec2 p, double t, int* team_id) const;
@@ -61,7 +68,14 @@ class WorldBuilder {
   std::array<bool, 16> ball_in_dribbler_{};
   double t_newest_ = -1e9;
   std::uint64_t frame_id_ = 0;
-  std::uint64_t kicks_ = 0;
+  std::uint64_t kicks_ = 0, chips_ = 0;
+  // Detections since the last kick, until they tell a chip from a flat kick.
+  std::vector<Observation> since_kick_;
+  bool fitting_ = false;
+  double ball_t_before_ = 0;  // capture time of the ball's previous detection
+  static constexpr std::size_t kChipFrames = 8;  // detections fitted after a kick
+  double t_kick0_ = 0;
+  Vec2 p_kick0_;
   int last_touch_ = -100;     // our id, -(their id + 1), -100 unknown (as BallState says)
   double t_kick_ = 0, kick_speed_ = 0;
 };
