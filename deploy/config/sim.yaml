@@ -19,7 +19,14 @@ robot_angular_acc_radps2: 30        # rad/s^2, default 30: robot angular acceler
 robot_angular_speed_max_radps: 10   # rad/s, default 10: robot angular speed limit
 kick_speed_max_mps: 0               # m/s, default 0: kick speeds are clamped here; 0: the physics file's ball max_speed (the rules' limit)
 robot_front_half_angle_rad: 0.45    # rad, default 0.45: half the angle of the robot's front (dribbler, kicker) seen from its centre
-ball_wall_restitution: 0.5          # -, default 0.5: share of its speed towards a wall the ball keeps after bouncing
+ball_wall_restitution: 0.5          # -, default 0.5: share of its speed towards a wall the ball keeps after bouncing (also off a goal's posts and outside)
+command_latency_s: 0                # s, default 0: robot command latency: a command takes effect this long (simulated time) after it arrived
+
+# --- Goals (width and depth are the division's) ---
+goal_restitution: 0.02              # -, default 0.02: share of its speed towards a goal's inside wall the ball keeps (the goal's damping material): a ball shot in stays in
+goal_friction: 0.5                  # -, default 0.5: share of its speed along a goal's inside wall the ball loses there (0..1)
+goal_wall_thickness_m: 0.02         # m, default 0.02: thickness of the goals' back and side walls (and posts)
+goal_height_m: 0.155                # m, default 0.155: height of the goals' walls: a ball above it flies over
 
 # --- Vision ---
 camera_count: 4                     # -, default 4: cameras, 1..8 (4: quadrants numbered as grSim does)
@@ -29,7 +36,9 @@ vision_rate_hz: 60                  # Hz, default 60: frames per simulated secon
 geometry_period_s: 3                # s, default 3: simulated time between geometry packets
 vision_position_noise_m: 0          # m, default 0: std. dev. of Gaussian noise on detected positions (live)
 vision_orientation_noise_rad: 0     # rad, default 0: std. dev. of Gaussian noise on robot headings (live)
-seed: 1                             # -, default 1: noise generator seed (same seed, same noise)
+vision_latency_s: 0                 # s, default 0: vision latency: packets leave this long (simulated time) after their capture time; t_sent says so, t_capture stays the capture
+vision_missed_detection: 0          # -, default 0: probability (0..1) that an object is missing from one camera's frame, drawn per object and camera (live)
+seed: 1                             # -, default 1: noise and missed-detection generator seed (same seed, same frames)
 truth_rate_hz: 100  # Hz, default 100: how often the ground truth goes out on sim/truth (simulated time)
 
 # --- Network (defaults stay on loopback) ---
@@ -37,6 +46,7 @@ bind_address: 127.0.0.1             # IPv4, default 127.0.0.1: address the simul
 control_port: 10300                 # -, default 10300: simulator control (SimulatorCommand)
 blue_port: 10301                    # -, default 10301: blue robot control (RobotControl)
 yellow_port: 10302                  # -, default 10302: yellow robot control (RobotControl)
+grsim_port: 20011                   # -, default 20011: grSim's legacy commands and replacement (grSim_Packet)
 vision_address: 224.5.23.2          # IPv4, default 224.5.23.2: vision multicast group
 vision_port: 10020                  # -, default 10020: vision multicast port (simulators use 10020)
 vision_interface: lo                # -, default lo: interface vision is sent on

@@ -68,7 +68,23 @@ int main(int argc, char** argv) {
       cfg.add("robot_front_half_angle_rad", rp.front_half_angle, "rad",
               "half the angle of the robot's front (dribbler, kicker) seen from its centre");
   auto& ball_wall = cfg.add("ball_wall_restitution", bp.wall_restitution, "-",
-                            "share of its speed towards a wall the ball keeps after bouncing");
+                            "share of its speed towards a wall the ball keeps after bouncing "
+                            "(also off a goal's posts and outside)");
+  const sim::GoalParams gp;
+  auto& goal_restitution =
+      cfg.add("goal_restitution", bp.goal_restitution, "-",
+              "share of its speed towards a goal's inside wall the ball keeps (the goal's "
+              "damping material): a ball shot in stays in");
+  auto& goal_friction =
+      cfg.add("goal_friction", bp.goal_friction, "-",
+              "share of its speed along a goal's inside wall the ball loses there (0..1)");
+  auto& goal_thickness = cfg.add("goal_wall_thickness_m", gp.wall_thickness, "m",
+                                 "thickness of the goals' back and side walls (and posts)");
+  auto& goal_height = cfg.add("goal_height_m", gp.height, "m",
+                              "height of the goals' walls: a ball above it flies over");
+  auto& command_latency = cfg.add("command_latency_s", 0.0, "s",
+                                  "robot command latency: a command takes effect this long "
+                                  "(simulated time) after it arrived");
 
   auto& cameras = cfg.add("camera_count", vc.camera_count, "-",
                           "cameras (1..8; 4: quadrants in grSim's numbering)");
@@ -85,7 +101,15 @@ int main(int argc, char** argv) {
   auto& ori_noise =
       cfg.add("vision_orientation_noise_rad", vc.orientation_noise, "rad",
               "standard deviation of Gaussian noise on detected robot headings", true);
-  auto& seed = cfg.add("seed", 1, "-", "noise generator seed (same seed, same noise)");
+  auto& vision_latency = cfg.add("vision_latency_s", vc.latency, "s",
+                                 "vision latency: packets leave this long (simulated time) after "
+                                 "their capture time; t_sent says so, t_capture stays the capture");
+  auto& missed = cfg.add("vision_missed_detection", vc.missed_detection, "-",
+                         "probability (0..1) that an object is missing from one camera's frame, "
+                         "drawn per object and camera",
+                         true);
+  auto& seed = cfg.add("seed", 1, "-",
+                       "noise and missed-detection generator seed (same seed, same frames)");
   auto& truth_hz = cfg.add("truth_rate_hz", 100.0, "Hz",
                            "how often the ground truth goes out on sim/truth (simulated time)");
 
@@ -94,6 +118,8 @@ int main(int argc, char** argv) {
   auto& control_port = cfg.add("control_port", 10300, "-", "simulator control (SimulatorCommand)");
   auto& blue_port = cfg.add("blue_port", 10301, "-", "blue robot control (RobotControl)");
   auto& yellow_port = cfg.add("yellow_port", 10302, "-", "yellow robot control (RobotControl)");
+  auto& grsim_port =
+      cfg.add("grsim_port", 20011, "-", "grSim's legacy commands and replacement (grSim_Packet)");
   auto& vision_address = cfg.add("vision_address", "224.5.23.2", "IPv4", "vision multicast group");
   auto& vision_port = cfg.add("vision_port", 10020, "-", "vision multicast port");
   auto& vision_interface = cfg.add("vision_interface", "lo", "-", "interface vision is sent on");
@@ -118,6 +144,11 @@ int main(int argc, char** argv) {
     wc.robot_sim.kick_speed_max = kick_max();
     wc.robot_sim.front_half_angle = front_angle();
     wc.ball_sim.wall_restitution = ball_wall();
+    wc.ball_sim.goal_restitution = goal_restitution();
+    wc.ball_sim.goal_friction = goal_friction();
+    wc.goal.wall_thickness = goal_thickness();
+    wc.goal.height = goal_height();
+    wc.command_latency = command_latency();
     if (!(vision_hz() > 0)) throw std::invalid_argument("vision_rate_hz must be positive");
     if (!(speed0() >= 0 && speed0() <= sim::kMaxSimulationSpeed)) {
       throw std::invalid_argument("simulation_speed must be 0..100");
@@ -130,20 +161,31 @@ int main(int argc, char** argv) {
     vcfg.geometry_period = geometry_period();
     vcfg.position_noise = pos_noise();
     vcfg.orientation_noise = ori_noise();
+    vcfg.latency = vision_latency();
+    vcfg.missed_detection = missed();
     vcfg.seed = static_cast<std::uint64_t>(seed());
 
     sim::World world(wc);
     sim::VisionBuilder vision(wc, vcfg);
+    sim::VisionDelay vision_delay(vcfg.latency);
     BadInput bad("sim");
     sim::Protocol protocol(world, bad);
     protocol.set_simulation_speed(speed0());
     cfg.on_change("vision_position_noise_m", [&] { vision.set_noise(pos_noise(), ori_noise()); });
     cfg.on_change("vision_orientation_noise_rad",
                   [&] { vision.set_noise(pos_noise(), ori_noise()); });
+    cfg.on_change("vision_missed_detection", [&] {
+      try {
+        vision.set_missed_detection(missed());
+      } catch (const std::invalid_argument& e) {
+        spdlog::warn("vision_missed_detection {} refused: {}", missed(), e.what());
+      }
+    });
 
     UdpSocket control = UdpSocket::bound(bind_address(), port_of(control_port(), "control_port"));
     UdpSocket blue = UdpSocket::bound(bind_address(), port_of(blue_port(), "blue_port"));
     UdpSocket yellow = UdpSocket::bound(bind_address(), port_of(yellow_port(), "yellow_port"));
+    UdpSocket grsim = UdpSocket::bound(bind_address(), port_of(grsim_port(), "grsim_port"));
     UdpSocket vision_out = UdpSocket::multicast_sender(vision_interface());
     const sockaddr_in vision_to =
         Endpoint{vision_address(), port_of(vision_port(), "vision_port")}.sockaddr();
@@ -166,14 +208,20 @@ int main(int argc, char** argv) {
         sock.send_to(encode(protocol.robot_control(team, bytes)), from);
       });
     };
+    svc.loop().on_datagram(grsim.fd(),
+                           [&](std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
+                             note_peer("grSim commands", from);
+                             protocol.grsim_packet(bytes);
+                           });
     team_port(sim::Team::Blue, blue);
     team_port(sim::Team::Yellow, yellow);
 
     const double vision_period = 1.0 / vision_hz();
     double next_vision = 0.0;  // simulation time of the next frame
     bool send_failing = false;
+    // Frames wait in vision_delay for the vision latency; sent once due.
     auto send_vision = [&] {
-      for (const auto& packet : vision.frame(world)) {
+      for (const auto& packet : vision_delay.due(world.time())) {
         const bool ok = vision_out.send_to(encode(packet), vision_to);
         if (ok == send_failing) {
           if (ok)
@@ -203,10 +251,11 @@ int main(int argc, char** argv) {
         world.step();
         owed -= world.dt();
         if (world.time() + 1e-9 >= next_vision) {
-          send_vision();
+          vision_delay.push(world.time(), vision.frame(world));
           next_vision += vision_period;
           if (next_vision < world.time()) next_vision = world.time() + vision_period;
         }
+        send_vision();
         if (world.time() + 1e-9 >= next_truth) {
           truth.write(*tiki::sim::ground_truth(world, tiki::now_s()));
           next_truth = world.time() + truth_period;
@@ -225,11 +274,12 @@ int main(int argc, char** argv) {
 
     spdlog::info(
         "division {} field, {} robots a team, {} Hz steps, physics {}; control {}:{}, blue {}, "
-        "yellow {}; vision {}:{} on {} at {} Hz from {} cameras",
+        "yellow {}, grSim {}; vision {}:{} on {} at {} Hz from {} cameras, latency {} s, "
+        "missed {}; command latency {} s",
         division(), wc.robots_per_team, wc.step_hz, physics(), bind_address(), control_port(),
-        blue_port(),
-        yellow_port(), vision_address(), vision_port(), vision_interface(), vision_hz(),
-        vision.cameras().size());
+        blue_port(), yellow_port(), grsim_port(), vision_address(), vision_port(),
+        vision_interface(), vision_hz(), vision.cameras().size(), vcfg.latency,
+        vcfg.missed_detection, wc.command_latency);
     svc.run();
     spdlog::info("simulated {:.1f} s in {} steps, {} kicks, {} bad inputs", world.time(),
                  world.steps(), world.kicks(), bad.total());

@@ -72,7 +72,7 @@ bool Protocol::apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlRe
   if (robot == nullptr)
     return refuse("unknown robot", error_code::kUnknownRobot, "not on the field");
 
-  RobotCommand c = robot->command;
+  RobotCommand c = robot->latest_command();
   if (in.has_move_command()) {
     const auto& m = in.move_command();
     switch (m.command_case()) {
@@ -125,7 +125,7 @@ bool Protocol::apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlRe
   c.kick_speed = in.kick_speed();
   c.kick_angle = in.kick_angle() * kDegToRad;
   c.dribbler = in.dribbler_speed() * kRpmToRadPerS;
-  robot->command = c;
+  world_.command(*robot, c);
   return true;
 }
 
@@ -245,6 +245,113 @@ void Protocol::teleport_robot(const ssl::TeleportRobot& t, ssl::SimulatorRespons
   robot->vel = {t.v_x(), t.v_y()};
   robot->angular = t.v_angular();
   spdlog::debug("{} teleported to ({:.3f}, {:.3f}) m", who, pos.x, pos.y);
+}
+
+void Protocol::grsim_packet(std::span<const std::uint8_t> bytes) {
+  ssl::grSim_Packet msg;
+  if (!decode(msg, bytes)) {
+    bad_.drop("undecodable grSim packet", fmt::format("{} bytes are no grSim_Packet", bytes.size()));
+    return;
+  }
+  if (msg.has_commands()) {
+    const Team team = msg.commands().isteamyellow() ? Team::Yellow : Team::Blue;
+    for (const auto& c : msg.commands().robot_commands()) grsim_command(team, c);
+  }
+  if (msg.has_replacement()) {
+    const auto& r = msg.replacement();
+    if (r.has_ball()) grsim_ball(r.ball());
+    for (const auto& robot : r.robots()) grsim_robot(robot);
+  }
+}
+
+void Protocol::grsim_command(Team team, const ssl::grSim_Robot_Command& in) {
+  const std::string who = fmt::format("grSim {} robot {}", team_name(team), in.id());
+  Robot* robot = in.id() < static_cast<std::uint32_t>(kMaxRobotsPerTeam)
+                     ? world_.find(team, static_cast<int>(in.id()))
+                     : nullptr;
+  if (robot == nullptr) return bad_.drop("unknown robot", who + ": not on the field");
+  if (in.wheelsspeed()) {
+    return bad_.drop("unsupported command", who + ": wheel speeds are not simulated");
+  }
+  if (!finite({in.veltangent(), in.velnormal(), in.velangular(), in.kickspeedx(),
+               in.kickspeedz()})) {
+    return bad_.drop("invalid command", who + ": a value is not finite");
+  }
+  if (in.kickspeedx() < 0 || in.kickspeedz() < 0) {
+    return bad_.drop("invalid command", fmt::format("{}: negative kick speed ({}, {}) m/s", who,
+                                                    in.kickspeedx(), in.kickspeedz()));
+  }
+  RobotCommand c;
+  c.frame = RobotCommand::Frame::Local;
+  c.v1 = in.veltangent();
+  c.v2 = in.velnormal();
+  c.angular = in.velangular();
+  // Flat and upward speeds: a chip when it goes up, at the angle they make.
+  c.kick_speed = std::hypot(in.kickspeedx(), in.kickspeedz());
+  c.kick_angle = in.kickspeedz() > 0 ? std::atan2(in.kickspeedz(), in.kickspeedx()) : 0.0;
+  c.dribbler = in.spinner() ? kGrSimDribbler : 0.0;
+  world_.command(*robot, c);
+}
+
+void Protocol::grsim_ball(const ssl::grSim_BallReplacement& in) {
+  if (!std::isfinite(in.x()) || !std::isfinite(in.y()) || !std::isfinite(in.vx()) ||
+      !std::isfinite(in.vy())) {
+    return bad_.drop("invalid teleport", "grSim ball: a value is not finite");
+  }
+  const Field& f = world_.config().field;
+  const double r = world_.config().ball.radius;
+  Ball b = world_.ball();
+  if (in.has_x()) b.pos.x = in.x();
+  if (in.has_y()) b.pos.y = in.y();
+  if (std::abs(b.pos.x) > wall_x(f) - r || std::abs(b.pos.y) > wall_y(f) - r) {
+    return bad_.drop("invalid teleport", fmt::format("grSim ball: ({:.3f}, {:.3f}) m is outside "
+                                                     "the walls",
+                                                     b.pos.x, b.pos.y));
+  }
+  // On the ground, rolling at the given velocity (unset: still), as grSim places it.
+  b.z = 0.0;
+  b.vz = 0.0;
+  b.vel = {in.vx(), in.vy()};
+  b.hops = 0;
+  b.sliding = false;
+  world_.set_ball(b);
+  spdlog::debug("grSim: ball placed at ({:.3f}, {:.3f}) m", b.pos.x, b.pos.y);
+}
+
+void Protocol::grsim_robot(const ssl::grSim_RobotReplacement& in) {
+  const Team team = in.yellowteam() ? Team::Yellow : Team::Blue;
+  const std::string who = fmt::format("grSim {} robot {}", team_name(team), in.id());
+  if (in.id() >= static_cast<std::uint32_t>(kMaxRobotsPerTeam)) {
+    return bad_.drop("invalid teleport",
+                     fmt::format("{}: robot ids are 0..{}", who, kMaxRobotsPerTeam - 1));
+  }
+  const int id = static_cast<int>(in.id());
+  if (in.has_turnon() && !in.turnon()) {
+    if (world_.remove_robot(team, id)) spdlog::info("{} removed", who);
+    return;
+  }
+  if (!std::isfinite(in.x()) || !std::isfinite(in.y()) || !std::isfinite(in.dir())) {
+    return bad_.drop("invalid teleport", who + ": a value is not finite");
+  }
+  const Field& f = world_.config().field;
+  const double radius = world_.config().robot.radius;
+  const Vec2 pos{in.x(), in.y()};
+  if (std::abs(pos.x) > wall_x(f) - radius || std::abs(pos.y) > wall_y(f) - radius) {
+    return bad_.drop("invalid teleport", fmt::format("{}: ({:.3f}, {:.3f}) m is outside the walls",
+                                                     who, pos.x, pos.y));
+  }
+  const double heading = in.dir() * kDegToRad;
+  Robot* robot = world_.find(team, id);
+  if (robot == nullptr) {
+    world_.add_robot(team, id, pos, heading);
+    spdlog::info("{} added at ({:.3f}, {:.3f}) m", who, pos.x, pos.y);
+    return;
+  }
+  robot->pos = pos;
+  robot->heading = wrap_angle(heading);
+  robot->vel = {};
+  robot->angular = 0.0;
+  spdlog::debug("{} placed at ({:.3f}, {:.3f}) m", who, pos.x, pos.y);
 }
 
 }  // namespace tiki::sim

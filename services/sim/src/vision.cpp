@@ -85,7 +85,37 @@ VisionBuilder::VisionBuilder(const WorldConfig& world, const VisionConfig& confi
       config_(config),
       cameras_(make_cameras(world.field, config)),
       frame_numbers_(cameras_.size(), 0),
-      rng_(config.seed) {}
+      rng_(config.seed),
+      miss_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL) {
+  if (!(config_.latency >= 0)) throw std::invalid_argument("vision latency must not be negative");
+  set_missed_detection(config_.missed_detection);
+}
+
+void VisionBuilder::set_missed_detection(double probability) {
+  if (!(probability >= 0 && probability <= 1)) {
+    throw std::invalid_argument("missed detection probability must be in [0, 1]");
+  }
+  config_.missed_detection = probability;
+}
+
+bool VisionBuilder::missed() {
+  // No draw when off, so a sim without misses sees the same frames as before.
+  if (config_.missed_detection <= 0) return false;
+  return std::bernoulli_distribution(config_.missed_detection)(miss_rng_);
+}
+
+void VisionDelay::push(double t_capture, std::vector<ssl::SSL_WrapperPacket> packets) {
+  held_.emplace_back(t_capture + latency_, std::move(packets));
+}
+
+std::vector<ssl::SSL_WrapperPacket> VisionDelay::due(double now) {
+  std::vector<ssl::SSL_WrapperPacket> out;
+  while (!held_.empty() && held_.front().first <= now + 1e-9) {
+    for (auto& p : held_.front().second) out.push_back(std::move(p));
+    held_.pop_front();
+  }
+  return out;
+}
 
 void VisionBuilder::set_noise(double position_m, double orientation_rad) {
   config_.position_noise = std::max(0.0, position_m);
@@ -197,9 +227,9 @@ std::vector<ssl::SSL_WrapperPacket> VisionBuilder::frame(const World& world) {
     auto* d = packets[k].mutable_detection();
     d->set_frame_number(frame_numbers_[k]++);
     d->set_t_capture(t);
-    d->set_t_sent(t);
+    d->set_t_sent(t + config_.latency);
     d->set_camera_id(cam.id);
-    if (cam.sees(ball.pos)) {
+    if (cam.sees(ball.pos) && !missed()) {
       const Vec2 p = ball.pos + Vec2{noise(config_.position_noise), noise(config_.position_noise)};
       auto* b = d->add_balls();
       b->set_confidence(1.0F);
@@ -211,7 +241,7 @@ std::vector<ssl::SSL_WrapperPacket> VisionBuilder::frame(const World& world) {
       b->set_pixel_y(static_cast<float>(px.y));
     }
     for (const Robot& r : world.robots()) {
-      if (!cam.sees(r.pos)) continue;
+      if (!cam.sees(r.pos) || missed()) continue;
       auto* out = r.team == Team::Blue ? d->add_robots_blue() : d->add_robots_yellow();
       const Vec2 p = r.pos + Vec2{noise(config_.position_noise), noise(config_.position_noise)};
       out->set_confidence(1.0F);

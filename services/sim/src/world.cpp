@@ -26,7 +26,17 @@ Vec2 normal_between(Vec2 a, Vec2 b, Vec2 fallback) {
   return n > 1e-12 ? d * (1.0 / n) : fallback;
 }
 
+// Commands waiting beyond this many per robot are applied early (a flood never grows the queue).
+constexpr std::size_t kMaxPendingCommands = 4096;
+
 }  // namespace
+
+Vec2 GoalWall::closest(Vec2 p) const {
+  const Vec2 ab = b - a;
+  const double len2 = ab.dot(ab);
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return a + ab * t;
+}
 
 FieldMarkings FieldMarkings::division(Division d) {
   FieldMarkings m;
@@ -80,12 +90,32 @@ World::World(WorldConfig config) : config_(std::move(config)) {
     }
   }
   for (double v : {f.boundary, rs.kick_speed_max, rs.front_half_angle, rs.contact_margin,
-                   config_.ball_sim.wall_restitution, b.max_speed, b.chip_damping_xy_first,
+                   config_.ball_sim.wall_restitution, config_.ball_sim.goal_restitution,
+                   config_.ball_sim.goal_friction,
+                   config_.command_latency, b.max_speed, b.chip_damping_xy_first,
                    b.chip_damping_xy_others, b.chip_damping_z, b.chip_min_hop_height}) {
     if (!(v >= 0)) throw std::invalid_argument("kick and bounce parameters must not be negative");
   }
   if (b.k_switch > 1) throw std::invalid_argument("ball k_switch must be in (0, 1]");
+  if (config_.ball_sim.goal_friction > 1) {
+    throw std::invalid_argument("goal friction must be in [0, 1]");
+  }
+  if (!(config_.goal.wall_thickness > 0 && config_.goal.height > 0 && f.goal_width > 0 &&
+        f.goal_depth > 0)) {
+    throw std::invalid_argument("goal width, depth, wall thickness and height must be positive");
+  }
   dt_ = 1.0 / config_.step_hz;
+  // Each goal: two side walls from the posts back, and the back wall; centre lines half a
+  // thickness outside the goal's inner rectangle (goal_width x goal_depth).
+  const double half_t = config_.goal.wall_thickness / 2;
+  const double y_side = f.goal_width / 2 + half_t;
+  const double x_back = f.half_length() + f.goal_depth + half_t;
+  for (double side : {1.0, -1.0}) {
+    const double x_post = side * f.half_length();
+    goal_walls_.push_back({{x_post, y_side}, {side * x_back, y_side}, half_t});
+    goal_walls_.push_back({{x_post, -y_side}, {side * x_back, -y_side}, half_t});
+    goal_walls_.push_back({{side * x_back, -y_side}, {side * x_back, y_side}, half_t});
+  }
   for (Team team : {Team::Blue, Team::Yellow}) {
     const bool positive = (team == Team::Blue) == config_.blue_on_positive_half;
     for (int i = 0; i < config_.robots_per_team; ++i) {
@@ -124,6 +154,33 @@ bool World::remove_robot(Team team, int id) {
   return std::erase_if(robots_, [&](const Robot& r) { return r.team == team && r.id == id; }) > 0;
 }
 
+bool World::in_goal(Vec2 p) const {
+  const Field& f = config_.field;
+  return std::abs(p.x) > f.half_length() && std::abs(p.x) < f.half_length() + f.goal_depth &&
+         std::abs(p.y) < f.goal_width / 2;
+}
+
+void World::command(Robot& r, const RobotCommand& c) {
+  if (config_.command_latency <= 0) {
+    r.command = c;
+    return;
+  }
+  if (r.pending.size() >= kMaxPendingCommands) {
+    r.command = r.pending.front().second;
+    r.pending.pop_front();
+  }
+  r.pending.emplace_back(time_ + config_.command_latency, c);
+}
+
+void World::apply_due_commands() {
+  for (auto& r : robots_) {
+    while (!r.pending.empty() && r.pending.front().first <= time_ + 1e-9) {
+      r.command = r.pending.front().second;
+      r.pending.pop_front();
+    }
+  }
+}
+
 void World::clear_around_ball(double clearance) {
   const double reach = config_.robot.radius + config_.ball.radius + clearance;
   for (auto& r : robots_) {
@@ -135,10 +192,13 @@ void World::clear_around_ball(double clearance) {
 }
 
 void World::step() {
+  apply_due_commands();
   move_robots();
   separate_robots();
+  ball_before_ = ball_.pos;
   move_ball();
   ball_walls();
+  ball_goals();
   ball_robots();
   time_ += dt_;
   ++steps_;
@@ -178,6 +238,17 @@ void World::keep_inside(Robot& r) const {
   if (std::abs(r.pos.y) > wy) {
     r.pos.y = std::copysign(wy, r.pos.y);
     if (r.vel.y * r.pos.y > 0) r.vel.y = 0;
+  }
+  // The goal walls stop it too: pushed out of the wall's capsule, its speed into the wall gone.
+  for (const GoalWall& w : goal_walls_) {
+    const Vec2 q = w.closest(r.pos);
+    const double reach = w.radius + config_.robot.radius;
+    const double d = (r.pos - q).norm();
+    if (d >= reach) continue;
+    const Vec2 n = normal_between(q, r.pos, Vec2{r.pos.x > 0 ? -1.0 : 1.0, 0.0});
+    r.pos = q + n * reach;
+    const double into = r.vel.dot(n);
+    if (into < 0) r.vel -= n * into;
   }
 }
 
@@ -279,6 +350,37 @@ void World::ball_walls() {
   if (std::abs(b.pos.y) > wy) {
     b.pos.y = std::copysign(2 * wy - std::abs(b.pos.y), b.pos.y);
     if (b.vel.y * b.pos.y > 0) b.vel.y = -b.vel.y * restitution;
+  }
+}
+
+// The goals' walls and posts: the ball bounces off them (a wall's inside keeps goal_restitution
+// of the speed into it and loses goal_friction of the speed along it; its outside and the posts
+// act as the field's walls). A ball above the goal's height flies over.
+void World::ball_goals() {
+  Ball& b = ball_;
+  if (b.z > config_.goal.height) return;
+  for (const GoalWall& w : goal_walls_) {
+    const Vec2 q = w.closest(b.pos);
+    const double reach = w.radius + config_.ball.radius;
+    const double d = (b.pos - q).norm();
+    if (d >= reach) continue;
+    const Vec2 fallback{b.pos.x > 0 ? -1.0 : 1.0, 0.0};
+    Vec2 n = normal_between(q, b.pos, fallback);
+    // A fast ball may cross the wall's centre line within a step: it goes back out on the side it
+    // came from.
+    const Vec2 n_before = normal_between(w.closest(ball_before_), ball_before_, fallback);
+    if (n.dot(n_before) < 0) n = n_before;
+    b.pos = q + n * reach;
+    const double into = b.vel.dot(n);
+    if (into >= 0) continue;
+    if (in_goal(b.pos)) {
+      const Vec2 along = b.vel - n * into;
+      b.vel = n * (-into * config_.ball_sim.goal_restitution) +
+              along * (1.0 - config_.ball_sim.goal_friction);
+    } else {
+      b.vel -= n * (into * (1.0 + config_.ball_sim.wall_restitution));
+    }
+    b.sliding = false;
   }
 }
 

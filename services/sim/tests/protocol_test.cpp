@@ -2,6 +2,7 @@
 // robot commands (kept until the next), every packet is answered with feedback for the team's
 // robots and errors for what was refused; SimulatorCommand teleports and sets the speed. Bad input
 // (undecodable bytes, unknown robots, NaN) is counted, answered with an error, and changes nothing.
+// grSim's legacy packet moves robots as the simulation protocol does and replaces ball and robots.
 #include "tiki/sim/protocol.hpp"
 
 #include <gtest/gtest.h>
@@ -334,4 +335,204 @@ TEST_F(SimulatorControl, UndecodableAndConfigAreAnsweredWithErrors) {
   ASSERT_EQ(resp.errors_size(), 1);
   EXPECT_EQ(resp.errors(0).code(), error_code::kUnsupported);
   EXPECT_EQ(bad.total(), 2u);
+}
+
+namespace {
+
+ssl::grSim_Robot_Command* grsim_move(ssl::grSim_Packet& p, bool yellow, std::uint32_t id,
+                                     float tangent, float normal, float angular) {
+  auto* cmds = p.mutable_commands();
+  cmds->set_timestamp(0.0);
+  cmds->set_isteamyellow(yellow);
+  auto* c = cmds->add_robot_commands();
+  c->set_id(id);
+  c->set_kickspeedx(0.0F);
+  c->set_kickspeedz(0.0F);
+  c->set_veltangent(tangent);
+  c->set_velnormal(normal);
+  c->set_velangular(angular);
+  c->set_spinner(false);
+  c->set_wheelsspeed(false);
+  return c;
+}
+
+void run(World& w, double seconds) {
+  const auto n = static_cast<int>(std::lround(seconds / w.dt()));
+  for (int i = 0; i < n; ++i) w.step();
+}
+
+}  // namespace
+
+using GrSim = Fixture;
+
+TEST_F(GrSim, CommandsMoveARobotAsTheSimulationProtocolDoes) {
+  // The same motion once over each protocol, from the same start: the same place after 1 s.
+  World other{WorldConfig{}};
+  BadInput other_bad{"other"};
+  Protocol other_protocol{other, other_bad};
+  ssl::grSim_Packet g;
+  grsim_move(g, true, 3, 1.2F, -0.4F, 0.5F);
+  protocol.grsim_packet(bytes_of(g));
+  ssl::RobotControl c;
+  move(c, 3, 1.2F, -0.4F, 0.5F);
+  EXPECT_EQ(other_protocol.robot_control(Team::Yellow, bytes_of(c)).errors_size(), 0);
+  const RobotCommand& cmd = world.find(Team::Yellow, 3)->command;
+  EXPECT_EQ(cmd.frame, RobotCommand::Frame::Local);
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.v1), 1.2F);
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.v2), -0.4F);
+  EXPECT_FLOAT_EQ(static_cast<float>(cmd.angular), 0.5F);
+  run(world, 1.0);
+  run(other, 1.0);
+  const Robot& a = *world.find(Team::Yellow, 3);
+  const Robot& b = *other.find(Team::Yellow, 3);
+  EXPECT_GT((a.pos - World::formation(world.config().field, 3, 6, true)).norm(), 0.5);
+  EXPECT_NEAR(a.pos.x, b.pos.x, 1e-9);
+  EXPECT_NEAR(a.pos.y, b.pos.y, 1e-9);
+  EXPECT_NEAR(a.heading, b.heading, 1e-9);
+  // isteamyellow false: blue's robot 3; yellow's keeps its command.
+  ssl::grSim_Packet blue;
+  grsim_move(blue, false, 3, 0.7F, 0.0F, 0.0F);
+  protocol.grsim_packet(bytes_of(blue));
+  EXPECT_FLOAT_EQ(static_cast<float>(world.find(Team::Blue, 3)->command.v1), 0.7F);
+  EXPECT_FLOAT_EQ(static_cast<float>(world.find(Team::Yellow, 3)->command.v1), 1.2F);
+  EXPECT_EQ(bad.total(), 0u);
+}
+
+TEST_F(GrSim, KickSpeedsAreFlatOrChipAndTheSpinnerDribbles) {
+  ssl::grSim_Packet g;
+  grsim_move(g, false, 1, 0, 0, 0)->set_kickspeedx(4.0F);
+  auto* chip = grsim_move(g, false, 2, 0, 0, 0);
+  chip->set_kickspeedx(3.0F);
+  chip->set_kickspeedz(3.0F);
+  grsim_move(g, false, 4, 0, 0, 0)->set_spinner(true);
+  protocol.grsim_packet(bytes_of(g));
+  const RobotCommand& flat = world.find(Team::Blue, 1)->command;
+  EXPECT_DOUBLE_EQ(flat.kick_speed, 4.0);
+  EXPECT_DOUBLE_EQ(flat.kick_angle, 0.0);
+  const RobotCommand& c = world.find(Team::Blue, 2)->command;
+  EXPECT_NEAR(c.kick_speed, 3.0 * std::sqrt(2.0), 1e-6);
+  EXPECT_NEAR(c.kick_angle, std::numbers::pi / 4, 1e-6);
+  EXPECT_GT(world.find(Team::Blue, 4)->command.dribbler, 0.0);
+  EXPECT_EQ(world.find(Team::Blue, 1)->command.dribbler, 0.0);
+  EXPECT_EQ(bad.total(), 0u);
+}
+
+TEST_F(GrSim, WheelSpeedsBadValuesAndBadBytesAreCountedAndDropped) {
+  ssl::grSim_Packet g;
+  grsim_move(g, false, 0, 1.0F, 0, 0)->set_wheelsspeed(true);
+  grsim_move(g, false, 1, kNaN, 0, 0);
+  grsim_move(g, false, 2, 0, 0, 0)->set_kickspeedx(-1.0F);
+  grsim_move(g, false, 9, 1.0F, 0, 0);   // not on the field
+  grsim_move(g, false, 5, 0.5F, 0, 0);   // applies
+  protocol.grsim_packet(bytes_of(g));
+  EXPECT_EQ(bad.count("unsupported command"), 1u);
+  EXPECT_EQ(bad.count("invalid command"), 2u);
+  EXPECT_EQ(bad.count("unknown robot"), 1u);
+  for (int id : {0, 1, 2}) EXPECT_EQ(world.find(Team::Blue, id)->command.v1, 0.0) << id;
+  EXPECT_FLOAT_EQ(static_cast<float>(world.find(Team::Blue, 5)->command.v1), 0.5F);
+  const std::vector<std::uint8_t> garbage(8, 0xff);
+  protocol.grsim_packet(garbage);
+  // A command missing required fields does not decode either.
+  ssl::grSim_Packet partial;
+  partial.mutable_commands()->set_isteamyellow(false);
+  partial.mutable_commands()->add_robot_commands()->set_id(0);
+  const std::string partial_bytes = partial.SerializePartialAsString();
+  protocol.grsim_packet({reinterpret_cast<const std::uint8_t*>(partial_bytes.data()),
+                         partial_bytes.size()});
+  EXPECT_EQ(bad.count("undecodable grSim packet"), 2u);
+}
+
+TEST_F(GrSim, ReplacementTeleportsBallAndRobotsDirectionInDegrees) {
+  ssl::grSim_Packet g;
+  auto* ball = g.mutable_replacement()->mutable_ball();
+  ball->set_x(1.5);
+  ball->set_y(-2.0);
+  ball->set_vx(0.5);
+  ball->set_vy(0.0);
+  auto* r = g.mutable_replacement()->add_robots();
+  r->set_x(-1.0);
+  r->set_y(2.0);
+  r->set_dir(90.0);
+  r->set_id(2);
+  r->set_yellowteam(true);
+  r->set_turnon(true);
+  auto* added = g.mutable_replacement()->add_robots();  // a new one: put on the field
+  added->set_x(3.0);
+  added->set_y(0.0);
+  added->set_dir(-180.0);
+  added->set_id(10);
+  added->set_yellowteam(false);
+  auto* off = g.mutable_replacement()->add_robots();  // turnon false: taken off
+  off->set_x(0.0);
+  off->set_y(0.0);
+  off->set_dir(0.0);
+  off->set_id(4);
+  off->set_yellowteam(false);
+  off->set_turnon(false);
+  world.find(Team::Yellow, 2)->vel = {1.0, 1.0};
+  protocol.grsim_packet(bytes_of(g));
+  EXPECT_EQ(bad.total(), 0u);
+  EXPECT_DOUBLE_EQ(world.ball().pos.x, 1.5);
+  EXPECT_DOUBLE_EQ(world.ball().pos.y, -2.0);
+  EXPECT_DOUBLE_EQ(world.ball().vel.x, 0.5);
+  const Robot& y2 = *world.find(Team::Yellow, 2);
+  EXPECT_DOUBLE_EQ(y2.pos.x, -1.0);
+  EXPECT_DOUBLE_EQ(y2.pos.y, 2.0);
+  EXPECT_NEAR(y2.heading, std::numbers::pi / 2, 1e-9);
+  EXPECT_EQ(y2.vel.norm(), 0.0);
+  ASSERT_NE(world.find(Team::Blue, 10), nullptr);
+  EXPECT_NEAR(std::abs(world.find(Team::Blue, 10)->heading), std::numbers::pi, 1e-9);
+  EXPECT_EQ(world.find(Team::Blue, 4), nullptr);
+  // Only the ball's x: y stays, velocity unset is still.
+  ssl::grSim_Packet only_x;
+  only_x.mutable_replacement()->mutable_ball()->set_x(-0.5);
+  protocol.grsim_packet(bytes_of(only_x));
+  EXPECT_DOUBLE_EQ(world.ball().pos.x, -0.5);
+  EXPECT_DOUBLE_EQ(world.ball().pos.y, -2.0);
+  EXPECT_EQ(world.ball().vel.norm(), 0.0);
+}
+
+TEST_F(GrSim, InvalidReplacementsAreCountedAndChangeNothing) {
+  const Vec2 ball_before = world.ball().pos;
+  const Vec2 robot_before = world.find(Team::Blue, 1)->pos;
+  ssl::grSim_Packet g;
+  g.mutable_replacement()->mutable_ball()->set_x(20.0);  // outside the walls
+  auto add = [&](double x, double dir, std::uint32_t id) {
+    auto* r = g.mutable_replacement()->add_robots();
+    r->set_x(x);
+    r->set_y(0.0);
+    r->set_dir(dir);
+    r->set_id(id);
+    r->set_yellowteam(false);
+  };
+  add(std::numeric_limits<double>::quiet_NaN(), 0, 1);
+  add(0.0, std::numeric_limits<double>::infinity(), 1);
+  add(-9.0, 0, 1);
+  add(0.0, 0, 16);
+  protocol.grsim_packet(bytes_of(g));
+  EXPECT_EQ(bad.count("invalid teleport"), 5u);
+  EXPECT_EQ(world.ball().pos.x, ball_before.x);
+  EXPECT_EQ(world.find(Team::Blue, 1)->pos.x, robot_before.x);
+  EXPECT_EQ(world.find(Team::Blue, 16), nullptr);
+}
+
+TEST_F(GrSim, CommandLatencyAppliesToBothProtocols) {
+  WorldConfig c;
+  c.command_latency = 0.05;
+  World late{c};
+  BadInput late_bad{"late"};
+  Protocol p{late, late_bad};
+  ssl::grSim_Packet g;
+  grsim_move(g, false, 0, 1.0F, 0, 0);
+  p.grsim_packet(bytes_of(g));
+  ssl::RobotControl rc;
+  move(rc, 1, 1.0F, 0, 0);
+  p.robot_control(Team::Blue, bytes_of(rc));
+  EXPECT_EQ(late.find(Team::Blue, 0)->command.v1, 0.0);  // not yet
+  EXPECT_EQ(late.find(Team::Blue, 1)->latest_command().v1, 1.0);
+  run(late, 0.05);  // ten steps: the last began at 0.045 s
+  EXPECT_EQ(late.find(Team::Blue, 0)->command.v1, 0.0);
+  late.step();  // begins at 0.05 s: in effect from this step on
+  EXPECT_EQ(late.find(Team::Blue, 0)->command.v1, 1.0);
+  EXPECT_EQ(late.find(Team::Blue, 1)->command.v1, 1.0);
 }

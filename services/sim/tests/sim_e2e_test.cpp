@@ -1,7 +1,8 @@
 // The real tiki-sim binary, as a team's stack meets it (inside the test's private network
 // namespace): it reports on system/status (DDS domain 0), answers RobotControl on the blue port,
 // sends vision by multicast on lo where the commanded robot is seen to move, and shows a ball
-// teleported over the control port in the next frames.
+// teleported over the control port in the next frames. With vision and command latency set, grSim's
+// legacy port (20011) replaces ball and robots and moves a robot, and the latencies are measured.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "grSim_Packet.pb.h"
 #include "proc.hpp"
 #include "ssl_simulation_control.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
@@ -215,6 +217,130 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
   EXPECT_NEAR(ratio, 2.0, 0.1);
 
   // Clean stop on SIGTERM.
+  sim.signal(SIGTERM);
+  const auto exit_status = sim.wait_exit(10);
+  ASSERT_TRUE(exit_status.has_value());
+  EXPECT_TRUE(WIFEXITED(*exit_status) && WEXITSTATUS(*exit_status) == 0);
+}
+
+TEST(SimEndToEnd, GrSimPacketsWithVisionAndCommandLatency) {
+  constexpr double kVisionLatency = 0.1, kCommandLatency = 0.2;  // s
+  test::Proc sim({TIKI_SIM_BINARY, "--domain=0", "--vision_latency_s=0.1",
+                  "--command_latency_s=0.2"});
+  ASSERT_GT(sim.pid(), 0);
+  dds::Participant participant(0);
+  Loop loop(participant);
+
+  UdpSocket vision = UdpSocket::multicast_receiver("224.5.23.2", 10020, "lo");
+  std::vector<Seen> blue0;  // every camera's sighting
+  std::optional<Seen> ball;
+  double last_capture = -1.0;
+  double max_sent_lag = 0.0, min_sent_lag = 1e9;
+  bool yellow0_seen = false;
+  loop.on_datagram(vision.fd(), [&](std::span<const std::uint8_t> b, const sockaddr_in&) {
+    ssl::SSL_WrapperPacket p;
+    if (!p.ParseFromArray(b.data(), static_cast<int>(b.size())) || !p.has_detection()) return;
+    const auto& d = p.detection();
+    last_capture = std::max(last_capture, d.t_capture());
+    max_sent_lag = std::max(max_sent_lag, d.t_sent() - d.t_capture());
+    min_sent_lag = std::min(min_sent_lag, d.t_sent() - d.t_capture());
+    for (const auto& r : d.robots_blue()) {
+      if (r.robot_id() == 0) blue0.push_back({d.t_capture(), r.x(), r.y()});
+    }
+    for (const auto& r : d.robots_yellow()) {
+      if (r.robot_id() == 0) yellow0_seen = true;
+    }
+    for (const auto& x : d.balls()) ball = Seen{d.t_capture(), x.x(), x.y()};
+  });
+  ASSERT_TRUE(loop.run_until([&] { return blue0.size() >= 3; }, 15)) << "no vision";
+  EXPECT_NEAR(min_sent_lag, kVisionLatency, 1e-6);
+  EXPECT_NEAR(max_sent_lag, kVisionLatency, 1e-6);
+
+  // Replacement: the ball, blue 0 (facing +y, in degrees), yellow 0 off the field.
+  UdpSocket sender = UdpSocket::bound("127.0.0.1", 0);
+  const Endpoint grsim{"127.0.0.1", 20011};
+  ssl::grSim_Packet rep;
+  auto* rb = rep.mutable_replacement()->mutable_ball();
+  rb->set_x(1.0);
+  rb->set_y(-2.0);
+  auto* rr = rep.mutable_replacement()->add_robots();
+  rr->set_x(-2.0);
+  rr->set_y(1.0);
+  rr->set_dir(90.0);
+  rr->set_id(0);
+  rr->set_yellowteam(false);
+  auto* off = rep.mutable_replacement()->add_robots();
+  off->set_x(0.0);
+  off->set_y(0.0);
+  off->set_dir(0.0);
+  off->set_id(0);
+  off->set_yellowteam(true);
+  off->set_turnon(false);
+  ASSERT_TRUE(sender.send_to(bytes_of(rep), grsim));
+  const double sent = steady_s();
+  ASSERT_TRUE(loop.run_until(
+      [&] { return ball && std::abs(ball->x - 1000.0F) < 1.0F && std::abs(ball->y + 2000.0F) < 1.0F; },
+      3))
+      << "the replaced ball is not seen";
+  // Vision latency, measured: from the replacement to the first frame showing it.
+  const double seen_after = steady_s() - sent;
+  RecordProperty("replacement_seen_after_us", static_cast<int>(seen_after * 1e6));
+  EXPECT_GE(seen_after, kVisionLatency - 0.005);
+  EXPECT_LT(seen_after, kVisionLatency + 1.0 / 60 + 0.03);
+  loop.run_for(0.05);  // frames from several cameras
+  ASSERT_FALSE(blue0.empty());
+  EXPECT_NEAR(blue0.back().x, -2000.0F, 1.0F);
+  EXPECT_NEAR(blue0.back().y, 1000.0F, 1.0F);
+  yellow0_seen = false;
+  loop.run_for(0.1);
+  EXPECT_FALSE(yellow0_seen) << "yellow 0 was taken off the field";
+
+  // grSim command: blue 0 forward (veltangent) at 1 m/s, which is +y as it faces.
+  ssl::grSim_Packet cmd;
+  cmd.mutable_commands()->set_timestamp(0.0);
+  cmd.mutable_commands()->set_isteamyellow(false);
+  auto* c = cmd.mutable_commands()->add_robot_commands();
+  c->set_id(0);
+  c->set_kickspeedx(0.0F);
+  c->set_kickspeedz(0.0F);
+  c->set_veltangent(1.0F);
+  c->set_velnormal(0.0F);
+  c->set_velangular(0.0F);
+  c->set_spinner(false);
+  c->set_wheelsspeed(false);
+  // The simulation time now: the newest capture plus the vision latency.
+  const double sim_now = last_capture + kVisionLatency;
+  ASSERT_TRUE(sender.send_to(bytes_of(cmd), grsim));
+  const std::size_t before = blue0.size();
+  std::optional<double> t_start;
+  ASSERT_TRUE(loop.run_until(
+      [&] {
+        for (std::size_t i = before; i < blue0.size(); ++i) {
+          if (!t_start && blue0[i].y > 1000.5F) t_start = blue0[i].t;
+        }
+        return t_start && blue0.back().t > *t_start + 2.0;
+      },
+      6))
+      << "blue 0 did not move";
+  // Command latency, measured in simulation time: from sending to the first frame it moved in
+  // (it needs a few ms to cover the first half millimetre, a frame is 17 ms, and the newest
+  // capture may be a frame old).
+  const double delay = *t_start - sim_now;
+  RecordProperty("motion_start_after_ms", static_cast<int>(std::lround(delay * 1000)));
+  EXPECT_GE(delay, kCommandLatency - 0.01);
+  EXPECT_LT(delay, kCommandLatency + 0.1);
+  auto at = [&](double t) {
+    for (const auto& s : blue0) {
+      if (s.t >= t) return s;
+    }
+    return blue0.back();
+  };
+  const Seen a = at(*t_start + 1.0), b = at(*t_start + 2.0);
+  const double speed = (b.y - a.y) / (b.t - a.t);
+  RecordProperty("grsim_robot_speed_mm_per_s", static_cast<int>(std::lround(speed)));
+  EXPECT_NEAR(speed, 1000.0, 50.0);
+  EXPECT_NEAR(b.x, -2000.0F, 1.0F);
+
   sim.signal(SIGTERM);
   const auto exit_status = sim.wait_exit(10);
   ASSERT_TRUE(exit_status.has_value());

@@ -1,6 +1,8 @@
 // The vision packets as a vision client sees them: wrappers decode with the project's protos, each
 // camera reports what lies in its region (overlaps seen twice), in mm and rad, with simulation
-// time stamps; the geometry names the field lines as SSL-Vision does and comes every 3 s.
+// time stamps; the geometry names the field lines as SSL-Vision does and comes every 3 s. With
+// latency, packets are held that long and say so in t_sent; missed detections drop objects at the
+// configured rate, the same ones for the same seed.
 #include "tiki/sim/vision.hpp"
 
 #include <gtest/gtest.h>
@@ -347,4 +349,99 @@ TEST(Vision, NoiseCanBeChangedWhileRunning) {
   EXPECT_TRUE(moved);
   v.set_noise(0.0, 0.0);
   EXPECT_EQ(robot_x(), 3000.0F);
+}
+
+namespace {
+
+// Objects (balls and robots) in all of a frame's packets.
+std::size_t objects(const std::vector<ssl::SSL_WrapperPacket>& packets) {
+  std::size_t n = 0;
+  for (const auto& p : packets) {
+    const auto& d = p.detection();
+    n += static_cast<std::size_t>(d.balls_size() + d.robots_blue_size() + d.robots_yellow_size());
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST(Vision, MissedDetectionsAtTheConfiguredRate) {
+  World w{WorldConfig{}};  // 12 robots and the ball, some seen by two cameras
+  for (const double rate : {0.05, 0.2, 0.5}) {
+    SCOPED_TRACE(testing::Message() << "rate " << rate);
+    VisionConfig all;
+    VisionConfig some;
+    some.missed_detection = rate;
+    VisionBuilder full(w.config(), all);
+    VisionBuilder missing(w.config(), some);
+    std::size_t seen_all = 0, seen = 0;
+    for (int k = 0; k < 2000; ++k) {
+      w.step();
+      seen_all += objects(full.frame(w));
+      seen += objects(missing.frame(w));
+    }
+    const double missed = 1.0 - static_cast<double>(seen) / static_cast<double>(seen_all);
+    RecordProperty("missed_permille_at_" + std::to_string(std::lround(rate * 100)) + "pct",
+                   static_cast<int>(std::lround(missed * 1000)));
+    EXPECT_NEAR(missed, rate, 0.02);
+  }
+  VisionConfig bad;
+  bad.missed_detection = 1.5;
+  EXPECT_THROW(VisionBuilder(w.config(), bad), std::invalid_argument);
+}
+
+TEST(Vision, MissedDetectionsAreTheSameForTheSameSeed) {
+  World w{WorldConfig{}};
+  VisionConfig c;
+  c.missed_detection = 0.3;
+  VisionBuilder a(w.config(), c), b(w.config(), c);
+  c.seed = 2;
+  VisionBuilder other(w.config(), c);
+  bool differs = false;
+  for (int k = 0; k < 50; ++k) {
+    w.step();
+    const auto pa = a.frame(w), pb = b.frame(w), po = other.frame(w);
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      EXPECT_EQ(pa[i].SerializeAsString(), pb[i].SerializeAsString());
+      if (pa[i].SerializeAsString() != po[i].SerializeAsString()) differs = true;
+    }
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(Vision, LatencyHoldsPacketsAndStampsTheSendTime) {
+  World w{WorldConfig{}};
+  VisionConfig c;
+  c.latency = 0.05;
+  VisionBuilder v(w.config(), c);
+  VisionDelay delay(c.latency);
+  // Frames at 60 Hz, steps at 200 Hz, as tiki-sim runs them: each packet leaves at the first step
+  // at or after its capture time plus the latency.
+  double next_frame = 0.0;
+  std::vector<double> lateness;
+  for (int i = 0; i < 400; ++i) {
+    w.step();
+    if (w.time() + 1e-9 >= next_frame) {
+      delay.push(w.time(), v.frame(w));
+      next_frame += 1.0 / 60;
+    }
+    for (const auto& p : delay.due(w.time())) {
+      EXPECT_NEAR(p.detection().t_sent() - p.detection().t_capture(), 0.05, 1e-9);
+      lateness.push_back(w.time() - p.detection().t_capture());
+    }
+  }
+  ASSERT_GT(lateness.size(), 100u);
+  for (double l : lateness) {
+    EXPECT_GE(l, 0.05 - 1e-9);
+    EXPECT_LT(l, 0.05 + w.dt());
+  }
+  EXPECT_LE(delay.held(), 4u);  // about 0.05 s of frames
+  // Without latency they leave at once, stamped as captured.
+  VisionBuilder now(w.config(), VisionConfig{});
+  VisionDelay none(0.0);
+  none.push(w.time(), now.frame(w));
+  const auto out = none.due(w.time());
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_EQ(out[0].detection().t_sent(), out[0].detection().t_capture());
 }

@@ -1,7 +1,8 @@
 // The simulated world as a user of the simulator sees it: commanded robots move as commanded, in
 // their own frame; balls roll to a stop where v^2/2a says; robots push the ball and each other
 // without overlapping; the walls keep the ball in; kicks and chips leave the front; same commands,
-// same world.
+// same world; a ball shot into a goal stays in it, one shot at a post bounces back; robots stop at
+// the goal walls; commands take effect after the command latency.
 #include "tiki/sim/world.hpp"
 
 #include <gtest/gtest.h>
@@ -192,8 +193,8 @@ TEST(Ball, BouncesOffTheWallsAndStaysInside) {
     if (w.ball().vel.y < 0) bounced = true;
   }
   EXPECT_TRUE(bounced);
-  // Bounce in x as well, at the end wall.
-  w.set_ball(rolling_ball({wall_x(f) - 0.2, 0}, {3.0, 0}));
+  // Bounce in x as well, at the end wall (beside the goal).
+  w.set_ball(rolling_ball({wall_x(f) - 0.2, 2.0}, {3.0, 0}));
   run(w, 0.5);
   EXPECT_LT(w.ball().vel.x, 0.0);
   EXPECT_LE(w.ball().pos.x, wall_x(f) - r);
@@ -386,4 +387,155 @@ TEST(World, RobotsAreAddedAndRemovedById) {
   EXPECT_TRUE(w.remove_robot(Team::Blue, 5));
   EXPECT_FALSE(w.remove_robot(Team::Blue, 5));
   EXPECT_EQ(w.find(Team::Blue, 5), nullptr);
+}
+
+namespace {
+
+// A kicked (sliding) ball, as a shot leaves the kicker.
+Ball shot(const World& w, Vec2 pos, Vec2 vel) {
+  Ball b = rolling_ball(pos, vel);
+  b.sliding = true;
+  b.switch_speed = w.config().ball.k_switch * vel.norm();
+  return b;
+}
+
+}  // namespace
+
+TEST(Goal, ABallShotIntoTheGoalStaysInside) {
+  World w(empty_field());
+  const Field& f = w.config().field;
+  const double r = w.config().ball.radius;
+  const double hl = f.half_length();
+  // Straight at the back wall at the rules' limit, into a corner, and along the side wall, at
+  // both goals.
+  for (const double side : {1.0, -1.0}) {
+    for (const Vec2 dir : {Vec2{1.0, 0.0}, Vec2{1.0, 0.12}, Vec2{1.0, -0.25}}) {
+      SCOPED_TRACE(testing::Message() << "side " << side << " direction " << dir.x << ", " << dir.y);
+      const Vec2 v = Vec2{side * dir.x, dir.y} * (6.5 / dir.norm());
+      w.set_ball(shot(w, {side * (hl - 1.0), 0.0}, v));
+      bool entered = false;
+      double deepest = 0.0;
+      for (int i = 0; i < 6 * 200; ++i) {
+        w.step();
+        const Ball& b = w.ball();
+        if (std::abs(b.pos.x) > hl + r) entered = true;
+        deepest = std::max(deepest, std::abs(b.pos.x));
+        if (!entered) continue;
+        // Inside the goal's inner rectangle, from the moment the whole ball crossed the line.
+        EXPECT_GT(std::abs(b.pos.x), hl) << "left the goal after " << w.time() << " s";
+        EXPECT_LE(std::abs(b.pos.y), f.goal_width / 2 - r + 1e-9);
+        if (std::abs(b.pos.x) <= hl) break;
+      }
+      EXPECT_TRUE(entered);
+      EXPECT_LE(deepest, hl + f.goal_depth - r + 1e-9) << "went through the back wall";
+      EXPECT_LT(w.ball().vel.norm(), 1e-9) << "still moving after 6 s";
+      EXPECT_TRUE(w.in_goal(w.ball().pos));
+    }
+  }
+}
+
+TEST(Goal, ABallShotAtAPostBouncesBack) {
+  World w(empty_field());
+  const Field& f = w.config().field;
+  const double r = w.config().ball.radius;
+  const double hl = f.half_length();
+  const double t = w.config().goal.wall_thickness;
+  const double post_y = f.goal_width / 2 + t / 2;  // the side wall's centre line
+  for (const double y_side : {1.0, -1.0}) {
+    w.set_ball(shot(w, {hl - 1.0, y_side * post_y}, {4.0, 0.0}));
+    double furthest = 0.0;
+    bool back = false;
+    for (int i = 0; i < 200; ++i) {
+      w.step();
+      furthest = std::max(furthest, w.ball().pos.x);
+      if (w.ball().vel.x < 0) back = true;
+    }
+    EXPECT_TRUE(back);
+    EXPECT_LE(furthest, hl - t / 2 - r + 1e-9);  // never inside the post
+    // It keeps the walls' share of its speed: about half (less what it lost rolling there).
+    EXPECT_LT(w.ball().pos.x, hl - 0.3);
+  }
+  // A ball rolling just outside the side wall along it passes the goal, outside.
+  w.set_ball(shot(w, {hl - 0.5, post_y + t / 2 + r + 0.005}, {3.0, 0.0}));
+  for (int i = 0; i < 200; ++i) {
+    w.step();
+    EXPECT_FALSE(w.in_goal(w.ball().pos));
+  }
+}
+
+TEST(Goal, AChipOverTheGoalFliesOverTheBackWall) {
+  World w(empty_field());
+  const double hl = w.config().field.half_length();
+  Ball b = rolling_ball({hl - 0.3, 0.0}, {3.0, 0.0});
+  b.z = 0.5;
+  b.vz = 1.0;
+  w.set_ball(b);
+  double furthest = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    w.step();
+    furthest = std::max(furthest, w.ball().pos.x);
+  }
+  EXPECT_GT(furthest, hl + w.config().field.goal_depth + w.config().goal.wall_thickness);
+}
+
+TEST(Goal, RobotsStopAtTheGoalWalls) {
+  World w(empty_field());
+  const Field& f = w.config().field;
+  const double hl = f.half_length();
+  const double rr = w.config().robot.radius;
+  const double t = w.config().goal.wall_thickness;
+  // Into the goal's mouth: it stops at the back wall.
+  Robot& r = only_robot(w, {hl - 0.5, 0.0}, 0.0);
+  r.command = local(2.0, 0, 0);
+  run(w, 2.0);
+  EXPECT_NEAR(r.pos.x, hl + f.goal_depth - rr, 1e-6);
+  EXPECT_NEAR(r.vel.x, 0.0, 1e-9);
+  // Sideways into a side wall from inside.
+  r.command = local(0, 2.0, 0);
+  run(w, 2.0);
+  EXPECT_NEAR(r.pos.y, f.goal_width / 2 - rr, 1e-6);
+  // Head on at the post from the field: it stops in front of it.
+  r.pos = {hl - 1.0, f.goal_width / 2 + t / 2};
+  r.vel = {};
+  r.command = local(2.0, 0, 0);
+  run(w, 2.0);
+  EXPECT_NEAR(r.pos.x, hl - t / 2 - rr, 1e-6);
+  // At the -x goal's side wall from behind the goal line, along y.
+  r.pos = {-hl - f.goal_depth / 2, f.goal_width / 2 + t + rr + 0.3};
+  r.heading = -kPi / 2;
+  r.vel = {};
+  r.command = local(2.0, 0, 0);
+  run(w, 2.0);
+  EXPECT_NEAR(r.pos.y, f.goal_width / 2 + t + rr, 1e-6);
+}
+
+TEST(CommandLatency, DelaysTheStartOfMotion) {
+  for (const double latency : {0.0, 0.1, 0.25}) {
+    SCOPED_TRACE(testing::Message() << "latency " << latency << " s");
+    WorldConfig c = empty_field();
+    c.command_latency = latency;
+    World w(c);
+    Robot& r = only_robot(w, {0, 0}, 0.0);
+    w.command(r, local(1.0, 0, 0));
+    EXPECT_EQ(r.latest_command().v1, 1.0);  // what a partial command would update
+    double started = -1.0;
+    for (int i = 0; i < 200 && started < 0; ++i) {
+      w.step();
+      if (r.vel.norm() > 0) started = w.time() - w.dt();  // the step it began in
+    }
+    RecordProperty("start_ms_at_latency_" + std::to_string(std::lround(latency * 1000)),
+                   static_cast<int>(std::lround(started * 1000)));
+    EXPECT_NEAR(started, latency, 1e-9);
+    // Each later command waits as long: a stop sent now takes effect `latency` later.
+    const double sent = w.time();
+    w.command(r, local(0.0, 0, 0));
+    double stopping = -1.0;
+    double last_speed = r.vel.norm();
+    for (int i = 0; i < 200 && stopping < 0; ++i) {
+      w.step();
+      if (r.vel.norm() < last_speed) stopping = w.time() - w.dt() - sent;
+      last_speed = r.vel.norm();
+    }
+    EXPECT_NEAR(stopping, latency, 1e-9);
+  }
 }

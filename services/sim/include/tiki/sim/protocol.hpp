@@ -3,12 +3,15 @@
 // of the team, errors for what was refused); SimulatorCommand (the control port) teleports the ball
 // and robots and sets the simulation speed, answered with a SimulatorResponse. Bytes in, messages
 // out, no sockets. The protocol's units are SI except kick angle (degrees) and dribbler (rpm):
-// converted here, once.
+// converted here, once. grSim's legacy packet (its port 20011) carries robot commands (m/s, rad/s;
+// kick speeds split into flat and upward m/s) and replacements (m, m/s, robot direction in
+// degrees); it has no answer.
 #pragma once
 
 #include <cstdint>
 #include <span>
 
+#include "grSim_Packet.pb.h"
 #include "ssl_simulation_control.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
@@ -28,6 +31,8 @@ inline constexpr const char* kInvalidSpeed = "INVALID_SIMULATION_SPEED";
 }  // namespace error_code
 
 inline constexpr double kMaxSimulationSpeed = 100.0;
+// rad/s of the dribbler when a grSim command turns its spinner on (grSim's is on or off).
+inline constexpr double kGrSimDribbler = 100.0;
 
 class Protocol {
  public:
@@ -37,6 +42,8 @@ class Protocol {
   ssl::RobotControlResponse robot_control(Team team, std::span<const std::uint8_t> bytes);
   // One SimulatorCommand datagram received on the control port.
   ssl::SimulatorResponse simulator_command(std::span<const std::uint8_t> bytes);
+  // One grSim_Packet datagram (grSim's legacy port); what is refused is counted in BadInput.
+  void grsim_packet(std::span<const std::uint8_t> bytes);
 
   // Simulated seconds per real second (0: paused), as last set over the control port.
   double simulation_speed() const { return speed_; }
@@ -47,6 +54,9 @@ class Protocol {
   bool apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlResponse& out);
   void teleport_ball(const ssl::TeleportBall& t, ssl::SimulatorResponse& out);
   void teleport_robot(const ssl::TeleportRobot& t, ssl::SimulatorResponse& out);
+  void grsim_command(Team team, const ssl::grSim_Robot_Command& in);
+  void grsim_ball(const ssl::grSim_BallReplacement& in);
+  void grsim_robot(const ssl::grSim_RobotReplacement& in);
 
   World& world_;
   BadInput& bad_;

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "ssl_vision_wrapper.pb.h"
@@ -35,7 +37,13 @@ struct VisionConfig {
   double position_noise = 0.0;     // m, standard deviation of Gaussian noise on every position
   double orientation_noise = 0.0;  // rad, on robot headings
   double geometry_period = 3.0;    // s (simulation time) between geometry packets
-  std::uint64_t seed = 1;          // noise generator seed (same seed, same noise)
+  // s (simulation time) from capture to sending: t_sent is t_capture plus this, and VisionDelay
+  // holds the packets that long.
+  double latency = 0.0;
+  // Probability that an object (ball or robot) is missing from one camera's frame, each object
+  // and camera drawn on its own.
+  double missed_detection = 0.0;
+  std::uint64_t seed = 1;          // noise and miss generator seed (same seed, same frames)
 };
 
 // The camera layout: `count` cameras over the field up to its walls, `overlap` wide bands shared.
@@ -53,9 +61,11 @@ class VisionBuilder {
   ssl::SSL_GeometryData geometry() const;
   const std::vector<Camera>& cameras() const { return cameras_; }
   void set_noise(double position_m, double orientation_rad);
+  void set_missed_detection(double probability);
 
  private:
   double noise(double sigma);
+  bool missed();
 
   WorldConfig world_;
   VisionConfig config_;
@@ -63,6 +73,22 @@ class VisionBuilder {
   std::vector<std::uint32_t> frame_numbers_;
   double next_geometry_ = 0.0;  // simulation time
   std::mt19937_64 rng_;
+  std::mt19937_64 miss_rng_;  // its own stream, seeded from the seed too
+};
+
+// Vision latency: holds each frame's packets until their capture time plus the latency
+// (simulation time), then hands them out in capture order.
+class VisionDelay {
+ public:
+  explicit VisionDelay(double latency_s) : latency_(latency_s) {}
+  void push(double t_capture, std::vector<ssl::SSL_WrapperPacket> packets);
+  // The packets due at simulation time `now`, oldest first.
+  std::vector<ssl::SSL_WrapperPacket> due(double now);
+  std::size_t held() const { return held_.size(); }
+
+ private:
+  double latency_;
+  std::deque<std::pair<double, std::vector<ssl::SSL_WrapperPacket>>> held_;
 };
 
 }  // namespace tiki::sim

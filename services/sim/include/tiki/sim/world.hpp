@@ -10,7 +10,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tiki/model/ball.hpp"
@@ -62,7 +64,27 @@ struct SimRobotParams {
 // What only the simulator needs of the ball; its motion is model::BallParams (the same numbers
 // go out as the vision geometry's ball models).
 struct SimBallParams {
-  double wall_restitution = 0.5;  // share of the normal speed kept at a wall
+  double wall_restitution = 0.5;  // share of the normal speed kept at a wall (and a goal's outside)
+  // Share kept at a goal's inside walls: the rules line them with energy-absorbing material, so a
+  // ball shot in stays in.
+  double goal_restitution = 0.02;
+  // Share of its speed along a goal's inside wall the ball loses there (the material grips it).
+  double goal_friction = 0.5;
+};
+
+// The goals as objects (their width and depth are model::Field's): back and side walls of this
+// thickness and height; the side walls' front ends are the posts.
+struct GoalParams {
+  double wall_thickness = 0.02;  // m (the rules' 20 mm)
+  double height = 0.155;         // m: a ball higher than this flies over the walls
+};
+
+// One goal wall: a capsule around the segment a-b, `radius` thick on each side [m].
+struct GoalWall {
+  Vec2 a, b;
+  double radius = 0.0;
+  // The closest point of the segment to p.
+  Vec2 closest(Vec2 p) const;
 };
 
 // What a robot was last told to do (it keeps doing it until told otherwise, as simulators do).
@@ -84,7 +106,13 @@ struct Robot {
   double heading = 0.0;  // rad, from +x counter-clockwise
   Vec2 vel;              // m/s, field frame
   double angular = 0.0;  // rad/s
-  RobotCommand command;
+  RobotCommand command;  // in effect now
+  // Commands received and not yet in effect (command latency): simulation time due, command.
+  std::deque<std::pair<double, RobotCommand>> pending;
+  // The last command received (the one a new partial command updates).
+  const RobotCommand& latest_command() const {
+    return pending.empty() ? command : pending.back().second;
+  }
   bool ball_contact = false;  // the ball touches the front (dribbler) after the last step
 };
 
@@ -106,6 +134,8 @@ struct WorldConfig {
   SimRobotParams robot_sim;
   model::BallParams ball;
   SimBallParams ball_sim;
+  GoalParams goal;
+  double command_latency = 0.0;  // s (simulation time) from a command's arrival to its effect
   int robots_per_team = 6;
   double step_hz = 200.0;
   bool blue_on_positive_half = false;  // false: blue defends the -x goal
@@ -142,6 +172,12 @@ class World {
   // false when the id is out of range or the robot is already there.
   bool add_robot(Team team, int id, Vec2 pos, double heading);
   bool remove_robot(Team team, int id);
+  // A command received now for robot r: in effect after the command latency (at once when 0).
+  void command(Robot& r, const RobotCommand& c);
+  // The walls of both goals (ball and robots collide with them).
+  const std::vector<GoalWall>& goal_walls() const { return goal_walls_; }
+  // Whether p lies inside a goal (behind the goal line, between the side walls).
+  bool in_goal(Vec2 p) const;
   // Kicks so far (tests and the log).
   std::uint64_t kicks() const { return kicks_; }
   // Who kicked last and how hard, and who touched the ball last (kick, dribble or push).
@@ -164,7 +200,9 @@ class World {
   void fly_ball(double& left);
   void roll_ball(double left);
   void ball_walls();
+  void ball_goals();
   void ball_robots();
+  void apply_due_commands();
 
   WorldConfig config_;
   double dt_;
@@ -174,7 +212,9 @@ class World {
   Touch last_kick_, last_touch_;
   double last_kick_speed_ = 0.0;
   Ball ball_;
+  Vec2 ball_before_;  // the ball's position before this step's motion (goal wall crossings)
   std::vector<Robot> robots_;
+  std::vector<GoalWall> goal_walls_;
 };
 
 }  // namespace tiki::sim
