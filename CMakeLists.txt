@@ -42,6 +42,7 @@ enable_testing()
 
 add_subdirectory(idl)
 add_subdirectory(model)
+add_subdirectory(gpu_search)
 add_subdirectory(firmware)
 add_subdirectory(services)
 add_subdirectory(integration_tests)

@@ -1,6 +1,8 @@
 # A whole simulated match on one host: tiki-sim stands in for the field and tiki-gc for the game
 # controller (both on domain 0); the blue and yellow stacks run on DDS domains 1 and 2, as
 # independent as two teams at a venue. tiki-gc writes the match summary when the stack stops.
+# Sixteen processes share this machine: each pass search runs one thread on a lighter grid than
+# the paper's (deploy/config/passsearch.yaml holds the full one, for a team's GPU box).
 name: match
 processes:
   - name: sim
@@ -21,7 +23,7 @@ processes:
     args: ["--domain=1", "--our_color=blue", "--defend_positive_x=false"]
   - name: blue-passsearch
     program: tiki-passsearch
-    args: ["--domain=1"]
+    args: ["--domain=1", "--threads=1", "--directions=64", "--speeds=16"]
   - name: blue-decision
     program: tiki-decision
     args: ["--domain=1"]
@@ -43,7 +45,7 @@ processes:
     args: ["--domain=2", "--our_color=yellow", "--defend_positive_x=true"]
   - name: yellow-passsearch
     program: tiki-passsearch
-    args: ["--domain=2"]
+    args: ["--domain=2", "--threads=1", "--directions=64", "--speeds=16"]
   - name: yellow-decision
     program: tiki-decision
     args: ["--domain=2"]

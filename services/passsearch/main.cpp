@@ -1,42 +1,96 @@
-// tiki-passsearch: world/state -> pass/map (this shard's share), always on the newest state.
+// tiki-passsearch: world/state -> pass/map for this shard's share of the kick directions, always on
+// the newest state (the paper's DPPS, gpu_search/: CUDA where built and present, else the CPU).
 #include <spdlog/spdlog.h>
+
+#include <numbers>
 
 #include "tiki/common/clock.hpp"
 #include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
-#include "tiki/passsearch/direct_pass.hpp"
+#include "tiki/passsearch/search_io.hpp"
 
 int main(int argc, char** argv) {
+  namespace gs = tiki::gpu_search;
   tiki::Config cfg("passsearch", "finds the passes a teammate wins, for every world state");
-  auto& shard = cfg.add("shard", "0/1", "K/N", "this process's share of the search out of N");
+  const gs::Grid g0;
+  const gs::Weights w0;
+  auto& shard = cfg.add("shard", "0/1", "K/N", "this process's share of the directions out of N");
+  auto& backend_pref = cfg.add("backend", "auto", "-", "auto (CUDA when present), cpu or cuda");
+  auto& threads = cfg.add("threads", 0, "-", "CPU backend threads; 0: every core");
   auto& physics = cfg.add("physics", tiki::default_physics_path(), "path",
                           "the shared physics parameters (ball, robot classes)");
-  auto& arrival = cfg.add("arrival_speed", 1.5, "m/s", "ball speed wanted at the receiver", true);
-  auto& margin = cfg.add("min_margin", 0.2, "s", "how much earlier a teammate must be", true);
+  auto& directions = cfg.add("directions", g0.directions, "-", "kick directions over the full circle", true);
+  auto& speeds = cfg.add("speeds", g0.speeds, "-", "kick speeds searched", true);
+  auto& speed_min = cfg.add("speed_min", g0.speed_min, "m/s", "slowest kick searched", true);
+  auto& speed_max = cfg.add("speed_max", g0.speed_max, "m/s", "fastest kick searched", true);
+  auto& flat = cfg.add("flat", g0.flat, "-", "search flat kicks", true);
+  auto& chip = cfg.add("chip", g0.chip, "-", "search chip kicks", true);
+  auto& elevation = cfg.add("chip_elevation_deg", 45.0, "deg", "chip kick elevation", true);
+  auto& margin = cfg.add("margin", 0.1, "s", "a teammate must be first by more than this", true);
+  auto& w_time = cfg.add("w_time", w0.time, "1/s", "weight of the receiving time", true);
+  auto& w_angle = cfg.add("w_shot_angle", w0.shot_angle, "-", "weight of the open shot angle", true);
+  auto& w_goal = cfg.add("w_goal_distance", w0.goal_distance, "-", "weight of the distance to goal", true);
+  auto& w_refr = cfg.add("w_refraction", w0.refraction, "-", "weight of the refraction angle", true);
+  auto& w_margin = cfg.add("w_margin", w0.margin, "1/s", "weight of the time margin", true);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
-    tiki::passsearch::Settings s;
-    const tiki::Physics phys = tiki::load_physics(physics());
-    s.ball_deceleration = phys.ball.acc_roll;
-    s.robot_speed = phys.theirs.max_speed;
-    if (!tiki::passsearch::parse_shard(shard(), s.shard, s.shard_count)) {
+    tiki::passsearch::Shard sh;
+    if (!tiki::passsearch::parse_shard(shard(), sh)) {
       throw tiki::ConfigError("--shard must be K/N with 0 <= K < N <= 64, not '" + shard() + "'");
     }
-    tiki::dds::Reader<tiki_msg_WorldState> world(svc.participant(), tiki::topics::world_state);
-    tiki::dds::Writer<tiki_msg_PassMap> out(svc.participant(), tiki::topics::pass_map);
-    spdlog::info("shard {}/{}", s.shard, s.shard_count);
+    const auto pref = backend_pref() == "cpu"    ? gs::Preference::cpu
+                      : backend_pref() == "cuda" ? gs::Preference::cuda
+                      : backend_pref() == "auto" ? gs::Preference::automatic
+                                                 : throw tiki::ConfigError("backend: auto, cpu or cuda");
+    auto backend = gs::make_backend(pref, threads());
+    const tiki::Physics phys = tiki::load_physics(physics());
+    gs::PassSearchInput in;
+    in.ball = phys.ball;
+    in.our_params = phys.ours;
+    in.their_params = phys.theirs;
+    gs::PassSearchResult result;
+
+    auto& p = svc.participant();
+    tiki::dds::Reader<tiki_msg_WorldState> world(p, tiki::topics::world_state);
+    tiki::dds::Reader<tiki_msg_RefereeState> referee(p, tiki::topics::game_referee);
+    tiki::dds::Reader<tiki_msg_FieldGeometry> geometry(p, tiki::topics::vision_geometry);
+    tiki::dds::Writer<tiki_msg_PassMap> out(p, tiki::topics::pass_map);
+    int our_goalie = -1, their_goalie = -1;
+    spdlog::info("shard {}/{} on {}", sh.index, sh.count, backend->name());
+    svc.loop().on_data(referee, [&](auto& samples) {
+      for (auto& r : samples) {
+        if (!r.valid()) continue;
+        our_goalie = r->ours.goalie;
+        their_goalie = r->theirs.goalie;
+      }
+    });
+    svc.loop().on_data(geometry, [&](auto& samples) {
+      for (auto& g : samples) {
+        if (!g.valid()) continue;
+        in.field = tiki::field_from(*g);
+        in.ball = phys.ball;
+        tiki::apply_ball_models(in.ball, g->ball_models);
+      }
+    });
     svc.loop().on_data(world, [&](auto& samples) {
       // Behind? Only the newest state matters.
       const tiki::dds::Sample<tiki_msg_WorldState>* newest = nullptr;
       for (auto& w : samples) {
         if (w.valid()) newest = &w;
       }
-      if (newest == nullptr) return;
-      s.arrival_speed = arrival();
-      s.min_margin = margin();
-      const double t0 = tiki::steady_s();
-      auto map = tiki::passsearch::search(**newest, s);
-      map->compute_time = tiki::steady_s() - t0;
-      out.write(*map);
+      if (newest == nullptr || !tiki::passsearch::make_input(**newest, our_goalie, their_goalie, in)) return;
+      gs::Grid grid;
+      grid.directions = std::max(1, directions());
+      grid.speeds = std::max(1, speeds());
+      grid.speed_min = speed_min();
+      grid.speed_max = speed_max();
+      grid.flat = flat();
+      grid.chip = chip();
+      grid.chip_elevation = elevation() * std::numbers::pi / 180;
+      in.grid = tiki::passsearch::shard_grid(grid, sh);
+      in.margin_threshold = margin();
+      in.weights = {w_time(), w_angle(), w_goal(), w_refr(), w_margin()};
+      backend->search(in, result);
+      out.write(*tiki::passsearch::to_pass_map(result, **newest, sh, backend->name()));
       svc.cycle_done(tiki::now_s() - (*newest)->t_capture);
     });
     svc.run();

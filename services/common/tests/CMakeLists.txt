@@ -8,3 +8,4 @@ add_dependencies(dds_test dds_peer)
 
 tiki_test(config_test SOURCES config_test.cpp LIBS tiki::common)
 tiki_test(physics_test SOURCES physics_test.cpp LIBS tiki::common)
+tiki_test(pass_merge_test SOURCES pass_merge_test.cpp LIBS tiki::common)

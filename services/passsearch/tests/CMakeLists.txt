@@ -1,1 +1,1 @@
-tiki_test(passsearch_test SOURCES direct_pass_test.cpp LIBS tiki::passsearch)
+tiki_test(passsearch_test SOURCES search_io_test.cpp LIBS tiki::passsearch)

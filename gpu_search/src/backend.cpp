@@ -1,0 +1,32 @@
+// Picking the backend at run time, with one log line saying which and why.
+#include <spdlog/spdlog.h>
+
+#include "tiki/gpu_search/pass_search.hpp"
+
+namespace tiki::gpu_search {
+
+#if defined(TIKI_GPU_SEARCH_CUDA)
+// Provided by the CUDA backend's sources: nullptr with why_not set when no GPU can be used.
+std::unique_ptr<Backend> make_cuda_backend(std::string& why_not);
+#endif
+
+std::unique_ptr<Backend> make_backend(Preference pref, int threads) {
+  std::string why;
+  if (pref == Preference::cpu) {
+    why = "CPU asked for";
+  } else {
+#if defined(TIKI_GPU_SEARCH_CUDA)
+    if (auto cuda = make_cuda_backend(why)) {
+      spdlog::info("gpu_search: backend {} ({})", cuda->name(), "CUDA on the GPU present");
+      return cuda;
+    }
+#else
+    why = "no CUDA backend in this build";
+#endif
+  }
+  auto cpu = make_cpu_backend(threads);
+  spdlog::info("gpu_search: backend {} ({})", cpu->name(), why);
+  return cpu;
+}
+
+}  // namespace tiki::gpu_search

@@ -1,0 +1,51 @@
+// Internal helpers shared by the backends: filling a cell's verdict and collecting candidates.
+#pragma once
+
+#include <cmath>
+
+#include "tiki/gpu_search/pass_search.hpp"
+
+namespace tiki::gpu_search::detail {
+
+constexpr double kNever = 1e9;
+
+// Writes the verdict for one (kind, direction, speed) and, when feasible, returns its candidate.
+inline bool finish_cell(const PassSearchInput& in, Kind kind, int d, int s, int mate_id,
+                        double mate_t, Vec2 point, double opp_t, Cell& cell, Candidate& cand) {
+  cell = Cell{};
+  cell.opp_t = static_cast<float>(opp_t);
+  if (mate_id < 0) return false;
+  cell.mate_id = static_cast<std::int16_t>(mate_id);
+  cell.mate_t = static_cast<float>(mate_t);
+  cell.point_x = static_cast<float>(point.x);
+  cell.point_y = static_cast<float>(point.y);
+  cell.margin = static_cast<float>(opp_t - mate_t);
+  cell.feasible = opp_t - mate_t > in.margin_threshold;
+  if (!cell.feasible) return false;
+  const double angle = in.grid.direction(d);
+  cand = Candidate{};
+  cand.kind = kind;
+  cand.dir = d;
+  cand.speed = s;
+  cand.angle = angle;
+  cand.kick_speed = in.grid.speed(s);
+  cand.mate_id = mate_id;
+  cand.t = mate_t;
+  cand.point = point;
+  cand.opp_t = opp_t;
+  cand.features = features_at(in, point, Vec2{std::cos(angle), std::sin(angle)}, mate_t, opp_t);
+  cand.score = score_of(in.weights, cand.features);
+  return true;
+}
+
+// Picks the best flat and chip from out.feasible.
+inline void pick_best(PassSearchResult& out) {
+  out.best_flat.reset();
+  out.best_chip.reset();
+  for (const Candidate& c : out.feasible) {
+    auto& best = c.kind == Kind::flat ? out.best_flat : out.best_chip;
+    if (!best || c.score > best->score) best = c;
+  }
+}
+
+}  // namespace tiki::gpu_search::detail

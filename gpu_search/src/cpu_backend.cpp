@@ -1,0 +1,516 @@
+// The exact CPU backend (DESIGN.md §7). Per direction, every speed sends the ball down the same
+// line, so each robot's reach time is tabulated once on a grid of distances s along it (all
+// robots of a grid point in one vectorised loop), with a per-cell lower bound (distance and slope
+// bounds, as SBIP prunes with). A ball's time at s depends on neither the direction nor the
+// robot: one table per (kind, speed). A cell whose lower bound exceeds the ball's time at its far
+// end is safe for that speed and every faster one, so one pointer per robot sweeps outward over
+// the speeds. The first teammate and opponent are resolved in the order of these bounds; only
+// they are refined inside the bracketing cell: regula falsi where f = reach time - ball time is
+// smooth and changes sign, SBIP's branch and bound (at a 0.25 ms leaf) where it may dip and rise
+// again: within kNear of the robot, over a chip's landing, or late at both ends.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "common.hpp"
+#include "pool.hpp"
+#include "tiki/model/sbip.hpp"
+
+namespace tiki::gpu_search {
+namespace {
+
+using model::ChipBall;
+using model::FlatBall;
+using model::Interceptor;
+namespace sd = model::sbip_detail;
+
+constexpr float kNeverF = 1e9f;
+
+// The two table loops in AVX2 where the CPU has it (resolved once at load), SSE2 otherwise.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define TIKI_DPPS_CLONES __attribute__((target_clones("arch=haswell", "default")))
+#else
+#define TIKI_DPPS_CLONES
+#endif
+constexpr double kCell = 0.1;     // m, grid of s along a direction
+constexpr float kNear = 0.3f;     // m: cells this close to a robot are searched, not bracketed
+constexpr float kSlack = 2e-4f;   // s, float rounding of the tables (conservative side)
+constexpr double kTol = 5e-5;     // s, refinement tolerance (SBIP's resolution)
+constexpr double kCoarseEps = 2.5e-4;  // s, SBIP's search resolution in cells it must search
+
+// ---- the robot time table, branch-free in float so that loops over robots vectorise ----
+
+inline float run_time_f(float d, float u, float vmax, float a) {
+  const float d_acc = (vmax * vmax - u * u) / (2.0f * a);
+  const float t1 = 2.0f * d / std::max(u + std::sqrt(u * u + 2.0f * a * d), 1e-20f);
+  const float t2 = (vmax - u) / a + (d - d_acc) / vmax;
+  return d <= d_acc ? t1 : t2;
+}
+
+inline float pass_time_f(float dist, float u, float vmax, float a, float b) {
+  const bool neg = u < 0.0f;
+  const float uu = neg ? 0.0f : std::min(u, vmax);
+  const float dd = neg ? dist + u * u / (2.0f * b) : dist;
+  const float rt = (neg ? -u / b : 0.0f) + run_time_f(dd, uu, vmax, a);
+  const float d_brake = (u * u - vmax * vmax) / (2.0f * b);
+  const float bt1 =
+      2.0f * dist / std::max(u + std::sqrt(std::max(u * u - 2.0f * b * dist, 0.0f)), 1e-20f);
+  const float bt2 = (u - vmax) / b + (dist - d_brake) / vmax;
+  const float bt = dist <= d_brake ? bt1 : bt2;
+  return u > vmax ? bt : rt;
+}
+
+struct Soa {  // robots as arrays, padded to a multiple of 8 with robots far away
+  std::vector<float> px, py, vx, vy, reach, react, vmax, acc, brk, speed0, kslope;
+  int n = 0, padded = 0;
+};
+
+// robot_time (sbip_detail) of every robot to the point (tx, ty).
+TIKI_DPPS_CLONES void robot_time_row(const Soa& r, float tx, float ty, float* out) {
+  const int n = r.padded;
+  const float *px = r.px.data(), *py = r.py.data(), *vx = r.vx.data(), *vy = r.vy.data();
+  const float *reach = r.reach.data(), *react = r.react.data(), *vmax = r.vmax.data();
+  const float *acc = r.acc.data(), *brk = r.brk.data();
+#pragma GCC ivdep
+  for (int i = 0; i < n; ++i) {
+    const float ex = tx - px[i], ey = ty - py[i];
+    const float e = std::sqrt(ex * ex + ey * ey);
+    const float k = reach[i] / std::max(e, 1e-12f);
+    const float gx = tx - ex * k, gy = ty - ey * k;  // nearest point of the reach circle
+    const float dx = gx - (px[i] + vx[i] * react[i]), dy = gy - (py[i] + vy[i] * react[i]);
+    const float dist = std::sqrt(dx * dx + dy * dy);
+    const float inv = 1.0f / std::max(dist, 1e-12f);
+    const float u = (vx[i] * dx + vy[i] * dy) * inv;
+    const float w = std::fabs(vx[i] * dy - vy[i] * dx) * inv;
+    const float along = pass_time_f(dist, u, vmax[i], acc[i], brk[i]);
+    const float across = w / brk[i] + run_time_f(w * w / (2.0f * brk[i]), 0.0f, vmax[i], acc[i]);
+    const float t = react[i] + std::max(along, across);
+    out[i] = e <= reach[i] ? 0.0f : t;
+  }
+}
+
+// Lower bound of robot_time over cell [s0, s0 + ds] from the values at its ends (g0, g1) and the
+// robots' distances to the line: -1 where the bound does not hold (the cell passes within reach
+// of the robot or over its drift point); close = 1 where the cell passes within kNear of either,
+// which sends that cell to SBIP's search.
+TIKI_DPPS_CLONES void lower_bound_row(const Soa& r, const float* along_q, const float* perp_q, const float* along_p,
+                     const float* perp_p, float s0, float ds, const float* g0, const float* g1,
+                     float* out, float* close) {
+  const int n = r.padded;
+  const float s1 = s0 + ds;
+  const float *reach = r.reach.data(), *react = r.react.data(), *vmax = r.vmax.data();
+  const float *acc = r.acc.data(), *sp = r.speed0.data(), *ks = r.kslope.data();
+#pragma GCC ivdep
+  for (int i = 0; i < n; ++i) {
+    const float eq = std::max(0.0f, std::max(s0 - along_q[i], along_q[i] - s1));
+    const float ep = std::max(0.0f, std::max(s0 - along_p[i], along_p[i] - s1));
+    const float dq = std::sqrt(perp_q[i] * perp_q[i] + eq * eq) - reach[i];
+    const float dp = std::sqrt(perp_p[i] * perp_p[i] + ep * ep);
+    // Distance bound: reaction time, then straight to the segment at full acceleration.
+    const float d = std::max(dq, 0.0f), v0 = sp[i], vm = vmax[i], a = acc[i];
+    const float d_acc = (vm * vm - v0 * v0) / (2.0f * a);
+    const float m1 = 2.0f * d / std::max(v0 + std::sqrt(v0 * v0 + 2.0f * a * d), 1e-20f);
+    const float m2 = (vm - v0) / a + (d - d_acc) / vm;
+    const float m12 = d <= d_acc ? m1 : m2;
+    const float mt = v0 >= vm ? d / std::max(v0, 1e-20f) : m12;
+    const float b1 = react[i] + mt;
+    // Slope bound between the ends.
+    const float dsafe = std::max(dq, 1e-6f);
+    const float slope = std::max(1.0f / vm, 1.0f / std::sqrt(2.0f * a * dsafe)) + ks[i] * v0 / dsafe;
+    const float b2_any = 0.5f * (g0[i] + g1[i] - slope * ds);
+    const float b2 = dq > 0.0f ? b2_any : -1.0f;
+    const float lb = std::max(b1, b2) - kSlack;
+    const bool clear = (dp > reach[i] + 1e-3f) & (dq > 1e-3f);
+    out[i] = clear ? lb : -1.0f;
+    // Close to the robot the reach time can dip and rise again within a cell.
+    const bool near = (dp <= reach[i] + kNear) | (dq <= kNear);
+    close[i] = near ? 1.0f : 0.0f;
+  }
+}
+
+// A ball prototype moved onto one direction: what SBIP's first_in needs.
+template <class Proto>
+struct LineBall {
+  const Proto* p;
+  Vec2 o, u;
+  Vec2 position(double t) const { return o + u * p->distance(t); }
+};
+
+struct Span {
+  double a, b;
+};
+
+class CpuBackend final : public Backend {
+ public:
+  explicit CpuBackend(int threads)
+      : pool_(threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {}
+  std::string name() const override { return "cpu x" + std::to_string(pool_.size()); }
+
+  void search(const PassSearchInput& in, PassSearchResult& out) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    prepare(in);
+    const Grid& g = in.grid;
+    out.cells.assign(static_cast<std::size_t>(kKinds) * g.directions * g.speeds, Cell{});
+    found_.resize(pool_.size());
+    scratch_.resize(pool_.size());
+    for (auto& f : found_) f.clear();
+    const std::function<void(int, int)> job = [&](int d, int w) { direction(in, d, w, out); };
+    pool_.run(g.directions, job);
+    out.feasible.clear();
+    for (auto& f : found_) out.feasible.insert(out.feasible.end(), f.begin(), f.end());
+    std::sort(out.feasible.begin(), out.feasible.end(), [](const Candidate& a, const Candidate& b) {
+      return std::tie(a.kind, a.dir, a.speed) < std::tie(b.kind, b.dir, b.speed);
+    });
+    detail::pick_best(out);
+    out.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+ private:
+  struct Robot {
+    Interceptor r;
+    double reach;
+    int id;
+    bool mate;
+  };
+  struct Scratch {
+    std::vector<float> g, lb, close, aq, pp, pq, ap;
+    std::vector<int> ptr;
+    std::vector<float> lbt;
+    std::vector<char> done;
+    std::vector<unsigned char> nk_ok;  // cell usable by a non-keeper (not all in a defense area)
+  };
+
+  void prepare(const PassSearchInput& in) {
+    const Grid& g = in.grid;
+    robots_.clear();
+    for (const RobotState& r : in.ours) {
+      if (r.id == in.passer_id) continue;
+      robots_.push_back({{in.our_params, r.pos, r.vel, r.keeper, false}, in.our_params.radius + in.ball.radius, r.id, true});
+    }
+    for (const RobotState& r : in.theirs)
+      robots_.push_back({{in.their_params, r.pos, r.vel, r.keeper, false}, in.their_params.radius + in.ball.radius, r.id, false});
+    soa_.n = static_cast<int>(robots_.size());
+    soa_.padded = (soa_.n + 7) / 8 * 8;
+    const int np = soa_.padded;
+    for (auto* v : {&soa_.px, &soa_.py, &soa_.vx, &soa_.vy, &soa_.reach, &soa_.react, &soa_.vmax,
+                    &soa_.acc, &soa_.brk, &soa_.speed0, &soa_.kslope})
+      v->assign(np, 0.0f);
+    for (int i = 0; i < np; ++i) {
+      const bool real = i < soa_.n;
+      const model::RobotParams& p = real ? robots_[i].r.params : in.our_params;
+      const Vec2 pos = real ? robots_[i].r.pos : Vec2{1e4, 1e4};
+      const Vec2 vel = real ? robots_[i].r.vel : Vec2{};
+      soa_.px[i] = static_cast<float>(pos.x);
+      soa_.py[i] = static_cast<float>(pos.y);
+      soa_.vx[i] = static_cast<float>(vel.x);
+      soa_.vy[i] = static_cast<float>(vel.y);
+      soa_.reach[i] = static_cast<float>(p.radius + in.ball.radius);
+      soa_.react[i] = static_cast<float>(p.reaction_time);
+      soa_.vmax[i] = static_cast<float>(p.max_speed);
+      soa_.acc[i] = static_cast<float>(p.max_accel);
+      soa_.brk[i] = static_cast<float>(p.max_brake);
+      const double s0 = vel.norm(), a = p.max_accel, b = p.max_brake;
+      soa_.speed0[i] = static_cast<float>(s0);
+      soa_.kslope[i] = static_cast<float>(
+          std::max(std::max(1.0 / a, 1.0 / b + 1.0 / std::sqrt(a * b)), (1.0 + s0 / p.max_speed) / b));
+    }
+    // Balls along +x from the origin; the line length is bounded by the field's diagonal.
+    const double diag = std::hypot(in.field.length + 2 * in.field.boundary, in.field.width + 2 * in.field.boundary);
+    cells_ = static_cast<int>(std::ceil(diag / kCell)) + 1;
+    const int S = g.speeds;
+    flat_.resize(S);
+    chip_.resize(S);
+    s_stop_.assign(2 * S, 0.0);
+    tb_.assign(static_cast<std::size_t>(2) * S * (cells_ + 1), kNeverF);
+    low_[0].assign(S, {});
+    low_[1].assign(S, {});
+    landings_.resize(S);
+    carry_.assign(2 * S, 0);
+    for (int j = 0; j < S; ++j) {
+      const double v = g.speed(j);
+      flat_[j] = FlatBall::kick(in.ball, {}, v, 0.0);
+      chip_[j] = ChipBall::kick(in.ball, {}, v, g.chip_elevation, 0.0);
+      s_stop_[j] = flat_[j].s_stop;
+      s_stop_[S + j] = chip_[j].s_stop();
+      for (int k = 0; k <= cells_; ++k) {
+        const double s = k * kCell;
+        tb_[static_cast<std::size_t>(j) * (cells_ + 1) + k] = static_cast<float>(flat_[j].time_at_distance(s));
+        tb_[static_cast<std::size_t>(S + j) * (cells_ + 1) + k] = static_cast<float>(chip_[j].time_at_distance(s));
+      }
+      // The sweep's pointers carry over from the slower speed only where this ball is no later
+      // at any grid point: always for flat kicks; a chip that gains a hop rolls slower and may
+      // stop shorter, so there the sweep starts again.
+      for (int kind = 0; kind < 2; ++kind) {
+        bool mono = j > 0;
+        const float* now = &tb_[static_cast<std::size_t>(kind * S + j) * (cells_ + 1)];
+        for (int k = 0; mono && k <= cells_; ++k) mono = now[k] <= now[k - (cells_ + 1)];
+        carry_[kind * S + j] = mono;
+      }
+      landings_[j].clear();  // where a chip lands, its speed jumps: f may cross twice in a cell
+      for (int i = 1; i < chip_[j].hops; ++i) landings_[j].push_back(chip_[j].hop[i].s0);
+      landings_[j].push_back(chip_[j].s_roll);
+      for (int team = 0; team < 2; ++team) {  // where a chip is low enough to touch, in s
+        const double h = team == 0 ? in.our_params.height : in.their_params.height;
+        double wa[sd::kMaxIntervals], wb[sd::kMaxIntervals];
+        const int n = chip_[j].touch_windows(h, wa, wb, sd::kMaxIntervals);
+        for (int i = 0; i < n; ++i)
+          low_[team][j].push_back({chip_[j].distance(wa[i]), wb[i] >= model::never<double>() ? 1e9 : chip_[j].distance(wb[i])});
+      }
+    }
+  }
+
+  // The exact first interception of robot ri inside the cells from its pointer on, or never.
+  template <class Proto>
+  double refine(const PassSearchInput& in, const LineBall<Proto>& ball, const Proto& proto,
+                const float* tb, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
+                const std::vector<Span>* low, const std::vector<double>* landings, double s_exit,
+                double s_stop, double cutoff, Vec2& at) const {
+    const Robot& R = robots_[ri];
+    const int np = soa_.padded;
+    const auto f = [&](double t) { return sd::robot_time(R.r, R.reach, ball.position(t)) - t; };
+    // Cells proven late from the pointer on stay late for every faster ball (it is earlier
+    // everywhere): the pointer moves past them. For a chip only cells it could be touched in
+    // all along (a faster chip is high there, or low and earlier).
+    bool advance = true;
+    for (int k = sc.ptr[ri]; k < k_end; ++k) {
+      if (advance) sc.ptr[ri] = k;
+      if (!R.r.keeper && !sc.nk_ok[k]) continue;
+      const float lb = sc.lb[static_cast<std::size_t>(k) * np + ri];
+      bool near = lb < 0 || sc.close[static_cast<std::size_t>(k) * np + ri] > 0;
+      if (landings) {
+        for (const double sl : *landings) near = near || (sl >= k * kCell && sl <= (k + 1) * kCell);
+      }
+      if (lb > tb[k + 1]) continue;
+      if (tb[k] >= cutoff) return detail::kNever;
+      if ((k + 1) * kCell > s_stop) advance = false;
+      // The cell's allowed parts, in s: before the exit, out of the defense areas (non-keepers),
+      // where a chip is low.
+      Span parts[8];
+      int n = 0;
+      parts[n++] = {k * kCell, std::min((k + 1) * kCell, s_exit)};
+      if (!R.r.keeper) {
+        for (int i = 0; i < ndef; ++i) {
+          Span next[8];
+          int m = 0;
+          for (int q = 0; q < n; ++q) {
+            if (defense[i].b <= parts[q].a || defense[i].a >= parts[q].b) {
+              next[m++] = parts[q];
+            } else {
+              if (defense[i].a > parts[q].a && m < 8) next[m++] = {parts[q].a, defense[i].a};
+              if (defense[i].b < parts[q].b && m < 8) next[m++] = {defense[i].b, parts[q].b};
+            }
+          }
+          std::copy(next, next + m, parts);
+          n = m;
+        }
+      }
+      if (low) {
+        Span next[8];
+        int m = 0;
+        double cut = 0;
+        for (int q = 0; q < n; ++q) {
+          cut += parts[q].b - parts[q].a;
+          for (const Span& w : *low) {
+            const double a = std::max(parts[q].a, w.a), b = std::min(parts[q].b, w.b);
+            if (a < b && m < 8) {
+              next[m++] = {a, b};
+              cut -= b - a;
+            }
+          }
+        }
+        if (cut > 1e-12) advance = false;
+        std::copy(next, next + m, parts);
+        n = m;
+      }
+      for (int q = 0; q < n; ++q) {
+        const double ta = proto.time_at_distance(parts[q].a);
+        if (ta > in.t_max || ta >= cutoff) return detail::kNever;
+        const double t_end = parts[q].b >= s_stop ? in.t_max : std::min(proto.time_at_distance(parts[q].b), in.t_max);
+        if (t_end >= in.t_max) advance = false;  // late up to the horizon is not late for good
+        // Ends on the grid take f from the tables (float, within kSlack), others exactly.
+        const float* gk = &sc.g[static_cast<std::size_t>(k) * np + ri];
+        const bool a_grid = parts[q].a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
+        const double fa = a_grid ? double(gk[0]) - ta : f(ta);
+        if (fa <= 0) {
+          at = ball.position(ta);
+          return ta;
+        }
+        double a = ta, b = t_end, ya = fa;
+        // Next to the robot, the ball entering its reach circle is a sure interception.
+        const Vec2 rel = R.r.pos - ball.o;
+        const double r_in = R.reach * (1 - 1e-9);  // just inside, so that rounding keeps it early
+        const double h = ball.u.cross(rel), half2 = r_in * r_in - h * h;
+        bool b_moved = false;
+        if (near && half2 > 0) {
+          const double s_in = ball.u.dot(rel) - std::sqrt(half2);
+          if (s_in > parts[q].a && s_in < parts[q].b) {
+            b = proto.time_at_distance(s_in);
+            b_moved = true;
+          }
+        }
+        double yb = b_grid && !b_moved && t_end < in.t_max ? double(gk[np]) - b : f(b);
+        // Where the bounds could not rule the cell out and the far end is late, or the cell passes
+        // the robot (the reach time may dip): SBIP's branch and bound, which cannot skip a window
+        // longer than kCoarseEps (the reference's steps are 67 times coarser).
+        if (near || yb > 0) {
+          const auto res = sd::first_in(ball, R.r, R.reach, ta, b, kCoarseEps);
+          if (!res.found && yb > 0) continue;
+          // The first crossing lies within kCoarseEps before what it found (its leaf started
+          // late): polish it below.
+          if (res.found) {
+            b = res.t;
+            yb = f(b);
+          }
+          a = std::max(ta, b - kCoarseEps);
+          ya = a == ta ? fa : f(a);
+          if (ya <= 0) {
+            at = ball.position(a);
+            return a;
+          }
+        }
+        // Illinois regula falsi on the sign change.
+        int side = 0;
+        for (int it = 0; it < 60 && b - a > kTol; ++it) {
+          double m = b - yb * (b - a) / (yb - ya);
+          if (!(m > a && m < b)) m = 0.5 * (a + b);
+          const double ym = f(m);
+          if (ym <= 0) {
+            b = m;
+            yb = ym;
+            if (side == -1) ya *= 0.5;
+            side = -1;
+          } else {
+            a = m;
+            ya = ym;
+            if (side == 1) yb *= 0.5;
+            side = 1;
+          }
+        }
+        at = ball.position(b);
+        return b;
+      }
+    }
+    return detail::kNever;
+  }
+
+  void direction(const PassSearchInput& in, int d, int w, PassSearchResult& out) {
+    const Grid& g = in.grid;
+    Scratch& sc = scratch_[w];
+    const int np = soa_.padded, n = soa_.n;
+    const double angle = g.direction(d);
+    const Vec2 o = in.origin, u{std::cos(angle), std::sin(angle)};
+    const double s_exit = in.field.exit_distance(o, u, 1e3);
+    const int kd = std::min(cells_, static_cast<int>(std::ceil(s_exit / kCell)));
+    // Defense areas along the line (speed-independent).
+    Span defense[2];
+    int ndef = 0;
+    for (int a = 0; a < 2; ++a) {
+      const auto area = a == 0 ? in.field.our_defense_area() : in.field.their_defense_area();
+      double s0 = 0, s1 = 0;
+      if (area.clip(o, u, 1e3, s0, s1)) defense[ndef++] = {s0, s1};
+    }
+    sc.nk_ok.assign(kd + 1, 1);
+    for (int k = 0; k < kd; ++k)
+      for (int a = 0; a < ndef; ++a)
+        if (defense[a].a <= k * kCell && defense[a].b >= std::min((k + 1) * kCell, s_exit)) sc.nk_ok[k] = 0;
+    // Tables: reach time at every grid point, lower bound in every cell.
+    sc.g.resize(static_cast<std::size_t>(kd + 1) * np);
+    sc.lb.resize(static_cast<std::size_t>(kd + 1) * np);
+    sc.close.resize(static_cast<std::size_t>(kd + 1) * np);
+    for (auto* v : {&sc.aq, &sc.pq, &sc.ap, &sc.pp}) v->resize(np);
+    for (int i = 0; i < np; ++i) {
+      const Vec2 p{soa_.px[i], soa_.py[i]}, q = p + Vec2{soa_.vx[i], soa_.vy[i]} * soa_.react[i];
+      sc.ap[i] = static_cast<float>((p - o).dot(u));
+      sc.pp[i] = static_cast<float>(std::fabs(u.cross(p - o)));
+      sc.aq[i] = static_cast<float>((q - o).dot(u));
+      sc.pq[i] = static_cast<float>(std::fabs(u.cross(q - o)));
+    }
+    for (int k = 0; k <= kd; ++k) {
+      const Vec2 p = o + u * (k * kCell);
+      robot_time_row(soa_, static_cast<float>(p.x), static_cast<float>(p.y), &sc.g[static_cast<std::size_t>(k) * np]);
+    }
+    for (int k = 0; k < kd; ++k)
+      lower_bound_row(soa_, sc.aq.data(), sc.pq.data(), sc.ap.data(), sc.pp.data(), static_cast<float>(k * kCell),
+                      static_cast<float>(kCell), &sc.g[static_cast<std::size_t>(k) * np],
+                      &sc.g[static_cast<std::size_t>(k + 1) * np], &sc.lb[static_cast<std::size_t>(k) * np],
+                      &sc.close[static_cast<std::size_t>(k) * np]);
+    sc.ptr.resize(n);
+    sc.lbt.resize(n);
+    sc.done.resize(n);
+    for (int kind = 0; kind < kKinds; ++kind) {
+      if ((kind == 0 && !g.flat) || (kind == 1 && !g.chip)) continue;
+      std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
+      for (int j = 0; j < g.speeds; ++j) {
+        const float* tb = &tb_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
+        const double s_stop = s_stop_[kind * g.speeds + j];
+        const int k_end = std::min(kd, static_cast<int>(std::ceil(std::min(s_stop, s_exit) / kCell)));
+        if (!carry_[kind * g.speeds + j]) std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
+        for (int r = 0; r < n; ++r) {
+          int p = sc.ptr[r];
+          const bool keeper = robots_[r].r.keeper;
+          while (p < k_end && ((!keeper && !sc.nk_ok[p]) || sc.lb[static_cast<std::size_t>(p) * np + r] > tb[p + 1])) ++p;
+          sc.ptr[r] = p;
+          sc.lbt[r] = p < k_end ? tb[p] : kNeverF;
+          sc.done[r] = 0;
+        }
+        double best[2] = {detail::kNever, detail::kNever};
+        int best_r[2] = {-1, -1};
+        Vec2 best_p[2];
+        for (int team = 0; team < 2; ++team) {
+          for (;;) {
+            int pick = -1;
+            for (int r = 0; r < n; ++r)
+              if (robots_[r].mate == (team == 0) && !sc.done[r] && sc.lbt[r] < best[team] &&
+                  (pick < 0 || sc.lbt[r] < sc.lbt[pick]))
+                pick = r;
+            if (pick < 0) break;
+            sc.done[pick] = 1;
+            Vec2 at;
+            const int low_team = robots_[pick].mate ? 0 : 1;
+            double t;
+            if (kind == 0) {
+              const LineBall<FlatBall> ball{&flat_[j], o, u};
+              t = refine(in, ball, flat_[j], tb, k_end, pick, sc, defense, ndef, nullptr, nullptr, s_exit, s_stop,
+                         best[team], at);
+            } else {
+              const LineBall<ChipBall> ball{&chip_[j], o, u};
+              t = refine(in, ball, chip_[j], tb, k_end, pick, sc, defense, ndef, &low_[low_team][j], &landings_[j], s_exit, s_stop,
+                         best[team], at);
+            }
+            if (t < best[team]) {
+              best[team] = t;
+              best_r[team] = pick;
+              best_p[team] = at;
+            }
+          }
+        }
+        Candidate c;
+        const Kind kk = static_cast<Kind>(kind);
+        if (detail::finish_cell(in, kk, d, j, best_r[0] >= 0 ? robots_[best_r[0]].id : -1, best[0], best_p[0], best[1],
+                                out.cells[out.cell_index(kk, d, j, g)], c))
+          found_[w].push_back(c);
+      }
+    }
+  }
+
+  detail::Pool pool_;
+  std::vector<Robot> robots_;
+  Soa soa_;
+  int cells_ = 0;
+  std::vector<FlatBall> flat_;
+  std::vector<ChipBall> chip_;
+  std::vector<double> s_stop_;
+  std::vector<float> tb_;               // [kind][speed][grid point]: ball time at s
+  std::vector<std::vector<Span>> low_[2];  // [team][speed]: s-windows a chip can be touched in
+  std::vector<std::vector<double>> landings_;  // [speed]: s of a chip's landings
+  std::vector<char> carry_;  // [kind][speed]: pointers may carry over from the slower speed
+  std::vector<std::vector<Candidate>> found_;
+  std::vector<Scratch> scratch_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> make_cpu_backend(int threads) { return std::make_unique<CpuBackend>(threads); }
+
+}  // namespace tiki::gpu_search
