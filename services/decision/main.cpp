@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tiki/common/clock.hpp"
+#include "tiki/common/pass_merge.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/decision/simple_play.hpp"
@@ -46,14 +47,24 @@ int main(int argc, char** argv) {
         }
       }
     });
-    svc.loop().on_data(passes, [&](auto&) {});  // the simple play does not pass yet
+    tiki::PassMapMerger pass_maps;  // the shards of the newest state's pass search
+    svc.loop().on_data(passes, [&](auto& samples) {
+      for (auto& m : samples) {
+        if (m.valid()) pass_maps.add(*m);
+      }
+    });
     svc.loop().on_data(world, [&](auto& samples) {
       const tiki::dds::Sample<tiki_msg_WorldState>* newest = nullptr;
       for (auto& w : samples) {
         if (w.valid()) newest = &w;
       }
       if (newest == nullptr) return;
-      for (const auto& in : tiki::decision::decide(**newest, ref ? ref->get() : nullptr, s,
+      const auto merged = pass_maps.merged();
+      const tiki_msg_PassCandidate* best =
+          merged && merged->best_flat ? &*merged->best_flat
+          : merged && merged->best_chip ? &*merged->best_chip
+                                        : nullptr;
+      for (const auto& in : tiki::decision::decide(**newest, ref ? ref->get() : nullptr, best, s,
                                                              tiki::now_s())) out.write(in);
       svc.cycle_done(tiki::now_s() - (*newest)->t_capture);
     });

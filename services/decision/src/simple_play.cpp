@@ -24,7 +24,8 @@ constexpr Vec2 kFormation[] = {{-0.55, 0.0},  {-0.55, 0.45},  {-0.55, -0.45}, {-
 
 std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& w,
                                          const tiki_msg_RefereeState* referee,
-                                         const Settings& s, double now) {
+                                         const tiki_msg_PassCandidate* best_pass, const Settings& s,
+                                         double now) {
   std::vector<tiki_msg_RobotIntent> out;
   const auto ours = view(w.ours);
   if (ours.empty()) return out;
@@ -70,6 +71,10 @@ std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& w,
       } else {
         in.kind = tiki_msg_INTENT_GET_BALL;
         in.target = w.ball.pos;
+        if (best_pass != nullptr) {  // take the ball facing the best pass
+          in.face_target = true;
+          in.target_orientation = best_pass->direction;
+        }
       }
     } else {
       Vec2 p = kFormation[spot++ % std::size(kFormation)];

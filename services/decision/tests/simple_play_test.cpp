@@ -36,7 +36,7 @@ TEST(SimplePlay, NearestChasesOthersTakeDistinctSpots) {
   auto w = scene();
   decision::Settings s;
   s.play_without_referee = true;
-  auto v = decision::decide(*w, nullptr, s, 1.0);
+  auto v = decision::decide(*w, nullptr, nullptr, s, 1.0);
   ASSERT_EQ(v.size(), 4u);
   EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_GET_BALL);
   EXPECT_DOUBLE_EQ(of(v, 3).target.x, 1.0);
@@ -53,12 +53,12 @@ TEST(SimplePlay, NearestChasesOthersTakeDistinctSpots) {
 
 TEST(SimplePlay, HaltedWithoutRefereeByDefaultAndOnHalt) {
   auto w = scene();
-  for (auto& i : decision::decide(*w, nullptr, {}, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
+  for (auto& i : decision::decide(*w, nullptr, nullptr, {}, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
   tiki_msg_RefereeState r{};
   r.command = tiki_msg_CMD_HALT;
   decision::Settings s;
   s.play_without_referee = true;
-  for (auto& i : decision::decide(*w, &r, s, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
+  for (auto& i : decision::decide(*w, &r, nullptr, s, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
 }
 
 TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
@@ -66,7 +66,7 @@ TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
   tiki_msg_RefereeState r{};
   r.command = tiki_msg_CMD_STOP;
   r.ours.goalie = 0;
-  auto v = decision::decide(*w, &r, {}, 1.0);
+  auto v = decision::decide(*w, &r, nullptr, {}, 1.0);
   EXPECT_EQ(of(v, 0).kind, tiki_msg_INTENT_KEEP_GOAL);
   EXPECT_LT(of(v, 0).target.x, -5.0);
   for (const auto& i : v) {
@@ -74,4 +74,15 @@ TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
     EXPECT_LE(i.max_speed, 1.5);
     EXPECT_GE(std::hypot(i.target.x - 1.0, i.target.y - 0.5), 0.5);
   }
+}
+
+TEST(SimplePlay, TheChaserTakesTheBallFacingTheBestPass) {
+  auto w = scene();
+  decision::Settings s;
+  s.play_without_referee = true;
+  tiki_msg_PassCandidate pass{};
+  pass.direction = 0.8;
+  auto v = decision::decide(*w, nullptr, &pass, s, 1.0);
+  EXPECT_TRUE(of(v, 3).face_target);
+  EXPECT_DOUBLE_EQ(of(v, 3).target_orientation, 0.8);
 }

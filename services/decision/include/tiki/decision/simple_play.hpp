@@ -17,9 +17,11 @@ struct Settings {
   double field_width = 9.0;        // m
 };
 
-// Intents for every robot of ours in the world state.
+// Intents for every robot of ours in the world state. best_pass (may be null): the pass search's
+// best pass for this state; the robot getting the ball turns towards it.
 std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& world,
                                          const tiki_msg_RefereeState* referee,
-                                         const Settings& s, double now);
+                                         const tiki_msg_PassCandidate* best_pass, const Settings& s,
+                                         double now);
 
 }  // namespace tiki::decision
