@@ -15,6 +15,8 @@ function(tiki_test name)
   cmake_parse_arguments(T "NETNS" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock)
+  # The helpers every test may use (proc.hpp, files.hpp).
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
   tiki_warnings(${name})
   if(T_NETNS)
     add_test(NAME ${name} COMMAND ${TIKI_NETNS_RUN} $<TARGET_FILE:${name}>)

@@ -1,6 +1,5 @@
 # Tests that start many processes: the whole stack walking end to end.
 tiki_test(skeleton_test NETNS TIMEOUT 240 SOURCES skeleton_test.cpp LIBS tiki::common tiki::proto)
-target_include_directories(skeleton_test PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
 target_compile_definitions(skeleton_test PRIVATE
   TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")

@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 
+#include "files.hpp"
 #include "proc.hpp"
 #include "ssl_vision_wrapper.pb.h"
 #include "tiki/common/clock.hpp"
@@ -42,10 +43,9 @@ struct Truth {
 }  // namespace
 
 TEST(Skeleton, MatchStackWalksRestartsAndReports) {
-  char log_dir[] = "/tmp/tiki-skeleton-XXXXXX";
-  ASSERT_NE(mkdtemp(log_dir), nullptr);
+  test::TempDir log_dir;
   test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", TIKI_MATCH_STACK, "--duration", "0",
-                      "--log_dir", log_dir},
+                      "--log_dir", log_dir.path},
                      true);
 
   dds::Participant d0(0), d1(1), d2(2);

@@ -7,19 +7,13 @@
 #include <cstdio>
 #include <fstream>
 
+#include "files.hpp"
 #include "tiki/common/config.hpp"
 
 using tiki::Config;
 
 namespace {
 
-std::string write_file(const std::string& text) {
-  char name[] = "/tmp/tiki-config-XXXXXX";
-  const int fd = mkstemp(name);
-  close(fd);
-  std::ofstream(name) << text;
-  return name;
-}
 
 bool load(Config& c, std::vector<std::string> args) {
   args.insert(args.begin(), "tiki-test");
@@ -36,7 +30,7 @@ TEST(Config, FileThenFlags) {
   auto& name = c.add("group", "224.5.23.2", "IPv4", "where");
   auto& count = c.add("count", 3, "-", "how many");
   auto& on = c.add("on", false, "-", "whether");
-  const auto file = write_file("rate_hz: 75  # Hz\ngroup: 224.5.23.9\ncount: 4\n");
+  const auto file = tiki::test::write_temp_file("rate_hz: 75  # Hz\ngroup: 224.5.23.9\ncount: 4\n");
   ASSERT_TRUE(load(c, {"--config", file, "--count=9", "--on"})) << c.error();
   EXPECT_DOUBLE_EQ(rate(), 75.0);
   EXPECT_EQ(name(), "224.5.23.9");
@@ -63,7 +57,7 @@ TEST(Config, UnknownNamesAndBadValuesAreErrors) {
   {
     Config c("test", "t");
     c.add("rate_hz", 60.0, "Hz", "how often");
-    const auto file = write_file("rate: 5\n");
+    const auto file = tiki::test::write_temp_file("rate: 5\n");
     EXPECT_FALSE(load(c, {"--config=" + file}));
     EXPECT_NE(c.error().find("unknown parameter 'rate'"), std::string::npos);
     std::remove(file.c_str());

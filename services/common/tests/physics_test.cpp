@@ -5,19 +5,11 @@
 #include <cstdio>
 #include <fstream>
 
+#include "files.hpp"
 #include "tiki/common/config.hpp"
 #include "tiki/common/physics.hpp"
 
 using namespace tiki;
-
-namespace {
-std::string write_file(const std::string& text) {
-  char name[] = "/tmp/tiki-physics-XXXXXX";
-  close(mkstemp(name));
-  std::ofstream(name) << text;
-  return name;
-}
-}  // namespace
 
 TEST(Physics, TheShippedFileHoldsTheModelDefaults) {
   const Physics p = load_physics();
@@ -32,7 +24,7 @@ TEST(Physics, TheShippedFileHoldsTheModelDefaults) {
 }
 
 TEST(Physics, OverridesAndStrictness) {
-  auto f = write_file("ball:\n  acc_roll: 0.4\ntheirs:\n  max_speed: 3.5\n");
+  auto f = test::write_temp_file("ball:\n  acc_roll: 0.4\ntheirs:\n  max_speed: 3.5\n");
   const Physics p = load_physics(f);
   EXPECT_DOUBLE_EQ(p.ball.acc_roll, 0.4);
   EXPECT_DOUBLE_EQ(p.theirs.max_speed, 3.5);
@@ -40,7 +32,7 @@ TEST(Physics, OverridesAndStrictness) {
   std::remove(f.c_str());
   for (const char* bad : {"ball:\n  acc_rol: 0.4\n", "robots:\n  x: 1\n", "ours:\n  max_speed: fast\n",
                           "ours:\n  max_speed: -1\n", "ball:\n  k_switch: 1.5\n"}) {
-    f = write_file(bad);
+    f = test::write_temp_file(bad);
     EXPECT_THROW(load_physics(f), ConfigError) << bad;
     std::remove(f.c_str());
   }

@@ -3,5 +3,4 @@ tiki_test(gc_match_test SOURCES match_test.cpp LIBS tiki::gc)
 # End to end: the real binary as a child; DDS and UDP inside the test's private network namespace.
 tiki_test(gc_e2e_test NETNS TIMEOUT 120 SOURCES gc_e2e_test.cpp LIBS tiki::gc tiki::common)
 target_compile_definitions(gc_e2e_test PRIVATE TIKI_GC_BINARY="$<TARGET_FILE:tiki-gc>")
-target_include_directories(gc_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
 add_dependencies(gc_e2e_test tiki-gc)

@@ -8,6 +8,5 @@ tiki_test(launch_stack_test SOURCES stack_test.cpp LIBS tiki::launch)
 
 # tiki-launch end to end with DDS: real processes on two domains.
 tiki_test(launch_test NETNS SOURCES launch_test.cpp LIBS tiki::launch tiki::common)
-target_include_directories(launch_test PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
 target_compile_definitions(launch_test PRIVATE TIKI_LAUNCH_BIN="$<TARGET_FILE:tiki-launch>")
 add_dependencies(launch_test tiki-launch launch_peer)

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "files.hpp"
 #include "proc.hpp"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/dds.hpp"
@@ -23,23 +24,10 @@ using namespace tiki;
 using test::Proc;
 namespace fs = std::filesystem;
 
+using test::read_file;
+using test::TempDir;
+
 namespace {
-
-struct TempDir {
-  TempDir() {
-    char t[] = "/tmp/tiki-launch-e2e-XXXXXX";
-    path = mkdtemp(t);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string path;
-};
-
-std::string read_file(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Runs tiki-launch with stderr (its log) merged into the pipe.
 std::unique_ptr<Proc> launcher(const std::string& stack, const std::vector<std::string>& flags) {

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "files.hpp"
 #include "tiki/common/clock.hpp"
 #include "tiki/launch/stack.hpp"
 #include "tiki/launch/supervisor.hpp"
@@ -19,6 +20,9 @@
 using namespace tiki;
 using namespace tiki::launch;
 namespace fs = std::filesystem;
+
+using test::read_file;
+using test::TempDir;
 
 namespace {
 
@@ -29,22 +33,6 @@ std::string error_of(const std::string& yaml) {
     return e.what();
   }
   return "";
-}
-
-struct TempDir {
-  TempDir() {
-    char t[] = "/tmp/tiki-launch-test-XXXXXX";
-    path = mkdtemp(t);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string path;
-};
-
-std::string read_file(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 // Captures the log lines the supervisor writes.

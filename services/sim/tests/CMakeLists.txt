@@ -5,7 +5,6 @@ tiki_test(sim_protocol_test SOURCES protocol_test.cpp LIBS tiki::sim)
 # End to end: the real binary as a child, UDP and DDS inside the test's private network namespace.
 tiki_test(sim_e2e_test NETNS TIMEOUT 120 SOURCES sim_e2e_test.cpp LIBS tiki::sim tiki::common)
 target_compile_definitions(sim_e2e_test PRIVATE TIKI_SIM_BINARY="$<TARGET_FILE:tiki-sim>")
-target_include_directories(sim_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
 add_dependencies(sim_e2e_test tiki-sim)
 
 # The sim's ball against model/'s closed forms (flat kick, chip), with the shared physics file.

@@ -3,6 +3,5 @@ tiki_test(topic_logic_test SOURCES topic_logic_test.cpp LIBS tiki::topic)
 
 # tiki-topic as a child process against writers and readers of the test.
 tiki_test(topic_test NETNS SOURCES topic_test.cpp LIBS tiki::topic tiki::common)
-target_include_directories(topic_test PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
 target_compile_definitions(topic_test PRIVATE TIKI_TOPIC_BIN="$<TARGET_FILE:tiki-topic>")
 add_dependencies(topic_test tiki-topic)
