@@ -1,0 +1,34 @@
+// Shot search: from a shooter's position and a kick speed, rays across their goal mouth; along each,
+// whether any opponent (keeper included) takes the ball before it crosses the goal line (model/'s
+// SBIP). Gives the best target, its margin, and the open angle (the widest run of safe rays), for the
+// shooting decision and the shot-angle feature.
+#pragma once
+
+#include <vector>
+
+#include "tiki/gpu_search/pass_search.hpp"
+
+namespace tiki::gpu_search {
+
+struct ShotInput {
+  Vec2 origin;                     // m, the ball at the shooter
+  double kick_speed = 6.0;         // m/s, a flat kick
+  std::vector<RobotState> theirs;  // opponents; the keeper flagged
+  model::BallParams ball;
+  model::RobotParams their_params;
+  model::Field field;
+  int rays = 32;                   // across the goal mouth, post to post
+  double margin_threshold = 0.0;   // s: a ray is safe when the ball is at the line this much earlier
+};
+
+struct ShotResult {
+  bool found = false;              // some ray is safe
+  Vec2 target;                     // m, on their goal line: the middle of the widest safe run
+  double margin = 0;               // s, first opponent minus ball at the goal line, on that ray
+  double open_angle = 0;           // rad, as seen from the origin, of the widest safe run
+  std::vector<double> ray_margin;  // s per ray (-1e9: the ball stops short; 1e9: nobody gets there)
+};
+
+ShotResult shot_search(const ShotInput& in);
+
+}  // namespace tiki::gpu_search
