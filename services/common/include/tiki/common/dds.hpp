@@ -4,6 +4,7 @@
 // counted per process (dds_events()).
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 #include <memory>
@@ -225,33 +226,46 @@ class Reader {
   const topics::Topic<T>& topic() const { return topic_; }
 
  private:
+  // Usually a sample or two waits: taking happens in small batches, so that a call asking for up to
+  // 256 does not prepare 256 buffers each time. A read (which leaves samples in place) is one call.
+  static constexpr std::size_t kBatch = 8;
+
   std::vector<Sample<T>> fetch(std::size_t max, bool take_them,
                                std::optional<dds_instance_handle_t> instance) {
     std::vector<Sample<T>> out;
     if (max == 0 || (instance && *instance == DDS_HANDLE_NIL)) return out;
-    std::vector<Sample<T>> buf;
-    buf.reserve(max);
-    for (std::size_t i = 0; i < max; ++i) buf.emplace_back(topic_.descriptor);
-    std::vector<void*> ptrs(max);
-    std::vector<dds_sample_info_t> infos(max);
-    for (std::size_t i = 0; i < max; ++i) ptrs[i] = buf[i].get();
-    const auto n32 = static_cast<std::uint32_t>(max);
-    dds_return_t n;
-    if (instance) {
-      n = take_them ? dds_take_instance(reader_, ptrs.data(), infos.data(), max, n32, *instance)
-                    : dds_read_instance(reader_, ptrs.data(), infos.data(), max, n32, *instance);
-    } else {
-      n = take_them ? dds_take(reader_, ptrs.data(), infos.data(), max, n32)
-                    : dds_read(reader_, ptrs.data(), infos.data(), max, n32);
+    while (out.size() < max) {
+      const std::size_t want = take_them ? std::min(kBatch, max - out.size()) : max;
+      const std::size_t got = fetch_batch(want, take_them, instance, out);
+      if (!take_them || got < want) break;
     }
-    if (n <= 0) return out;
-    out.reserve(static_cast<std::size_t>(n));
-    for (dds_return_t i = 0; i < n; ++i) {
+    return out;
+  }
+
+  std::size_t fetch_batch(std::size_t n, bool take_them, std::optional<dds_instance_handle_t> instance,
+                          std::vector<Sample<T>>& out) {
+    std::vector<Sample<T>> buf;
+    buf.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) buf.emplace_back(topic_.descriptor);
+    std::vector<void*> ptrs(n);
+    std::vector<dds_sample_info_t> infos(n);
+    for (std::size_t i = 0; i < n; ++i) ptrs[i] = buf[i].get();
+    const auto n32 = static_cast<std::uint32_t>(n);
+    dds_return_t got;
+    if (instance) {
+      got = take_them ? dds_take_instance(reader_, ptrs.data(), infos.data(), n, n32, *instance)
+                      : dds_read_instance(reader_, ptrs.data(), infos.data(), n, n32, *instance);
+    } else {
+      got = take_them ? dds_take(reader_, ptrs.data(), infos.data(), n, n32)
+                      : dds_read(reader_, ptrs.data(), infos.data(), n, n32);
+    }
+    if (got <= 0) return 0;
+    for (dds_return_t i = 0; i < got; ++i) {
       const auto k = static_cast<std::size_t>(i);
       *buf[k].info_ptr() = infos[k];
       out.push_back(std::move(buf[k]));
     }
-    return out;
+    return static_cast<std::size_t>(got);
   }
 
   std::unique_ptr<EntityLabel> label_;
