@@ -141,6 +141,29 @@ struct Span {
   double a, b;
 };
 
+// Illinois regula falsi on a sign change (f(a) > 0 >= f(b)): the early end of the last bracket.
+template <class F>
+double falsi(const F& f, double a, double ya, double b, double yb) {
+  int side = 0;
+  for (int it = 0; it < 60 && b - a > kTol; ++it) {
+    double m = b - yb * (b - a) / (yb - ya);
+    if (!(m > a && m < b)) m = 0.5 * (a + b);
+    const double ym = f(m);
+    if (ym <= 0) {
+      b = m;
+      yb = ym;
+      if (side == -1) ya *= 0.5;
+      side = -1;
+    } else {
+      a = m;
+      ya = ym;
+      if (side == 1) yb *= 0.5;
+      side = 1;
+    }
+  }
+  return b;
+}
+
 class CpuBackend final : public Backend {
  public:
   explicit CpuBackend(int threads)
@@ -353,7 +376,24 @@ class CpuBackend final : public Backend {
         // Where the bounds could not rule the cell out and the far end is late, or the cell passes
         // the robot (the reach time may dip): SBIP's branch and bound, which cannot skip a window
         // longer than kCoarseEps (the reference's steps are 67 times coarser).
-        if (near || yb > 0) {
+        if (near && yb <= 0) {
+          // A crossing lies in the bracket: find it, then search only before it for an earlier
+          // window (away from where the ball enters the reach circle the bounds prune well).
+          const double c = falsi(f, a, ya, b, yb);
+          const auto res = sd::first_in(ball, R.r, R.reach, ta, std::max(ta, c - kCoarseEps), kCoarseEps);
+          if (!res.found) {
+            at = ball.position(c);
+            return c;
+          }
+          b = res.t;
+          yb = f(b);
+          a = std::max(ta, b - kCoarseEps);
+          ya = a == ta ? fa : f(a);
+          if (ya <= 0) {
+            at = ball.position(a);
+            return a;
+          }
+        } else if (near || yb > 0) {
           const auto res = sd::first_in(ball, R.r, R.reach, ta, b, kCoarseEps);
           if (!res.found && yb > 0) continue;
           // The first crossing lies within kCoarseEps before what it found (its leaf started
@@ -369,24 +409,7 @@ class CpuBackend final : public Backend {
             return a;
           }
         }
-        // Illinois regula falsi on the sign change.
-        int side = 0;
-        for (int it = 0; it < 60 && b - a > kTol; ++it) {
-          double m = b - yb * (b - a) / (yb - ya);
-          if (!(m > a && m < b)) m = 0.5 * (a + b);
-          const double ym = f(m);
-          if (ym <= 0) {
-            b = m;
-            yb = ym;
-            if (side == -1) ya *= 0.5;
-            side = -1;
-          } else {
-            a = m;
-            ya = ym;
-            if (side == 1) yb *= 0.5;
-            side = 1;
-          }
-        }
+        b = falsi(f, a, ya, b, yb);
         at = ball.position(b);
         return b;
       }
