@@ -1,14 +1,20 @@
 // gpu_search_bench: the serial reference and the CPU backend on the same random and scripted
 // scenes; checks that they agree and prints median and p99 milliseconds and the speed-up, for the
-// paper's grid (128 x 64, 32 robots, flat and chip) and a fine grid (512 x 256).
+// paper's grid (128 x 64, 32 robots, flat and chip) and a fine grid (512 x 256). Where the CUDA
+// backend can run, its figures too (agreement with the CPU backend, speed-up over the reference).
 // Usage: gpu_search_bench [cpu runs per scene, default 100] [reference runs, default 1]
 //                         [fine grid reference: 0/1, default 1]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
+#include "../tests/exact_compare.hpp"
 #include "../tests/scenes.hpp"
+#if defined(TIKI_GPU_SEARCH_CUDA)
+#include "../src/gpu/cuda_backend.hpp"
+#endif
 
 using namespace tiki::gpu_search;
 
@@ -23,13 +29,17 @@ Stats stats(std::vector<double> v) {
   return {v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 99 / 100)]};
 }
 
-void run(const char* grid_name, Grid grid, int cpu_runs, int ref_runs, Backend& ref, Backend& cpu,
-         std::size_t ref_scenes = 99) {
-  std::vector<std::pair<const char*, PassSearchInput>> scenes = {
-      {"random 1", test::random_scene(1, 16)}, {"random 2", test::random_scene(2, 16)},
-      {"random 3", test::random_scene(3, 16)}, {"open mate", test::open_mate_scene()},
-      {"nobody open", test::nobody_open_scene()}};
-  std::vector<double> all_ref, all_cpu;
+std::vector<std::pair<const char*, PassSearchInput>> bench_scenes() {
+  return {{"random 1", test::random_scene(1, 16)}, {"random 2", test::random_scene(2, 16)},
+          {"random 3", test::random_scene(3, 16)}, {"open mate", test::open_mate_scene()},
+          {"nobody open", test::nobody_open_scene()}};
+}
+
+// Returns the reference's median per scene (0 where it did not run).
+std::vector<double> run(const char* grid_name, Grid grid, int cpu_runs, int ref_runs, Backend& ref, Backend& cpu,
+                        std::size_t ref_scenes = 99) {
+  std::vector<std::pair<const char*, PassSearchInput>> scenes = bench_scenes();
+  std::vector<double> all_ref, all_cpu, ref_ms;
   for (std::size_t si = 0; si < scenes.size(); ++si) {
     const char* name = scenes[si].first;
     PassSearchInput& in = scenes[si].second;
@@ -47,6 +57,7 @@ void run(const char* grid_name, Grid grid, int cpu_runs, int ref_runs, Backend& 
     }
     const Stats sc = stats(tc);
     all_cpu.insert(all_cpu.end(), tc.begin(), tc.end());
+    ref_ms.push_back(refs > 0 ? stats(tr).median : 0.0);
     if (refs > 0) {
       const Stats sr = stats(tr);
       all_ref.insert(all_ref.end(), tr.begin(), tr.end());
@@ -71,7 +82,48 @@ void run(const char* grid_name, Grid grid, int cpu_runs, int ref_runs, Backend& 
   } else {
     std::printf("%-6s ALL          cpu median %7.3f p99 %7.3f ms\n", grid_name, sc.median, sc.p99);
   }
+  return ref_ms;
 }
+
+#if defined(TIKI_GPU_SEARCH_CUDA)
+// The CUDA backend on the same scenes: one warm-up search (buffers grow), then `runs` timed ones
+// (wall clock around the whole search, transfers included); agreement with the CPU backend.
+void run_cuda(const char* grid_name, Grid grid, int runs, Backend& cuda, Backend& cpu,
+              const std::vector<double>& ref_ms) {
+  std::vector<std::pair<const char*, PassSearchInput>> scenes = bench_scenes();
+  std::vector<double> all;
+  for (std::size_t si = 0; si < scenes.size(); ++si) {
+    PassSearchInput& in = scenes[si].second;
+    in.grid = grid;
+    PassSearchResult c, g;
+    cpu.search(in, c);
+    cuda.search(in, g);
+    const test::ExactAgreement a = test::compare_exact(in, c, g);
+    std::vector<double> t;
+    for (int i = 0; i < runs; ++i) {
+      cuda.search(in, g);
+      t.push_back(g.elapsed_ms);
+    }
+    in.want_cells = false;  // what a service asks for: candidates and bests only
+    std::vector<double> lean;
+    for (int i = 0; i < runs; ++i) {
+      cuda.search(in, g);
+      lean.push_back(g.elapsed_ms);
+    }
+    const Stats s = stats(t), sl = stats(lean);
+    all.insert(all.end(), t.begin(), t.end());
+    const double ref = si < ref_ms.size() ? ref_ms[si] : 0.0;
+    std::printf("cuda   %-6s %-12s median %7.3f p99 %7.3f ms (no cells: %7.3f / %7.3f) | x%6.1f over ref | "
+                "feasible cpu %5d cuda %5d | agree with cpu %s (unexplained %d; explained %d of %d cells; "
+                "max dt %.2g s; scores > 1e-3 apart %d of %d)\n",
+                grid_name, scenes[si].first, s.median, s.p99, sl.median, sl.p99, ref > 0 ? ref / s.median : 0.0,
+                a.feasible_a, a.feasible_b, a.unexplained == 0 ? "yes" : "NO", a.unexplained, a.explained, a.cells,
+                a.max_time_diff, a.score_far, a.feasible_common);
+  }
+  const Stats s = stats(all);
+  std::printf("cuda   %-6s ALL          median %7.3f p99 %7.3f ms\n", grid_name, s.median, s.p99);
+}
+#endif
 
 }  // namespace
 
@@ -80,13 +132,24 @@ int main(int argc, char** argv) {
   const int ref_runs = argc > 2 ? std::atoi(argv[2]) : 1;
   const bool fine_ref = argc > 3 ? std::atoi(argv[3]) != 0 : true;
   auto ref = make_reference_backend();
-  auto cpu = make_backend(Preference::automatic);
+  auto cpu = make_backend(Preference::cpu);
   std::printf("backend: %s; grids: flat and chip together, 32 robots (16 + 16)\n", cpu->name().c_str());
   Grid paper;  // 128 x 64
-  run("paper", paper, cpu_runs, ref_runs, *ref, *cpu);
+  [[maybe_unused]] const std::vector<double> paper_ref = run("paper", paper, cpu_runs, ref_runs, *ref, *cpu);
   Grid fine;
   fine.directions = 512;
   fine.speeds = 256;
-  run("fine", fine, std::max(1, cpu_runs / 10), fine_ref ? 1 : 0, *ref, *cpu, 1);  // reference: ~a minute
+  [[maybe_unused]] const std::vector<double> fine_ref_ms =
+      run("fine", fine, std::max(1, cpu_runs / 10), fine_ref ? 1 : 0, *ref, *cpu, 1);  // reference: ~a minute
+  std::string why_not = "no CUDA backend in this build";
+#if defined(TIKI_GPU_SEARCH_CUDA)
+  if (auto cuda = make_cuda_backend(why_not)) {
+    std::printf("cuda: %s\n", cuda->name().c_str());
+    run_cuda("paper", paper, cpu_runs, *cuda, *cpu, paper_ref);
+    run_cuda("fine", fine, std::max(1, cpu_runs / 10), *cuda, *cpu, fine_ref_ms);
+    return 0;
+  }
+#endif
+  std::printf("cuda: not run (%s)\n", why_not.c_str());
   return 0;
 }

@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
       grid.chip_elevation = elevation() * std::numbers::pi / 180;
       in.grid = tiki::passsearch::shard_grid(grid, sh);
       in.margin_threshold = margin();
+      in.want_cells = false;  // pass/map carries the feasible candidates and the bests only
       in.weights = {w_time(), w_angle(), w_goal(), w_refr(), w_margin()};
       backend->search(in, result);
       out.write(*tiki::passsearch::to_pass_map(result, **newest, sh, backend->name()));

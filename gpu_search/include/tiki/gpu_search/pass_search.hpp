@@ -74,6 +74,8 @@ struct PassSearchInput {
   double margin_cap = 2.0;        // s: the margin feature saturates here (no opponent at all)
   double t_max = 10.0;            // s: horizon of every interception
   Weights weights;
+  bool want_cells = true;  // fill PassSearchResult::cells with every verdict; off, the CUDA backend
+                           // copies back only the feasible candidates and the bests
 };
 
 // One (kind, direction, speed) of the grid.
@@ -109,7 +111,8 @@ struct Candidate {
 };
 
 struct PassSearchResult {
-  std::vector<Cell> cells;            // index cell_index(): [kind][direction][speed]
+  std::vector<Cell> cells;            // index cell_index(): [kind][direction][speed]; may be
+                                      // empty when the input's want_cells is false
   std::vector<Candidate> feasible;    // ordered by kind, direction, speed
   std::optional<Candidate> best_flat;
   std::optional<Candidate> best_chip;
