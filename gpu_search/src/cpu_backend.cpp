@@ -96,7 +96,7 @@ TIKI_DPPS_CLONES void robot_time_row(const Soa& r, float tx, float ty, float* ou
 // which sends that cell to SBIP's search.
 TIKI_DPPS_CLONES void lower_bound_row(const Soa& r, const float* along_q, const float* perp_q, const float* along_p,
                      const float* perp_p, float s0, float ds, const float* g0, const float* g1,
-                     float* out, float* close) {
+                     float* out, float* close, float* slope_out) {
   const int n = r.padded;
   const float s1 = s0 + ds;
   const float *reach = r.reach.data(), *react = r.react.data(), *vmax = r.vmax.data();
@@ -118,6 +118,7 @@ TIKI_DPPS_CLONES void lower_bound_row(const Soa& r, const float* along_q, const 
     // Slope bound between the ends.
     const float dsafe = std::max(dq, 1e-6f);
     const float slope = std::max(1.0f / vm, 1.0f / std::sqrt(2.0f * a * dsafe)) + ks[i] * v0 / dsafe;
+    slope_out[i] = slope;
     const float b2_any = 0.5f * (g0[i] + g1[i] - slope * ds);
     const float b2 = dq > 0.0f ? b2_any : -1.0f;
     const float lb = std::max(b1, b2) - kSlack;
@@ -141,9 +142,23 @@ struct Span {
   double a, b;
 };
 
-// Illinois regula falsi on a sign change (f(a) > 0 >= f(b)): the early end of the last bracket.
+// Whether f = reach time - ball time stays positive over a part [sa, sb] of a cell whose ends are
+// late (fa, fb > 0), from the reach time's slope bound L over the cell: the reach time is above
+// max(ga - L x, gb - L (len - x)), and the ball's time below the chord between its ends (a ball
+// only slows down, so its time to cover s is convex). The least difference is at the corner, or
+// at the far end where the reach time cannot fall as fast as the ball's time grows.
+inline bool late_all_along(double sa, double ta, double fa, double sb, double tb, double fb, double L) {
+  const double len = sb - sa;
+  if (!(len > 0) || !(L > 0) || fa <= kSlack || fb <= kSlack) return false;
+  const double ga = fa + ta, gb = fb + tb, c = (tb - ta) / len;
+  const double x = std::clamp((ga - gb + L * len) / (2 * L), 0.0, len);
+  const double f_min = std::min(ga - L * x, gb - L * (len - x)) - (ta + c * x);
+  return f_min > kSlack;
+}
+
+// Illinois regula falsi on a sign change (f(a) > 0 >= f(b)), narrowing [a, b] to kTol.
 template <class F>
-double falsi(const F& f, double a, double ya, double b, double yb) {
+void falsi(const F& f, double& a, double& ya, double& b, double& yb) {
   int side = 0;
   for (int it = 0; it < 60 && b - a > kTol; ++it) {
     double m = b - yb * (b - a) / (yb - ya);
@@ -161,7 +176,6 @@ double falsi(const F& f, double a, double ya, double b, double yb) {
       side = 1;
     }
   }
-  return b;
 }
 
 class CpuBackend final : public Backend {
@@ -197,8 +211,9 @@ class CpuBackend final : public Backend {
     bool mate;
   };
   struct Scratch {
-    std::vector<float> g, lb, close, aq, pp, pq, ap;
+    std::vector<float> g, lb, close, slope, aq, pp, pq, ap;
     std::vector<int> ptr;
+    std::vector<double> s_late;  // m: the robot is late before this for the speeds still to come
     std::vector<float> lbt;
     std::vector<char> done;
     std::vector<unsigned char> nk_ok;  // cell usable by a non-keeper (not all in a defense area)
@@ -347,13 +362,16 @@ class CpuBackend final : public Backend {
         n = m;
       }
       for (int q = 0; q < n; ++q) {
-        const double ta = proto.time_at_distance(parts[q].a);
+        // Before the robot's last crossing (at a slower speed) it is late for this ball too.
+        const double s_a = std::max(parts[q].a, sc.s_late[ri]);
+        if (s_a >= parts[q].b) continue;
+        const double ta = proto.time_at_distance(s_a);
         if (ta > in.t_max || ta >= cutoff) return detail::kNever;
         const double t_end = parts[q].b >= s_stop ? in.t_max : std::min(proto.time_at_distance(parts[q].b), in.t_max);
         if (t_end >= in.t_max) advance = false;  // late up to the horizon is not late for good
         // Ends on the grid take f from the tables (float, within kSlack), others exactly.
         const float* gk = &sc.g[static_cast<std::size_t>(k) * np + ri];
-        const bool a_grid = parts[q].a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
+        const bool a_grid = s_a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
         const double fa = a_grid ? double(gk[0]) - ta : f(ta);
         if (fa <= 0) {
           at = ball.position(ta);
@@ -379,9 +397,11 @@ class CpuBackend final : public Backend {
         if (near && yb <= 0) {
           // A crossing lies in the bracket: find it, then search only before it for an earlier
           // window (away from where the ball enters the reach circle the bounds prune well).
-          const double c = falsi(f, a, ya, b, yb);
+          double ca = a, cya = ya, c = b, cyb = yb;
+          falsi(f, ca, cya, c, cyb);
           const auto res = sd::first_in(ball, R.r, R.reach, ta, std::max(ta, c - kCoarseEps), kCoarseEps);
           if (!res.found) {
+            if (advance) sc.s_late[ri] = proto.distance(ca);
             at = ball.position(c);
             return c;
           }
@@ -394,6 +414,9 @@ class CpuBackend final : public Backend {
             return a;
           }
         } else if (near || yb > 0) {
+          if (yb > 0 && lb >= 0 && t_end < in.t_max && parts[q].b < s_stop &&
+              late_all_along(s_a, ta, fa, parts[q].b, b, yb, sc.slope[static_cast<std::size_t>(k) * np + ri]))
+            continue;
           const auto res = sd::first_in(ball, R.r, R.reach, ta, b, kCoarseEps);
           if (!res.found && yb > 0) continue;
           // The first crossing lies within kCoarseEps before what it found (its leaf started
@@ -409,7 +432,8 @@ class CpuBackend final : public Backend {
             return a;
           }
         }
-        b = falsi(f, a, ya, b, yb);
+        falsi(f, a, ya, b, yb);
+        if (advance) sc.s_late[ri] = proto.distance(a);
         at = ball.position(b);
         return b;
       }
@@ -441,6 +465,7 @@ class CpuBackend final : public Backend {
     sc.g.resize(static_cast<std::size_t>(kd + 1) * np);
     sc.lb.resize(static_cast<std::size_t>(kd + 1) * np);
     sc.close.resize(static_cast<std::size_t>(kd + 1) * np);
+    sc.slope.resize(static_cast<std::size_t>(kd + 1) * np);
     for (auto* v : {&sc.aq, &sc.pq, &sc.ap, &sc.pp}) v->resize(np);
     for (int i = 0; i < np; ++i) {
       const Vec2 p{soa_.px[i], soa_.py[i]}, q = p + Vec2{soa_.vx[i], soa_.vy[i]} * soa_.react[i];
@@ -457,18 +482,23 @@ class CpuBackend final : public Backend {
       lower_bound_row(soa_, sc.aq.data(), sc.pq.data(), sc.ap.data(), sc.pp.data(), static_cast<float>(k * kCell),
                       static_cast<float>(kCell), &sc.g[static_cast<std::size_t>(k) * np],
                       &sc.g[static_cast<std::size_t>(k + 1) * np], &sc.lb[static_cast<std::size_t>(k) * np],
-                      &sc.close[static_cast<std::size_t>(k) * np]);
+                      &sc.close[static_cast<std::size_t>(k) * np], &sc.slope[static_cast<std::size_t>(k) * np]);
     sc.ptr.resize(n);
+    sc.s_late.resize(n);
     sc.lbt.resize(n);
     sc.done.resize(n);
     for (int kind = 0; kind < kKinds; ++kind) {
       if ((kind == 0 && !g.flat) || (kind == 1 && !g.chip)) continue;
       std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
+      std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
       for (int j = 0; j < g.speeds; ++j) {
         const float* tb = &tb_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
         const double s_stop = s_stop_[kind * g.speeds + j];
         const int k_end = std::min(kd, static_cast<int>(std::ceil(std::min(s_stop, s_exit) / kCell)));
-        if (!carry_[kind * g.speeds + j]) std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
+        if (!carry_[kind * g.speeds + j]) {
+          std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
+          std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
+        }
         for (int r = 0; r < n; ++r) {
           int p = sc.ptr[r];
           const bool keeper = robots_[r].r.keeper;
