@@ -226,6 +226,7 @@ class CpuBackend final : public Backend {
       if (r.id == in.passer_id) continue;
       robots_.push_back({{in.our_params, r.pos, r.vel, r.keeper, false}, in.our_params.radius + in.ball.radius, r.id, true});
     }
+    n_mates_ = static_cast<int>(robots_.size());  // ours first, then theirs
     for (const RobotState& r : in.theirs)
       robots_.push_back({{in.their_params, r.pos, r.vel, r.keeper, false}, in.their_params.radius + in.ball.radius, r.id, false});
     soa_.n = static_cast<int>(robots_.size());
@@ -491,6 +492,7 @@ class CpuBackend final : public Backend {
       if ((kind == 0 && !g.flat) || (kind == 1 && !g.chip)) continue;
       std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
       std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
+      int last_win[2] = {-1, -1};
       for (int j = 0; j < g.speeds; ++j) {
         const float* tb = &tb_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
         const double s_stop = s_stop_[kind * g.speeds + j];
@@ -511,12 +513,13 @@ class CpuBackend final : public Backend {
         int best_r[2] = {-1, -1};
         Vec2 best_p[2];
         for (int team = 0; team < 2; ++team) {
-          for (;;) {
-            int pick = -1;
-            for (int r = 0; r < n; ++r)
-              if (robots_[r].mate == (team == 0) && !sc.done[r] && sc.lbt[r] < best[team] &&
-                  (pick < 0 || sc.lbt[r] < sc.lbt[pick]))
-                pick = r;
+          // The slower ball's winner first (usually the winner again): its time cuts the others short.
+          int pick = last_win[team] >= 0 && sc.lbt[last_win[team]] < kNeverF ? last_win[team] : -1;
+          for (;; pick = -1) {
+            if (pick < 0) {
+              for (int r = team == 0 ? 0 : n_mates_, r_end = team == 0 ? n_mates_ : n; r < r_end; ++r)
+                if (!sc.done[r] && sc.lbt[r] < best[team] && (pick < 0 || sc.lbt[r] < sc.lbt[pick])) pick = r;
+            }
             if (pick < 0) break;
             sc.done[pick] = 1;
             Vec2 at;
@@ -538,6 +541,8 @@ class CpuBackend final : public Backend {
             }
           }
         }
+        last_win[0] = best_r[0];
+        last_win[1] = best_r[1];
         Candidate c;
         const Kind kk = static_cast<Kind>(kind);
         if (detail::finish_cell(in, kk, d, j, best_r[0] >= 0 ? robots_[best_r[0]].id : -1, best[0], best_p[0], best[1],
@@ -549,6 +554,7 @@ class CpuBackend final : public Backend {
 
   detail::Pool pool_;
   std::vector<Robot> robots_;
+  int n_mates_ = 0;
   Soa soa_;
   int cells_ = 0;
   std::vector<FlatBall> flat_;
