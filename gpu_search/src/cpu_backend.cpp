@@ -391,7 +391,15 @@ class CpuBackend final : public Backend {
             b_moved = true;
           }
         }
-        double yb = b_grid && !b_moved && t_end < in.t_max ? double(gk[np]) - b : f(b);
+        // Nothing after the cutoff can beat the team's best: search up to it only (and the
+        // robot's pointer stays, the rest of the cell unproven).
+        const bool capped = b > cutoff;
+        if (capped) {
+          b = cutoff;
+          advance = false;
+        }
+        const double sb = capped || b_moved ? proto.distance(b) : parts[q].b;
+        double yb = b_grid && !b_moved && !capped && t_end < in.t_max ? double(gk[np]) - b : f(b);
         // Where the bounds could not rule the cell out and the far end is late, or the cell passes
         // the robot (the reach time may dip): SBIP's branch and bound, which cannot skip a window
         // longer than kCoarseEps (the reference's steps are 67 times coarser).
@@ -415,8 +423,8 @@ class CpuBackend final : public Backend {
             return a;
           }
         } else if (near || yb > 0) {
-          if (yb > 0 && lb >= 0 && t_end < in.t_max && parts[q].b < s_stop &&
-              late_all_along(s_a, ta, fa, parts[q].b, b, yb, sc.slope[static_cast<std::size_t>(k) * np + ri]))
+          if (yb > 0 && lb >= 0 && b < in.t_max && sb < s_stop &&
+              late_all_along(s_a, ta, fa, sb, b, yb, sc.slope[static_cast<std::size_t>(k) * np + ri]))
             continue;
           const auto res = sd::first_in(ball, R.r, R.reach, ta, b, kCoarseEps);
           if (!res.found && yb > 0) continue;
