@@ -113,11 +113,18 @@ TIKI_HD T robot_time(const InterceptorT<T>& r, T reach, Vec2T<T> p) {
 // An upper bound of |grad robot_time| over points at least dist_min from the robot's drift point
 // (robot_motion.hpp derives it for time_to_reach; shifting the target by the reach contracts).
 template <class T>
-TIKI_HD T robot_time_slope(const RobotParamsT<T>& r, T speed0, T dist_min) {
+TIKI_HD T robot_time_slope_k(const RobotParamsT<T>& r, T speed0) {
   const T a = r.max_accel, b = r.max_brake;
-  const T k = max_of(max_of(T(1) / a, T(1) / b + T(1) / std::sqrt(a * b)),
-                     (T(1) + speed0 / r.max_speed) / b);
-  return max_of(T(1) / r.max_speed, T(1) / std::sqrt(T(2) * a * dist_min)) + k * speed0 / dist_min;
+  return max_of(max_of(T(1) / a, T(1) / b + T(1) / std::sqrt(a * b)), (T(1) + speed0 / r.max_speed) / b);
+}
+// k: robot_time_slope_k(r, speed0), for callers that bound many segments of one robot.
+template <class T>
+TIKI_HD T robot_time_slope(const RobotParamsT<T>& r, T speed0, T dist_min, T k) {
+  return max_of(T(1) / r.max_speed, T(1) / std::sqrt(T(2) * r.max_accel * dist_min)) + k * speed0 / dist_min;
+}
+template <class T>
+TIKI_HD T robot_time_slope(const RobotParamsT<T>& r, T speed0, T dist_min) {
+  return robot_time_slope(r, speed0, dist_min, robot_time_slope_k(r, speed0));
 }
 
 // The first t in [lo, hi] with robot_time(ball(t)) <= t; found = false if none. An interval
@@ -131,35 +138,36 @@ TIKI_HD SbipResultT<T> first_in(const Ball& ball, const InterceptorT<T>& r, T re
                                 T eps) {
   struct Span {
     T a, b, ga, gb;
+    Vec2T<T> pa, pb;  // the ball then (each computed once)
   };
   Span st[kStack];
   int top = 0;
-  const T speed0 = r.vel.norm();
+  const T speed0 = r.vel.norm(), k_slope = robot_time_slope_k(r.params, speed0);
   const Vec2T<T> drift = r.pos + r.vel * r.params.reaction_time;
-  st[top++] = {lo, hi, robot_time(r, reach, ball.position(lo)), robot_time(r, reach, ball.position(hi))};
+  const Vec2T<T> p_lo = ball.position(lo), p_hi = ball.position(hi);
+  st[top++] = {lo, hi, robot_time(r, reach, p_lo), robot_time(r, reach, p_hi), p_lo, p_hi};
   while (top > 0) {
     const Span sp = st[--top];
-    const Vec2T<T> pa = ball.position(sp.a);
-    if (sp.ga <= sp.a) return {true, sp.a, pa};
-    const Vec2T<T> pb = ball.position(sp.b);
-    const T near_robot = distance_to_segment(r.pos, pa, pb);
+    if (sp.ga <= sp.a) return {true, sp.a, sp.pa};
+    const T near_robot = distance_to_segment(r.pos, sp.pa, sp.pb);
     if (near_robot > reach) {
-      const T d = distance_to_segment(drift, pa, pb) - reach;
+      const T d = distance_to_segment(drift, sp.pa, sp.pb) - reach;
       if (r.params.reaction_time + min_time_for_distance(r.params, speed0, d) > sp.b) continue;
       if (d > T(0)) {
-        const T len = (pb - pa).norm();
-        const T slope = robot_time_slope(r.params, speed0, d);
+        const T len = (sp.pb - sp.pa).norm();
+        const T slope = robot_time_slope(r.params, speed0, d, k_slope);
         if (T(0.5) * (sp.ga + sp.gb - slope * len) > sp.b) continue;
       }
     }
     if (sp.b - sp.a <= eps || top + 2 > kStack) {
-      if (sp.gb <= sp.b) return {true, sp.b, pb};
+      if (sp.gb <= sp.b) return {true, sp.b, sp.pb};
       continue;
     }
     const T m = T(0.5) * (sp.a + sp.b);
-    const T gm = robot_time(r, reach, ball.position(m));
-    st[top++] = {m, sp.b, gm, sp.gb};  // the later half below, the earlier one searched first
-    st[top++] = {sp.a, m, sp.ga, gm};
+    const Vec2T<T> pm = ball.position(m);
+    const T gm = robot_time(r, reach, pm);
+    st[top++] = {m, sp.b, gm, sp.gb, pm, sp.pb};  // the later half below, the earlier one searched first
+    st[top++] = {sp.a, m, sp.ga, gm, sp.pa, pm};
   }
   return {};
 }
