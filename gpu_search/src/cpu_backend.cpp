@@ -4,10 +4,12 @@
 // bounds, as SBIP prunes with). A ball's time at s depends on neither the direction nor the
 // robot: one table per (kind, speed). A cell whose lower bound exceeds the ball's time at its far
 // end is safe for that speed and every faster one, so one pointer per robot sweeps outward over
-// the speeds. The first teammate and opponent are resolved in the order of these bounds; only
-// they are refined inside the bracketing cell: regula falsi where f = reach time - ball time is
-// smooth and changes sign, SBIP's branch and bound (at a 0.25 ms leaf) where it may dip and rise
-// again: within kNear of the robot, over a chip's landing, or late at both ends.
+// the speeds. The first teammate and opponent are resolved in the order of these bounds (the
+// slower ball's winner first); only they are refined inside the bracketing cell, from the robot's
+// last crossing at a slower speed on: regula falsi where f = reach time - ball time is smooth and
+// changes sign, a chord test where both ends are late, SBIP's branch and bound (at a 0.25 ms leaf)
+// where f may dip and rise again (within kNear of the robot, over a chip's landing) or nothing
+// else settles the cell.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
