@@ -23,7 +23,8 @@ set_source_files_properties(src/cpu_backend.cpp PROPERTIES COMPILE_OPTIONS "-O3;
 add_library(tiki::gpu_search ALIAS tiki_gpu_search)
 
 tiki_test(gpu_search_test SOURCES tests/pass_search_test.cpp LIBS tiki::gpu_search TIMEOUT 900)
-tiki_test(gpu_search_gpu_test SOURCES tests/gpu_emulated_test.cpp LIBS tiki::gpu_search TIMEOUT 600)
+tiki_test(gpu_search_gpu_test SOURCES tests/gpu_emulated_test.cpp tests/shot_run_gpu_test.cpp LIBS tiki::gpu_search
+          TIMEOUT 600)
 tiki_test(gpu_search_shot_test SOURCES tests/shot_search_test.cpp tests/running_points_test.cpp
           LIBS tiki::gpu_search)
 

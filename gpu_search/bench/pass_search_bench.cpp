@@ -2,9 +2,12 @@
 // scenes; checks that they agree and prints median and p99 milliseconds and the speed-up, for the
 // paper's grid (128 x 64, 32 robots, flat and chip) and a fine grid (512 x 256). Where the CUDA
 // backend can run, its figures too (agreement with the CPU backend, speed-up over the reference).
+// Then the shot search and the running points on the host (and on CUDA where it runs).
 // Usage: gpu_search_bench [cpu runs per scene, default 100] [reference runs, default 1]
 //                         [fine grid reference: 0/1, default 1]
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -85,6 +88,44 @@ std::vector<double> run(const char* grid_name, Grid grid, int cpu_runs, int ref_
   return ref_ms;
 }
 
+// The shot search (32 rays) and the running points (four 3 x 2.25 m zones, 0.1 m) on random
+// scenes with 16 opponents: median ms of `runs` calls per scene, wall clock; where host results
+// are given, the largest difference from them.
+void run_shot_run(const char* name, Backend& b, int runs, const std::vector<ShotResult>* host_shots = nullptr,
+                  const std::vector<std::vector<RunZone>>* host_runs = nullptr) {
+  std::vector<double> ts, tr;
+  double shot_diff = 0, run_diff = 0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const ShotInput shot = test::random_shot(seed);
+    const RunInput run = test::random_run(seed);
+    ShotResult s;
+    std::vector<RunZone> r;
+    for (int i = 0; i < runs; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      s = b.shot_search(shot);
+      const auto t1 = std::chrono::steady_clock::now();
+      r = b.running_points(run);
+      const auto t2 = std::chrono::steady_clock::now();
+      ts.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+      tr.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+    }
+    if (host_shots) {
+      const ShotResult& h = (*host_shots)[seed - 1];
+      for (std::size_t i = 0; i < h.ray_margin.size(); ++i)
+        shot_diff = std::max(shot_diff, std::abs(h.ray_margin[i] - s.ray_margin[i]));
+      const std::vector<RunZone>& hr = (*host_runs)[seed - 1];
+      for (std::size_t z = 0; z < hr.size(); ++z)
+        for (std::size_t k = 0; k < hr[z].scores.size(); ++k)
+          run_diff = std::max(run_diff, static_cast<double>(std::abs(hr[z].scores[k] - r[z].scores[k])));
+    }
+  }
+  std::printf("%-6s shot search  median %7.3f ms", name, stats(ts).median);
+  if (host_shots) std::printf(" | max margin diff from host %.3g s", shot_diff);
+  std::printf("\n%-6s run points   median %7.3f ms", name, stats(tr).median);
+  if (host_runs) std::printf(" | max score diff from host %.3g", run_diff);
+  std::printf("\n");
+}
+
 #if defined(TIKI_GPU_SEARCH_CUDA)
 // The CUDA backend on the same scenes: one warm-up search (buffers grow), then `runs` timed ones
 // (wall clock around the whole search, transfers included); agreement with the CPU backend.
@@ -141,12 +182,23 @@ int main(int argc, char** argv) {
   fine.speeds = 256;
   [[maybe_unused]] const std::vector<double> fine_ref_ms =
       run("fine", fine, std::max(1, cpu_runs / 10), fine_ref ? 1 : 0, *ref, *cpu, 1);  // reference: ~a minute
+  const int sr_runs = std::clamp(cpu_runs, 1, 20);
+  run_shot_run("host", *cpu, sr_runs);
   std::string why_not = "no CUDA backend in this build";
 #if defined(TIKI_GPU_SEARCH_CUDA)
   if (auto cuda = make_cuda_backend(why_not)) {
     std::printf("cuda: %s\n", cuda->name().c_str());
     run_cuda("paper", paper, cpu_runs, *cuda, *cpu, paper_ref);
     run_cuda("fine", fine, std::max(1, cpu_runs / 10), *cuda, *cpu, fine_ref_ms);
+    std::vector<ShotResult> shots;
+    std::vector<std::vector<RunZone>> runs;
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      shots.push_back(shot_search(test::random_shot(seed)));
+      runs.push_back(running_points(test::random_run(seed)));
+    }
+    cuda->shot_search(test::random_shot(1));  // warm-up: the buffers grow
+    cuda->running_points(test::random_run(1));
+    run_shot_run("cuda", *cuda, cpu_runs, &shots, &runs);
     return 0;
   }
 #endif

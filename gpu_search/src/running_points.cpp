@@ -1,84 +1,80 @@
+// The running points on the host: the items of gpu/shot_run_steps.hpp in a loop, and each zone's
+// best point (shared with the CUDA backend).
 #include "tiki/gpu_search/running_points.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <stdexcept>
 
-#include "tiki/model/robot_motion.hpp"
-#include "tiki/model/sbip.hpp"
+#include "gpu/shot_run_host.hpp"
 
 namespace tiki::gpu_search {
+namespace detail {
 
-namespace {
-
-// Where the lane from p to a post enters their defense area (the post itself when it does not).
-Vec2 lane_point(const model::Field& f, Vec2 p, Vec2 post) {
-  const Vec2 d = post - p;
-  const double len = d.norm();
-  double s0 = 0, s1 = 0;
-  if (len > 0 && f.their_defense_area().clip(p, d / len, len, s0, s1) && s0 > 0) return p + d * (s0 / len);
-  return post;
-}
-
-}  // namespace
-
-double run_score(const RunInput& in, Vec2 p) {
-  const model::Field& f = in.field;
-  const double diag = std::hypot(f.length, f.width);
-  const RunWeights& w = in.weights;
-  double score = 0;
-  score -= w.goal_distance * (f.their_goal() - p).norm() / diag;
-  score -= w.ball_distance * std::abs((p - in.ball).norm() - in.preferred_ball_distance) / diag;
-  score += w.shot_angle * open_goal_angle(f, p, in.theirs, in.their_params.radius + in.ball_params.radius) /
-           std::numbers::pi;
-  // How long their defenders (not the keeper) need to close the shot's lanes.
-  const Vec2 P = lane_point(f, p, f.post(true, true)), Q = lane_point(f, p, f.post(true, false));
-  double guard = 2.0;
-  for (const auto& o : in.theirs) {
-    if (o.keeper) continue;
-    const double tp = model::time_to_reach(in.their_params, o.pos, o.vel, P);
-    const double tq = model::time_to_reach(in.their_params, o.pos, o.vel, Q);
-    guard = std::min(guard, std::min(tp, tq));
-  }
-  score += w.guard_time * guard;
-  // A pass there: does an opponent get it before it arrives?
-  const Vec2 d = p - in.ball;
-  const auto ball = model::FlatBall::kick(in.ball_params, in.ball, in.pass_speed, d.angle());
-  const double t_arrive = ball.time_at_distance(d.norm());
-  model::SbipLimitsT<double> lim;
-  lim.field = f;
-  lim.t_max = t_arrive >= model::never<double>() ? 10.0 : t_arrive;
-  bool danger = t_arrive >= model::never<double>();
-  for (const auto& o : in.theirs) {
-    if (danger) break;
-    model::Interceptor r;
-    r.params = in.their_params;
-    r.pos = o.pos;
-    r.vel = o.vel;
-    r.keeper = o.keeper;
-    danger = model::sbip(ball, in.ball_params, r, lim).found;
-  }
-  if (danger) score -= w.pass_danger;
-  return score;
-}
-
-std::vector<RunZone> running_points(const RunInput& in) {
-  std::vector<RunZone> out;
+void make_run_scene(const RunInput& in, HostRun& hs) {
+  to_opponents(in.theirs, hs.opps);
+  hs.zones.clear();
+  int points = 0;
   for (const auto& z : in.zones) {
+    if (!(in.step > 0)) throw std::invalid_argument("gpu_search: running points need step > 0");
+    shot_run::ZoneGrid g;
+    g.min = z.min;
+    g.nx = std::max(1, static_cast<int>(std::floor((z.max.x - z.min.x) / in.step)) + 1);
+    g.ny = std::max(1, static_cast<int>(std::floor((z.max.y - z.min.y) / in.step)) + 1);
+    g.first = points;
+    points += g.nx * g.ny;
+    hs.zones.push_back(g);
+  }
+  shot_run::RunScene& sc = hs.scene;
+  sc.ball = in.ball;
+  sc.ball_params = in.ball_params;
+  sc.their = in.their_params;
+  sc.field = in.field;
+  sc.step = in.step;
+  sc.preferred_ball_distance = in.preferred_ball_distance;
+  sc.pass_speed = in.pass_speed;
+  const RunWeights& w = in.weights;
+  sc.weights = {w.goal_distance, w.ball_distance, w.shot_angle, w.guard_time, w.pass_danger};
+  sc.opps = hs.opps.data();
+  sc.n_opps = static_cast<int>(hs.opps.size());
+  sc.zones = hs.zones.data();
+  sc.n_zones = static_cast<int>(hs.zones.size());
+  sc.points = points;
+}
+
+std::vector<RunZone> finish_run(const shot_run::RunScene& sc, const double* scores) {
+  std::vector<RunZone> out;
+  for (int z = 0; z < sc.n_zones; ++z) {
+    const shot_run::ZoneGrid& g = sc.zones[z];
     RunZone rz;
-    rz.nx = std::max(1, static_cast<int>(std::floor((z.max.x - z.min.x) / in.step)) + 1);
-    rz.ny = std::max(1, static_cast<int>(std::floor((z.max.y - z.min.y) / in.step)) + 1);
-    rz.scores.resize(static_cast<std::size_t>(rz.nx) * static_cast<std::size_t>(rz.ny));
-    for (int j = 0; j < rz.ny; ++j) {
-      for (int i = 0; i < rz.nx; ++i) {
-        const Vec2 p{z.min.x + i * in.step, z.min.y + j * in.step};
-        const double s = run_score(in, p);
-        rz.scores[static_cast<std::size_t>(j * rz.nx + i)] = static_cast<float>(s);
-        if (s > rz.best_score) rz.best_score = s, rz.best = p;
-      }
+    rz.nx = g.nx;
+    rz.ny = g.ny;
+    const int n = g.nx * g.ny;
+    rz.scores.resize(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const double s = scores[g.first + k];
+      rz.scores[static_cast<std::size_t>(k)] = static_cast<float>(s);
+      if (s > rz.best_score) rz.best_score = s, rz.best = shot_run::run_point(sc, g, k);
     }
     out.push_back(std::move(rz));
   }
   return out;
+}
+
+}  // namespace detail
+
+double run_score(const RunInput& in, Vec2 p) {
+  detail::HostRun hs;
+  detail::make_run_scene(in, hs);
+  return shot_run::run_point_score(hs.scene, p);
+}
+
+std::vector<RunZone> running_points(const RunInput& in) {
+  detail::HostRun hs;
+  detail::make_run_scene(in, hs);
+  std::vector<double> scores(static_cast<std::size_t>(hs.scene.points));
+  for (int i = 0; i < hs.scene.points; ++i) scores[static_cast<std::size_t>(i)] = shot_run::run_item(hs.scene, i);
+  return detail::finish_run(hs.scene, scores.data());
 }
 
 }  // namespace tiki::gpu_search

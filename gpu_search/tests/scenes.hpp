@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "tiki/gpu_search/pass_search.hpp"
+#include "tiki/gpu_search/running_points.hpp"
+#include "tiki/gpu_search/shot_search.hpp"
 #include "tiki/model/sbip.hpp"
 
 namespace tiki::gpu_search::test {
@@ -72,6 +74,31 @@ inline PassSearchInput nobody_open_scene() {
     const double a = 2 * std::numbers::pi * i / 4 + std::numbers::pi / 4;
     in.theirs.push_back({i + 13, in.ours[1].pos + Vec2::polar(0.2, a), {}, false});
   }
+  return in;
+}
+
+// A shot from a random point of their half (outside their defense area) past random_scene's 16
+// opponents.
+inline ShotInput random_shot(unsigned seed) {
+  std::mt19937 rng(seed + 1000);
+  std::uniform_real_distribution<double> x(0.0, 5.0), y(-3.0, 3.0);
+  ShotInput in;
+  in.theirs = random_scene(seed, 16).theirs;
+  do in.origin = {x(rng), y(rng)};
+  while (in.field.in_defense_area(in.origin, 0.1));
+  in.kick_speed = 6.5;
+  return in;
+}
+
+// The running points on four 3 x 2.25 m rectangles of their half (the middle 4.5 m of its width),
+// the ball at random_scene's kick origin, its 16 opponents.
+inline RunInput random_run(unsigned seed) {
+  const PassSearchInput pass = random_scene(seed, 16);
+  RunInput in;
+  in.ball = pass.origin;
+  in.theirs = pass.theirs;
+  for (const double x0 : {0.0, 3.0})
+    for (const double y0 : {-2.25, 0.0}) in.zones.push_back({{x0, y0}, {x0 + 3.0, y0 + 2.25}});
   return in;
 }
 

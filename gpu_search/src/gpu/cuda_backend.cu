@@ -2,6 +2,8 @@
 // the stage's item function. Device buffers grow only when a larger grid or robot count comes;
 // one stream; the scene goes up and the results come down through pinned host buffers: the
 // counters (with the bests) first, then that many candidates and, only when asked for, the cells.
+// The shot search's rays and the running points' grid points (shot_run_steps.hpp) the same way:
+// one kernel each, only the margins or the scores come back.
 #include <cuda_runtime.h>
 
 #include <algorithm>
@@ -127,6 +129,19 @@ __global__ void search_kernel(dpps::Scene sc, dpps::Buffers b) {
     dpps::search_item(sc, b, b.work[w]);
 }
 
+// A value per item: shot_run_steps.hpp's items.
+template <class Scene, class Item>
+__global__ void value_kernel(Scene sc, double* out, int n) {
+  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) out[i] = Item{}(sc, i);
+}
+
+struct ShotRay {
+  __device__ double operator()(const shot_run::ShotScene& sc, int i) const { return shot_run::shot_ray_item(sc, i); }
+};
+struct RunPoint {
+  __device__ double operator()(const shot_run::RunScene& sc, int i) const { return shot_run::run_item(sc, i); }
+};
+
 // One block: each thread folds a strided share, then halves are merged with the same comparison.
 __global__ void best_kernel(dpps::Buffers b) {
   __shared__ int best[2][kThreads];
@@ -171,6 +186,13 @@ struct CudaDpps::Impl {
   PinnedArray<dpps::Counters> down_counters;
   PinnedArray<dpps::CandOut> down_cands;
   PinnedArray<dpps::CellOut> down_cells;
+  // The shot search and the running points.
+  DeviceArray<shot_run::Opponent> sr_opps;
+  DeviceArray<shot_run::ZoneGrid> sr_zones;
+  DeviceArray<double> sr_values;
+  PinnedArray<shot_run::Opponent> up_sr_opps;
+  PinnedArray<shot_run::ZoneGrid> up_sr_zones;
+  PinnedArray<double> down_sr_values;
 
   Impl() {
     check(cudaSetDevice(0), "cudaSetDevice");
@@ -190,6 +212,53 @@ struct CudaDpps::Impl {
     const int blocks = static_cast<int>(std::min<long long>((n + kThreads - 1) / kThreads, max_blocks));
     map_kernel<Item><<<blocks, kThreads, 0, stream>>>(sc, b, n);
     check(cudaGetLastError(), what);
+  }
+
+  // n items of host up through the pinned buffer; the device copy (nullptr when n is 0). The names
+  // are the calls' in error messages.
+  template <class T>
+  T* upload(PinnedArray<T>& pinned, DeviceArray<T>& dev, const T* host, std::size_t n, const char* pin_name,
+            const char* dev_name, const char* copy_name) {
+    if (n == 0) return nullptr;
+    std::memcpy(pinned.reserve(n, pin_name), host, n * sizeof(T));
+    T* d = dev.reserve(n, dev_name);
+    check(cudaMemcpyAsync(d, pinned.get(), n * sizeof(T), cudaMemcpyHostToDevice, stream), copy_name);
+    return d;
+  }
+
+  // Item's value for items 0..n-1 of sc (its arrays already on the device), back in pinned memory.
+  template <class Item, class Scene>
+  const double* values(const Scene& sc, int n, const char* what) {
+    if (n <= 0) {  // nothing to compute, but the uploads must be done before their buffers are reused
+      check(cudaStreamSynchronize(stream), what);
+      return nullptr;
+    }
+    const std::size_t N = n;
+    double* dev = sr_values.reserve(N, "cudaMalloc values");
+    double* host = down_sr_values.reserve(N, "cudaMallocHost values");
+    // SBIP's stack is large: the search's block size.
+    const int blocks = static_cast<int>(std::min<long long>((n + kSearchThreads - 1) / kSearchThreads, max_blocks));
+    value_kernel<Scene, Item><<<blocks, kSearchThreads, 0, stream>>>(sc, dev, n);
+    check(cudaGetLastError(), what);
+    check(cudaMemcpyAsync(host, dev, N * sizeof(double), cudaMemcpyDeviceToHost, stream), "download values");
+    check(cudaStreamSynchronize(stream), what);
+    return host;
+  }
+
+  const double* shot_margins(const shot_run::ShotScene& host) {
+    shot_run::ShotScene sc = host;
+    sc.opps = upload(up_sr_opps, sr_opps, host.opps, static_cast<std::size_t>(host.n_opps),
+                     "cudaMallocHost shot opponents", "cudaMalloc shot opponents", "upload shot opponents");
+    return values<ShotRay>(sc, sc.rays, "shot rays");
+  }
+
+  const double* run_scores(const shot_run::RunScene& host) {
+    shot_run::RunScene sc = host;
+    sc.opps = upload(up_sr_opps, sr_opps, host.opps, static_cast<std::size_t>(host.n_opps),
+                     "cudaMallocHost run opponents", "cudaMalloc run opponents", "upload run opponents");
+    sc.zones = upload(up_sr_zones, sr_zones, host.zones, static_cast<std::size_t>(host.n_zones),
+                      "cudaMallocHost run zones", "cudaMalloc run zones", "upload run zones");
+    return values<RunPoint>(sc, sc.points, "run points");
   }
 
   DppsDownload run(const dpps::Scene& host, bool want_cells) {
@@ -295,5 +364,9 @@ std::unique_ptr<CudaDpps> CudaDpps::create(std::string& why_not) {
 std::string CudaDpps::device_name() const { return impl_->name; }
 
 DppsDownload CudaDpps::run(const dpps::Scene& scene, bool want_cells) { return impl_->run(scene, want_cells); }
+
+const double* CudaDpps::shot_margins(const shot_run::ShotScene& scene) { return impl_->shot_margins(scene); }
+
+const double* CudaDpps::run_scores(const shot_run::RunScene& scene) { return impl_->run_scores(scene); }
 
 }  // namespace tiki::gpu_search::detail

@@ -1,11 +1,12 @@
-// The stages of dpps_steps.hpp on the GPU, behind an interface free of CUDA types (C++17), so
-// that the Backend around it (cuda_backend.cpp) is ordinary C++.
+// The stages of dpps_steps.hpp and the items of shot_run_steps.hpp on the GPU, behind an interface
+// free of CUDA types (C++17), so that the Backend around it (cuda_backend.cpp) is ordinary C++.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "dpps_steps.hpp"
+#include "shot_run_steps.hpp"
 
 namespace tiki::gpu_search::detail {
 
@@ -30,6 +31,11 @@ class CudaDpps {
   // the candidates, the bests and, when want_cells, the cells. Throws std::runtime_error naming
   // the failed CUDA call.
   DppsDownload run(const dpps::Scene& scene, bool want_cells);
+  // shot_ray_item for every ray: scene.rays margins. run_item for every grid point: scene.points
+  // scores, zone after zone. The scenes' pointers in host memory; what comes back stays valid
+  // until the next call; errors as run's.
+  const double* shot_margins(const shot_run::ShotScene& scene);
+  const double* run_scores(const shot_run::RunScene& scene);
 
  private:
   struct Impl;

@@ -3,8 +3,9 @@
 // the value of every feasible pass; the best flat and the best chip pass.
 //
 // One function, several backends that compute it (DESIGN.md §7): the serial reference (fixed
-// 1/60 s time steps, for tests and benchmarks), the CPU backend (exact, multithreaded), and later
-// a CUDA backend. make_backend() picks one at run time and logs which and why.
+// 1/60 s time steps, for tests and benchmarks), the CPU backend (exact, multithreaded), the CUDA
+// backend. make_backend() picks one at run time and logs which and why; the backend runs the shot
+// search and the running points too (on the host unless it is the CUDA backend).
 #pragma once
 
 #include <cstdint>
@@ -122,12 +123,23 @@ struct PassSearchResult {
   }
 };
 
+// The shot search and the running points (shot_search.hpp, running_points.hpp; declared there so
+// that this header stays the pass search's).
+struct ShotInput;
+struct ShotResult;
+struct RunInput;
+struct RunZone;
+
 class Backend {
  public:
   virtual ~Backend() = default;
   virtual std::string name() const = 0;
   // Fills out (reusing its storage); safe to call repeatedly, not from two threads at once.
   virtual void search(const PassSearchInput& in, PassSearchResult& out) = 0;
+  // The same as the free functions shot_search() and running_points(), which these run unless the
+  // backend has its own (the CUDA backend's kernels); same threading rule as search().
+  virtual ShotResult shot_search(const ShotInput& in);
+  virtual std::vector<RunZone> running_points(const RunInput& in);
 };
 
 // The serial reference: one thread; for every (kind, direction, speed, robot) time advances in
