@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     tiki::dds::Reader<tiki_msg_FieldGeometry> geometry(p, tiki::topics::vision_geometry);
     tiki::dds::Writer<tiki_msg_PassMap> out(p, tiki::topics::pass_map);
     int our_goalie = -1, their_goalie = -1;
+    int failures = 0;
     spdlog::info("shard {}/{} on {}", sh.index, sh.count, backend->name());
     svc.loop().on_data(referee, [&](auto& samples) {
       for (auto& r : samples) {
@@ -90,7 +91,17 @@ int main(int argc, char** argv) {
       in.margin_threshold = margin();
       in.want_cells = false;  // pass/map carries the feasible candidates and the bests only
       in.weights = {w_time(), w_angle(), w_goal(), w_refr(), w_margin()};
-      backend->search(in, result);
+      try {
+        backend->search(in, result);
+      } catch (const std::exception& e) {
+        // A GPU that fails mid-match (device lost, driver reset): drop this frame, go on on the CPU.
+        spdlog::error("search failed on {} ({} so far): {}", backend->name(), ++failures, e.what());
+        if (backend->name().rfind("cpu", 0) != 0) {
+          backend = gs::make_backend(gs::Preference::cpu, threads());
+          spdlog::warn("going on with the {} backend", backend->name());
+        }
+        return;
+      }
       out.write(*tiki::passsearch::to_pass_map(result, **newest, sh, backend->name()));
       svc.cycle_done(tiki::now_s() - (*newest)->t_capture);
     });
