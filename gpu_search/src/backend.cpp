@@ -2,6 +2,7 @@
 // the shot search and the running points.
 #include <spdlog/spdlog.h>
 
+#include "gpu/cuda_backend.hpp"
 #include "tiki/gpu_search/pass_search.hpp"
 #include "tiki/gpu_search/running_points.hpp"
 #include "tiki/gpu_search/shot_search.hpp"
@@ -11,11 +12,6 @@ namespace tiki::gpu_search {
 // The host's loops over the items (qualified: the members hide the free functions).
 ShotResult Backend::shot_search(const ShotInput& in) { return gpu_search::shot_search(in); }
 std::vector<RunZone> Backend::running_points(const RunInput& in) { return gpu_search::running_points(in); }
-
-#if defined(TIKI_GPU_SEARCH_CUDA)
-// Provided by the CUDA backend's sources: nullptr with why_not set when no GPU can be used.
-std::unique_ptr<Backend> make_cuda_backend(std::string& why_not);
-#endif
 
 std::unique_ptr<Backend> make_backend(Preference pref, int threads) {
   std::string why;

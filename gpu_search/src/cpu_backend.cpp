@@ -251,10 +251,9 @@ class CpuBackend final : public Backend {
       soa_.vmax[i] = static_cast<float>(p.max_speed);
       soa_.acc[i] = static_cast<float>(p.max_accel);
       soa_.brk[i] = static_cast<float>(p.max_brake);
-      const double s0 = vel.norm(), a = p.max_accel, b = p.max_brake;
+      const double s0 = vel.norm();
       soa_.speed0[i] = static_cast<float>(s0);
-      soa_.kslope[i] = static_cast<float>(
-          std::max(std::max(1.0 / a, 1.0 / b + 1.0 / std::sqrt(a * b)), (1.0 + s0 / p.max_speed) / b));
+      soa_.kslope[i] = static_cast<float>(sd::robot_time_slope_k(p, s0));
     }
     // Balls along +x from the origin; the line length is bounded by the field's diagonal.
     const double diag = std::hypot(in.field.length + 2 * in.field.boundary, in.field.width + 2 * in.field.boundary);
@@ -405,37 +404,30 @@ class CpuBackend final : public Backend {
         // Where the bounds could not rule the cell out and the far end is late, or the cell passes
         // the robot (the reach time may dip): SBIP's branch and bound, which cannot skip a window
         // longer than kCoarseEps (the reference's steps are 67 times coarser).
-        if (near && yb <= 0) {
-          // A crossing lies in the bracket: find it, then search only before it for an earlier
-          // window (away from where the ball enters the reach circle the bounds prune well).
-          double ca = a, cya = ya, c = b, cyb = yb;
-          falsi(f, ca, cya, c, cyb);
-          const auto res = sd::first_in(ball, R.r, R.reach, ta, std::max(ta, c - kCoarseEps), kCoarseEps);
+        if (near || yb > 0) {
+          double hi = b, ca = a, c = b;
+          if (yb <= 0) {
+            // Next to the robot with a crossing in the bracket: find it, then search only before
+            // it for an earlier window (away from where the ball enters the reach circle the
+            // bounds prune well).
+            double cya = ya, cyb = yb;
+            falsi(f, ca, cya, c, cyb);
+            hi = std::max(ta, c - kCoarseEps);
+          } else if (lb >= 0 && b < in.t_max && sb < s_stop &&
+                     late_all_along(s_a, ta, fa, sb, b, yb, sc.slope[static_cast<std::size_t>(k) * np + ri])) {
+            continue;
+          }
+          const auto res = sd::first_in(ball, R.r, R.reach, ta, hi, kCoarseEps);
           if (!res.found) {
+            if (yb > 0) continue;
             if (advance) sc.s_late[ri] = proto.distance(ca);
             at = ball.position(c);
             return c;
           }
-          b = res.t;
-          yb = f(b);
-          a = std::max(ta, b - kCoarseEps);
-          ya = a == ta ? fa : f(a);
-          if (ya <= 0) {
-            at = ball.position(a);
-            return a;
-          }
-        } else if (near || yb > 0) {
-          if (yb > 0 && lb >= 0 && b < in.t_max && sb < s_stop &&
-              late_all_along(s_a, ta, fa, sb, b, yb, sc.slope[static_cast<std::size_t>(k) * np + ri]))
-            continue;
-          const auto res = sd::first_in(ball, R.r, R.reach, ta, b, kCoarseEps);
-          if (!res.found && yb > 0) continue;
           // The first crossing lies within kCoarseEps before what it found (its leaf started
           // late): polish it below.
-          if (res.found) {
-            b = res.t;
-            yb = f(b);
-          }
+          b = res.t;
+          yb = f(b);
           a = std::max(ta, b - kCoarseEps);
           ya = a == ta ? fa : f(a);
           if (ya <= 0) {

@@ -7,25 +7,14 @@
 
 #include "../src/gpu/emulated_backend.hpp"
 #include "exact_compare.hpp"
-#include "scenes.hpp"
-#if defined(TIKI_GPU_SEARCH_CUDA)
-#include "../src/gpu/cuda_backend.hpp"
-#endif
+#include "expected_answers.hpp"
 
 namespace tiki::gpu_search {
 namespace {
 
-// Small enough for the reference and the emulation to run in a fraction of a second per scene.
-Grid test_grid() {
-  Grid g;
-  g.directions = 48;
-  g.speeds = 16;
-  return g;
-}
-
 PassSearchInput scene(unsigned seed) {
   PassSearchInput in = test::random_scene(seed, seed % 2 ? 6 : 11);
-  in.grid = test_grid();
+  in.grid = test::test_grid();
   return in;
 }
 
@@ -89,36 +78,15 @@ TEST(GpuEmulated, AgreesWithCpuBackendOnRandomScenes) {
 }
 
 TEST(GpuEmulated, OpenTeammateGetsAFlatPass) {
-  auto emu = detail::make_emulated_gpu_backend();
-  const PassSearchInput in = test::open_mate_scene();
-  PassSearchResult out;
-  emu->search(in, out);
-  ASSERT_TRUE(out.best_flat.has_value());
-  EXPECT_EQ(out.best_flat->mate_id, 2);
-  const double to_mate = (in.ours[2].pos - in.origin).angle();
-  const int d = static_cast<int>(std::lround(to_mate / in.grid.dir_span * in.grid.directions));
-  EXPECT_TRUE(out.cells[out.cell_index(Kind::flat, d, in.grid.speeds / 2, in.grid)].feasible);
-  EXPECT_GT(out.best_flat->features.margin, in.margin_threshold);
+  test::expect_open_mate_gets_flat_pass(*detail::make_emulated_gpu_backend());
 }
 
 TEST(GpuEmulated, BlockedLaneLeavesOnlyChips) {
-  auto emu = detail::make_emulated_gpu_backend();
-  const PassSearchInput in = test::blocked_lane_scene();
-  PassSearchResult out;
-  emu->search(in, out);
-  EXPECT_FALSE(out.best_flat.has_value());
-  ASSERT_TRUE(out.best_chip.has_value());
-  EXPECT_EQ(out.best_chip->mate_id, 2);
-  for (const Candidate& c : out.feasible) EXPECT_EQ(c.kind, Kind::chip);
+  test::expect_blocked_lane_leaves_only_chips(*detail::make_emulated_gpu_backend());
 }
 
 TEST(GpuEmulated, NobodyOpenMeansNoFeasiblePass) {
-  auto emu = detail::make_emulated_gpu_backend();
-  PassSearchResult out;
-  emu->search(test::nobody_open_scene(), out);
-  EXPECT_TRUE(out.feasible.empty()) << out.feasible.size() << " feasible";
-  EXPECT_FALSE(out.best_flat.has_value());
-  EXPECT_FALSE(out.best_chip.has_value());
+  test::expect_nobody_open_means_no_pass(*detail::make_emulated_gpu_backend());
 }
 
 void expect_same_candidates(const PassSearchResult& a, const PassSearchResult& b) {
@@ -155,12 +123,7 @@ TEST(GpuEmulated, WithoutCellsTheCandidatesAndBestsAreUnchanged) {
 // The CUDA backend against the emulated one: the same item functions, on the GPU.
 TEST(GpuCuda, AgreesWithEmulated) {
   std::string why_not;
-#if defined(TIKI_GPU_SEARCH_CUDA)
-  auto cuda = make_cuda_backend(why_not);
-#else
-  std::unique_ptr<Backend> cuda;
-  why_not = "not built with CUDA (no nvcc found)";
-#endif
+  auto cuda = test::cuda_backend(why_not);
   if (!cuda) {
     std::printf("CUDA backend not run: %s\n", why_not.c_str());
     GTEST_SKIP() << "CUDA backend not run: " << why_not;

@@ -2,18 +2,10 @@
 // answers a person expects.
 #include <gtest/gtest.h>
 
-#include "scenes.hpp"
+#include "expected_answers.hpp"
 
 namespace tiki::gpu_search {
 namespace {
-
-// A grid small enough for the reference to run in a fraction of a second per scene.
-Grid test_grid() {
-  Grid g;
-  g.directions = 48;
-  g.speeds = 16;
-  return g;
-}
 
 TEST(PassSearch, CpuBackendAgreesWithReferenceOnRandomScenes) {
   auto ref = make_reference_backend();
@@ -21,7 +13,7 @@ TEST(PassSearch, CpuBackendAgreesWithReferenceOnRandomScenes) {
   int feasible = 0;
   for (unsigned seed = 1; seed <= 8; ++seed) {
     PassSearchInput in = test::random_scene(seed, seed % 2 ? 6 : 11);
-    in.grid = test_grid();
+    in.grid = test::test_grid();
     PassSearchResult r, c;
     ref->search(in, r);
     cpu->search(in, c);
@@ -54,46 +46,18 @@ TEST(PassSearch, RepeatedSearchesGiveTheSameAnswer) {
   for (std::size_t i = 0; i < a.feasible.size(); ++i) EXPECT_EQ(a.feasible[i].score, b.feasible[i].score);
 }
 
-TEST(PassSearch, OpenTeammateGetsAFlatPass) {
-  auto cpu = make_backend(Preference::cpu);
-  const PassSearchInput in = test::open_mate_scene();
-  PassSearchResult out;
-  cpu->search(in, out);
-  ASSERT_TRUE(out.best_flat.has_value());
-  EXPECT_EQ(out.best_flat->mate_id, 2);
-  // A firm pass straight at the teammate is among the feasible ones.
-  const double to_mate = (in.ours[2].pos - in.origin).angle();
-  const int d = static_cast<int>(std::lround(to_mate / in.grid.dir_span * in.grid.directions));
-  EXPECT_TRUE(out.cells[out.cell_index(Kind::flat, d, in.grid.speeds / 2, in.grid)].feasible);
-  EXPECT_GT(out.best_flat->features.margin, in.margin_threshold);
-}
+TEST(PassSearch, OpenTeammateGetsAFlatPass) { test::expect_open_mate_gets_flat_pass(*make_backend(Preference::cpu)); }
 
 TEST(PassSearch, BlockedLaneLeavesOnlyChips) {
-  auto cpu = make_cpu_backend(2);
-  const PassSearchInput in = test::blocked_lane_scene();
-  PassSearchResult out;
-  cpu->search(in, out);
-  EXPECT_FALSE(out.best_flat.has_value());
-  ASSERT_TRUE(out.best_chip.has_value());
-  EXPECT_EQ(out.best_chip->mate_id, 2);
-  for (const Candidate& c : out.feasible) EXPECT_EQ(c.kind, Kind::chip);
+  test::expect_blocked_lane_leaves_only_chips(*make_cpu_backend(2));
   // And the reference says the same.
   PassSearchResult ref;
-  make_reference_backend()->search(in, ref);
+  make_reference_backend()->search(test::blocked_lane_scene(), ref);
   EXPECT_FALSE(ref.best_flat.has_value());
   EXPECT_TRUE(ref.best_chip.has_value());
 }
 
-TEST(PassSearch, NobodyOpenMeansNoFeasiblePass) {
-  auto cpu = make_cpu_backend(2);
-  const PassSearchInput in = test::nobody_open_scene();
-  PassSearchResult out;
-  cpu->search(in, out);
-  EXPECT_TRUE(out.feasible.empty()) << out.feasible.size() << " feasible, e.g. kind "
-                                    << (out.feasible.empty() ? -1 : static_cast<int>(out.feasible[0].kind));
-  EXPECT_FALSE(out.best_flat.has_value());
-  EXPECT_FALSE(out.best_chip.has_value());
-}
+TEST(PassSearch, NobodyOpenMeansNoFeasiblePass) { test::expect_nobody_open_means_no_pass(*make_cpu_backend(2)); }
 
 TEST(PassSearch, OpenAngleIsTheLargestUnshadowedGap) {
   const model::Field f;

@@ -9,11 +9,8 @@
 #include <numbers>
 
 #include "../src/gpu/emulated_backend.hpp"
-#include "scenes.hpp"
+#include "expected_answers.hpp"
 #include "tiki/model/robot_motion.hpp"
-#if defined(TIKI_GPU_SEARCH_CUDA)
-#include "../src/gpu/cuda_backend.hpp"
-#endif
 
 namespace tiki::gpu_search {
 namespace {
@@ -161,15 +158,6 @@ TEST(ShotRunItems, HostBackendsRunTheFreeFunctions) {
   }
 }
 
-std::unique_ptr<Backend> cuda_backend(std::string& why_not) {
-#if defined(TIKI_GPU_SEARCH_CUDA)
-  return make_cuda_backend(why_not);
-#else
-  why_not = "not built with CUDA (no nvcc found)";
-  return nullptr;
-#endif
-}
-
 // Sentinels (stops short, nobody) must match; other margins within tol.
 bool margins_close(double a, double b, double tol) {
   if (std::abs(a) >= 1e9 || std::abs(b) >= 1e9) return a == b;
@@ -180,7 +168,7 @@ bool margins_close(double a, double b, double tol) {
 // from the first scene on; a scene with no opponents and one with no zones in between).
 TEST(GpuCuda, ShotSearchAndRunningPointsAgreeWithHost) {
   std::string why_not;
-  auto cuda = cuda_backend(why_not);
+  auto cuda = test::cuda_backend(why_not);
   if (!cuda) {
     std::printf("CUDA backend not run: %s\n", why_not.c_str());
     GTEST_SKIP() << "CUDA backend not run: " << why_not;
