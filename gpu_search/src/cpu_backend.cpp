@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <thread>
 
 #include "common.hpp"
@@ -63,72 +64,73 @@ inline float pass_time_f(float dist, float u, float vmax, float a, float b) {
   return u > vmax ? bt : rt;
 }
 
-struct Soa {  // robots as arrays, padded to a multiple of 8 with robots far away
-  std::vector<float> px, py, vx, vy, reach, react, vmax, acc, brk, speed0, kslope;
-  int n = 0, padded = 0;
+struct RobotF {  // what the tables need of a robot, in float
+  float px, py, vx, vy, reach, react, vmax, acc, brk, speed0, kslope;
 };
 
-// robot_time (sbip_detail) of every robot to the point (tx, ty).
-TIKI_DPPS_CLONES void robot_time_row(const Soa& r, float tx, float ty, float* out) {
-  const int n = r.padded;
-  const float *px = r.px.data(), *py = r.py.data(), *vx = r.vx.data(), *vy = r.vy.data();
-  const float *reach = r.reach.data(), *react = r.react.data(), *vmax = r.vmax.data();
-  const float *acc = r.acc.data(), *brk = r.brk.data();
+// robot_time (sbip_detail) of robot r to the points o + u s_k, s_k = k kCell, k < m.
+TIKI_DPPS_CLONES void robot_time_line(const RobotF& r, float ox, float oy, float ux, float uy, int m, float* out) {
+  const float px = r.px, py = r.py, vx = r.vx, vy = r.vy, reach = r.reach, react = r.react;
+  const float vmax = r.vmax, acc = r.acc, brk = r.brk;
+  const float qx = px + vx * react, qy = py + vy * react;
 #pragma GCC ivdep
-  for (int i = 0; i < n; ++i) {
-    const float ex = tx - px[i], ey = ty - py[i];
+  for (int k = 0; k < m; ++k) {
+    const float s = static_cast<float>(k) * static_cast<float>(kCell);
+    const float tx = ox + ux * s, ty = oy + uy * s;
+    const float ex = tx - px, ey = ty - py;
     const float e = std::sqrt(ex * ex + ey * ey);
-    const float k = reach[i] / std::max(e, 1e-12f);
-    const float gx = tx - ex * k, gy = ty - ey * k;  // nearest point of the reach circle
-    const float dx = gx - (px[i] + vx[i] * react[i]), dy = gy - (py[i] + vy[i] * react[i]);
+    const float kk = reach / std::max(e, 1e-12f);
+    const float gx = tx - ex * kk, gy = ty - ey * kk;  // nearest point of the reach circle
+    const float dx = gx - qx, dy = gy - qy;
     const float dist = std::sqrt(dx * dx + dy * dy);
     const float inv = 1.0f / std::max(dist, 1e-12f);
-    const float u = (vx[i] * dx + vy[i] * dy) * inv;
-    const float w = std::fabs(vx[i] * dy - vy[i] * dx) * inv;
-    const float along = pass_time_f(dist, u, vmax[i], acc[i], brk[i]);
-    const float across = w / brk[i] + run_time_f(w * w / (2.0f * brk[i]), 0.0f, vmax[i], acc[i]);
-    const float t = react[i] + std::max(along, across);
-    out[i] = e <= reach[i] ? 0.0f : t;
+    const float u = (vx * dx + vy * dy) * inv;
+    const float w = std::fabs(vx * dy - vy * dx) * inv;
+    const float along = pass_time_f(dist, u, vmax, acc, brk);
+    const float across = w / brk + run_time_f(w * w / (2.0f * brk), 0.0f, vmax, acc);
+    const float t = react + std::max(along, across);
+    out[k] = e <= reach ? 0.0f : t;
   }
 }
 
-// Lower bound of robot_time over cell [s0, s0 + ds] from the values at its ends (g0, g1) and the
-// robots' distances to the line: -1 where the bound does not hold (the cell passes within reach
-// of the robot or over its drift point); close = 1 where the cell passes within kNear of either,
-// which sends that cell to SBIP's search.
-TIKI_DPPS_CLONES void lower_bound_row(const Soa& r, const float* along_q, const float* perp_q, const float* along_p,
-                     const float* perp_p, float s0, float ds, const float* g0, const float* g1,
-                     float* out, float* close, float* slope_out) {
-  const int n = r.padded;
-  const float s1 = s0 + ds;
-  const float *reach = r.reach.data(), *react = r.react.data(), *vmax = r.vmax.data();
-  const float *acc = r.acc.data(), *sp = r.speed0.data(), *ks = r.kslope.data();
+// Lower bound of robot r's reach time over the cells [s_k, s_k + kCell], k < m, from its values
+// at their ends (g[k], g[k + 1]) and the robot's offsets along and off the line (aq, pq for its
+// drift point, ap, pp for itself): -1 where the bound does not hold (the cell passes within reach
+// of the robot or over its drift point), +inf where the robot may not touch the ball at all (a
+// non-keeper in a cell inside a defense area: blocked[k]); close = 1 where the cell passes within
+// kNear of either, which sends that cell to SBIP's search.
+TIKI_DPPS_CLONES void lower_bound_line(const RobotF& r, float aq, float pq, float ap, float pp, int m,
+                                       const float* g, const unsigned char* blocked, float* out, float* close,
+                                       float* slope_out) {
+  const float ds = static_cast<float>(kCell);
+  const float reach = r.reach, react = r.react, vm = r.vmax, a = r.acc, v0 = r.speed0, ks = r.kslope;
+  // Distance bound: reaction time, then straight to the segment at full acceleration.
+  const float d_acc = (vm * vm - v0 * v0) / (2.0f * a);
 #pragma GCC ivdep
-  for (int i = 0; i < n; ++i) {
-    const float eq = std::max(0.0f, std::max(s0 - along_q[i], along_q[i] - s1));
-    const float ep = std::max(0.0f, std::max(s0 - along_p[i], along_p[i] - s1));
-    const float dq = std::sqrt(perp_q[i] * perp_q[i] + eq * eq) - reach[i];
-    const float dp = std::sqrt(perp_p[i] * perp_p[i] + ep * ep);
-    // Distance bound: reaction time, then straight to the segment at full acceleration.
-    const float d = std::max(dq, 0.0f), v0 = sp[i], vm = vmax[i], a = acc[i];
-    const float d_acc = (vm * vm - v0 * v0) / (2.0f * a);
+  for (int k = 0; k < m; ++k) {
+    const float s0 = static_cast<float>(k) * ds, s1 = s0 + ds;
+    const float eq = std::max(0.0f, std::max(s0 - aq, aq - s1));
+    const float ep = std::max(0.0f, std::max(s0 - ap, ap - s1));
+    const float dq = std::sqrt(pq * pq + eq * eq) - reach;
+    const float dp = std::sqrt(pp * pp + ep * ep);
+    const float d = std::max(dq, 0.0f);
     const float m1 = 2.0f * d / std::max(v0 + std::sqrt(v0 * v0 + 2.0f * a * d), 1e-20f);
     const float m2 = (vm - v0) / a + (d - d_acc) / vm;
     const float m12 = d <= d_acc ? m1 : m2;
     const float mt = v0 >= vm ? d / std::max(v0, 1e-20f) : m12;
-    const float b1 = react[i] + mt;
+    const float b1 = react + mt;
     // Slope bound between the ends.
     const float dsafe = std::max(dq, 1e-6f);
-    const float slope = std::max(1.0f / vm, 1.0f / std::sqrt(2.0f * a * dsafe)) + ks[i] * v0 / dsafe;
-    slope_out[i] = slope;
-    const float b2_any = 0.5f * (g0[i] + g1[i] - slope * ds);
+    const float slope = std::max(1.0f / vm, 1.0f / std::sqrt(2.0f * a * dsafe)) + ks * v0 / dsafe;
+    slope_out[k] = slope;
+    const float b2_any = 0.5f * (g[k] + g[k + 1] - slope * ds);
     const float b2 = dq > 0.0f ? b2_any : -1.0f;
     const float lb = std::max(b1, b2) - kSlack;
-    const bool clear = (dp > reach[i] + 1e-3f) & (dq > 1e-3f);
-    out[i] = clear ? lb : -1.0f;
+    const bool clear = (dp > reach + 1e-3f) & (dq > 1e-3f);
+    out[k] = blocked[k] ? std::numeric_limits<float>::infinity() : clear ? lb : -1.0f;
     // Close to the robot the reach time can dip and rise again within a cell.
-    const bool near = (dp <= reach[i] + kNear) | (dq <= kNear);
-    close[i] = near ? 1.0f : 0.0f;
+    const bool near = (dp <= reach + kNear) | (dq <= kNear);
+    close[k] = near ? 1.0f : 0.0f;
   }
 }
 
@@ -211,14 +213,16 @@ class CpuBackend final : public Backend {
     double reach;
     int id;
     bool mate;
+    RobotF f;
   };
   struct Scratch {
-    std::vector<float> g, lb, close, slope, aq, pp, pq, ap;
+    std::vector<float> g, lb, close, slope;  // [robot][grid point or cell], rows of stride
+    int stride = 0;
     std::vector<int> ptr;
     std::vector<double> s_late;  // m: the robot is late before this for the speeds still to come
     std::vector<float> lbt;
     std::vector<char> done;
-    std::vector<unsigned char> nk_ok;  // cell usable by a non-keeper (not all in a defense area)
+    std::vector<unsigned char> blocked;  // cell wholly inside a defense area
   };
 
   void prepare(const PassSearchInput& in) {
@@ -226,34 +230,17 @@ class CpuBackend final : public Backend {
     robots_.clear();
     for (const RobotState& r : in.ours) {
       if (r.id == in.passer_id) continue;
-      robots_.push_back({{in.our_params, r.pos, r.vel, r.keeper, false}, in.our_params.radius + in.ball.radius, r.id, true});
+      robots_.push_back({{in.our_params, r.pos, r.vel, r.keeper, false}, in.our_params.radius + in.ball.radius, r.id, true, {}});
     }
     n_mates_ = static_cast<int>(robots_.size());  // ours first, then theirs
     for (const RobotState& r : in.theirs)
-      robots_.push_back({{in.their_params, r.pos, r.vel, r.keeper, false}, in.their_params.radius + in.ball.radius, r.id, false});
-    soa_.n = static_cast<int>(robots_.size());
-    soa_.padded = (soa_.n + 7) / 8 * 8;
-    const int np = soa_.padded;
-    for (auto* v : {&soa_.px, &soa_.py, &soa_.vx, &soa_.vy, &soa_.reach, &soa_.react, &soa_.vmax,
-                    &soa_.acc, &soa_.brk, &soa_.speed0, &soa_.kslope})
-      v->assign(np, 0.0f);
-    for (int i = 0; i < np; ++i) {
-      const bool real = i < soa_.n;
-      const model::RobotParams& p = real ? robots_[i].r.params : in.our_params;
-      const Vec2 pos = real ? robots_[i].r.pos : Vec2{1e4, 1e4};
-      const Vec2 vel = real ? robots_[i].r.vel : Vec2{};
-      soa_.px[i] = static_cast<float>(pos.x);
-      soa_.py[i] = static_cast<float>(pos.y);
-      soa_.vx[i] = static_cast<float>(vel.x);
-      soa_.vy[i] = static_cast<float>(vel.y);
-      soa_.reach[i] = static_cast<float>(p.radius + in.ball.radius);
-      soa_.react[i] = static_cast<float>(p.reaction_time);
-      soa_.vmax[i] = static_cast<float>(p.max_speed);
-      soa_.acc[i] = static_cast<float>(p.max_accel);
-      soa_.brk[i] = static_cast<float>(p.max_brake);
-      const double s0 = vel.norm();
-      soa_.speed0[i] = static_cast<float>(s0);
-      soa_.kslope[i] = static_cast<float>(sd::robot_time_slope_k(p, s0));
+      robots_.push_back({{in.their_params, r.pos, r.vel, r.keeper, false}, in.their_params.radius + in.ball.radius, r.id, false, {}});
+    for (Robot& r : robots_) {
+      const model::RobotParams& p = r.r.params;
+      const double s0 = r.r.vel.norm();
+      const auto f = [](double x) { return static_cast<float>(x); };
+      r.f = {f(r.r.pos.x), f(r.r.pos.y), f(r.r.vel.x), f(r.r.vel.y), f(r.reach), f(p.reaction_time),
+             f(p.max_speed), f(p.max_accel), f(p.max_brake), f(s0), f(sd::robot_time_slope_k(p, s0))};
     }
     // Balls along +x from the origin; the line length is bounded by the field's diagonal.
     const double diag = std::hypot(in.field.length + 2 * in.field.boundary, in.field.width + 2 * in.field.boundary);
@@ -307,21 +294,21 @@ class CpuBackend final : public Backend {
                 const std::vector<Span>* low, const std::vector<double>* landings, double s_exit,
                 double s_stop, double cutoff, Vec2& at) const {
     const Robot& R = robots_[ri];
-    const int np = soa_.padded;
     const auto f = [&](double t) { return sd::robot_time(R.r, R.reach, ball.position(t)) - t; };
     // Cells proven late from the pointer on stay late for every faster ball (it is earlier
     // everywhere): the pointer moves past them. For a chip only cells it could be touched in
     // all along (a faster chip is high there, or low and earlier).
     bool advance = true;
+    const std::size_t row = static_cast<std::size_t>(ri) * sc.stride;
+    const float* lbr = &sc.lb[row];
     for (int k = sc.ptr[ri]; k < k_end; ++k) {
       if (advance) sc.ptr[ri] = k;
-      if (!R.r.keeper && !sc.nk_ok[k]) continue;
-      const float lb = sc.lb[static_cast<std::size_t>(k) * np + ri];
-      bool near = lb < 0 || sc.close[static_cast<std::size_t>(k) * np + ri] > 0;
+      const float lb = lbr[k];
+      if (lb > tb[k + 1]) continue;
+      bool near = lb < 0 || sc.close[row + k] > 0;
       if (landings) {
         for (const double sl : *landings) near = near || (sl >= k * kCell && sl <= (k + 1) * kCell);
       }
-      if (lb > tb[k + 1]) continue;
       if (tb[k] >= cutoff) return detail::kNever;
       if ((k + 1) * kCell > s_stop) advance = false;
       // The cell's allowed parts, in s: before the exit, out of the defense areas (non-keepers),
@@ -372,7 +359,7 @@ class CpuBackend final : public Backend {
         const double t_end = parts[q].b >= s_stop ? in.t_max : std::min(proto.time_at_distance(parts[q].b), in.t_max);
         if (t_end >= in.t_max) advance = false;  // late up to the horizon is not late for good
         // Ends on the grid take f from the tables (float, within kSlack), others exactly.
-        const float* gk = &sc.g[static_cast<std::size_t>(k) * np + ri];
+        const float* gk = &sc.g[row + k];
         const bool a_grid = s_a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
         const double fa = a_grid ? double(gk[0]) - ta : f(ta);
         if (fa <= 0) {
@@ -400,7 +387,7 @@ class CpuBackend final : public Backend {
           advance = false;
         }
         const double sb = capped || b_moved ? proto.distance(b) : parts[q].b;
-        double yb = b_grid && !b_moved && !capped && t_end < in.t_max ? double(gk[np]) - b : f(b);
+        double yb = b_grid && !b_moved && !capped && t_end < in.t_max ? double(gk[1]) - b : f(b);
         // Where the bounds could not rule the cell out and the far end is late, or the cell passes
         // the robot (the reach time may dip): SBIP's branch and bound, which cannot skip a window
         // longer than kCoarseEps (the reference's steps are 67 times coarser).
@@ -414,7 +401,7 @@ class CpuBackend final : public Backend {
             falsi(f, ca, cya, c, cyb);
             hi = std::max(ta, c - kCoarseEps);
           } else if (lb >= 0 && b < in.t_max && sb < s_stop &&
-                     late_all_along(s_a, ta, fa, sb, b, yb, sc.slope[static_cast<std::size_t>(k) * np + ri])) {
+                     late_all_along(s_a, ta, fa, sb, b, yb, sc.slope[row + k])) {
             continue;
           }
           const auto res = sd::first_in(ball, R.r, R.reach, ta, hi, kCoarseEps);
@@ -447,7 +434,7 @@ class CpuBackend final : public Backend {
   void direction(const PassSearchInput& in, int d, int w, PassSearchResult& out) {
     const Grid& g = in.grid;
     Scratch& sc = scratch_[w];
-    const int np = soa_.padded, n = soa_.n;
+    const int n = static_cast<int>(robots_.size());
     const double angle = g.direction(d);
     const Vec2 o = in.origin, u{std::cos(angle), std::sin(angle)};
     const double s_exit = in.field.exit_distance(o, u, 1e3);
@@ -460,32 +447,26 @@ class CpuBackend final : public Backend {
       double s0 = 0, s1 = 0;
       if (area.clip(o, u, 1e3, s0, s1)) defense[ndef++] = {s0, s1};
     }
-    sc.nk_ok.assign(kd + 1, 1);
+    sc.blocked.assign(kd + 1, 0);  // for non-keepers: cells wholly inside a defense area
     for (int k = 0; k < kd; ++k)
       for (int a = 0; a < ndef; ++a)
-        if (defense[a].a <= k * kCell && defense[a].b >= std::min((k + 1) * kCell, s_exit)) sc.nk_ok[k] = 0;
-    // Tables: reach time at every grid point, lower bound in every cell.
-    sc.g.resize(static_cast<std::size_t>(kd + 1) * np);
-    sc.lb.resize(static_cast<std::size_t>(kd + 1) * np);
-    sc.close.resize(static_cast<std::size_t>(kd + 1) * np);
-    sc.slope.resize(static_cast<std::size_t>(kd + 1) * np);
-    for (auto* v : {&sc.aq, &sc.pq, &sc.ap, &sc.pp}) v->resize(np);
-    for (int i = 0; i < np; ++i) {
-      const Vec2 p{soa_.px[i], soa_.py[i]}, q = p + Vec2{soa_.vx[i], soa_.vy[i]} * soa_.react[i];
-      sc.ap[i] = static_cast<float>((p - o).dot(u));
-      sc.pp[i] = static_cast<float>(std::fabs(u.cross(p - o)));
-      sc.aq[i] = static_cast<float>((q - o).dot(u));
-      sc.pq[i] = static_cast<float>(std::fabs(u.cross(q - o)));
+        if (defense[a].a <= k * kCell && defense[a].b >= std::min((k + 1) * kCell, s_exit)) sc.blocked[k] = 1;
+    // Tables, one row per robot: reach time at every grid point, lower bound in every cell.
+    sc.stride = (kd + 1 + 7) / 8 * 8;
+    const std::size_t size = static_cast<std::size_t>(sc.stride) * n;
+    for (auto* v : {&sc.g, &sc.lb, &sc.close, &sc.slope}) v->resize(size);
+    const std::vector<unsigned char> open(kd + 1, 0);
+    for (int i = 0; i < n; ++i) {
+      const RobotF& rf = robots_[i].f;
+      const Vec2 p{rf.px, rf.py}, q = p + Vec2{rf.vx, rf.vy} * rf.react;
+      const std::size_t row = static_cast<std::size_t>(i) * sc.stride;
+      robot_time_line(rf, static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(u.x),
+                      static_cast<float>(u.y), kd + 1, &sc.g[row]);
+      lower_bound_line(rf, static_cast<float>((q - o).dot(u)), static_cast<float>(std::fabs(u.cross(q - o))),
+                       static_cast<float>((p - o).dot(u)), static_cast<float>(std::fabs(u.cross(p - o))), kd,
+                       &sc.g[row], robots_[i].r.keeper ? open.data() : sc.blocked.data(), &sc.lb[row],
+                       &sc.close[row], &sc.slope[row]);
     }
-    for (int k = 0; k <= kd; ++k) {
-      const Vec2 p = o + u * (k * kCell);
-      robot_time_row(soa_, static_cast<float>(p.x), static_cast<float>(p.y), &sc.g[static_cast<std::size_t>(k) * np]);
-    }
-    for (int k = 0; k < kd; ++k)
-      lower_bound_row(soa_, sc.aq.data(), sc.pq.data(), sc.ap.data(), sc.pp.data(), static_cast<float>(k * kCell),
-                      static_cast<float>(kCell), &sc.g[static_cast<std::size_t>(k) * np],
-                      &sc.g[static_cast<std::size_t>(k + 1) * np], &sc.lb[static_cast<std::size_t>(k) * np],
-                      &sc.close[static_cast<std::size_t>(k) * np], &sc.slope[static_cast<std::size_t>(k) * np]);
     sc.ptr.resize(n);
     sc.s_late.resize(n);
     sc.lbt.resize(n);
@@ -505,8 +486,8 @@ class CpuBackend final : public Backend {
         }
         for (int r = 0; r < n; ++r) {
           int p = sc.ptr[r];
-          const bool keeper = robots_[r].r.keeper;
-          while (p < k_end && ((!keeper && !sc.nk_ok[p]) || sc.lb[static_cast<std::size_t>(p) * np + r] > tb[p + 1])) ++p;
+          const float* lb = &sc.lb[static_cast<std::size_t>(r) * sc.stride];
+          while (p < k_end && lb[p] > tb[p + 1]) ++p;
           sc.ptr[r] = p;
           sc.lbt[r] = p < k_end ? tb[p] : kNeverF;
           sc.done[r] = 0;
@@ -557,7 +538,6 @@ class CpuBackend final : public Backend {
   detail::Pool pool_;
   std::vector<Robot> robots_;
   int n_mates_ = 0;
-  Soa soa_;
   int cells_ = 0;
   std::vector<FlatBall> flat_;
   std::vector<ChipBall> chip_;
