@@ -44,24 +44,42 @@ constexpr double kCoarseEps = 2.5e-4;  // s, SBIP's search resolution in cells i
 
 // ---- the robot time table, branch-free in float so that loops over robots vectorise ----
 
-inline float run_time_f(float d, float u, float vmax, float a) {
-  const float d_acc = (vmax * vmax - u * u) / (2.0f * a);
-  const float t1 = 2.0f * d / std::max(u + std::sqrt(u * u + 2.0f * a * d), 1e-20f);
-  const float t2 = (vmax - u) / a + (d - d_acc) / vmax;
+// One robot's limits and their reciprocals: the loops multiply where the model divides.
+struct LimitsF {
+  float vmax, a, b, inv_v, inv_a, inv_b;
+};
+
+inline float run_time_f(float d, float u, const LimitsF& l) {
+  const float d_acc = (l.vmax * l.vmax - u * u) * (0.5f * l.inv_a);
+  const float t1 = 2.0f * d / std::max(u + std::sqrt(u * u + 2.0f * l.a * d), 1e-20f);
+  const float t2 = (l.vmax - u) * l.inv_a + (d - d_acc) * l.inv_v;
   return d <= d_acc ? t1 : t2;
 }
 
-inline float pass_time_f(float dist, float u, float vmax, float a, float b) {
+// run_time_f(d, 0, l).
+inline float run_time_from_rest_f(float d, const LimitsF& l) {
+  const float d_acc = l.vmax * l.vmax * (0.5f * l.inv_a);
+  const float t1 = std::sqrt(2.0f * d * l.inv_a);
+  const float t2 = l.vmax * l.inv_a + (d - d_acc) * l.inv_v;
+  return d <= d_acc ? t1 : t2;
+}
+
+// Brake: whether u may exceed vmax (only for a robot moving faster than its limit).
+template <bool Brake>
+inline float pass_time_f(float dist, float u, const LimitsF& l) {
   const bool neg = u < 0.0f;
-  const float uu = neg ? 0.0f : std::min(u, vmax);
-  const float dd = neg ? dist + u * u / (2.0f * b) : dist;
-  const float rt = (neg ? -u / b : 0.0f) + run_time_f(dd, uu, vmax, a);
-  const float d_brake = (u * u - vmax * vmax) / (2.0f * b);
-  const float bt1 =
-      2.0f * dist / std::max(u + std::sqrt(std::max(u * u - 2.0f * b * dist, 0.0f)), 1e-20f);
-  const float bt2 = (u - vmax) / b + (dist - d_brake) / vmax;
-  const float bt = dist <= d_brake ? bt1 : bt2;
-  return u > vmax ? bt : rt;
+  const float uu = neg ? 0.0f : std::min(u, l.vmax);
+  const float dd = neg ? dist + u * u * (0.5f * l.inv_b) : dist;
+  const float rt = (neg ? -u * l.inv_b : 0.0f) + run_time_f(dd, uu, l);
+  if constexpr (!Brake) {
+    return rt;
+  } else {
+    const float d_brake = (u * u - l.vmax * l.vmax) * (0.5f * l.inv_b);
+    const float bt1 = 2.0f * dist / std::max(u + std::sqrt(std::max(u * u - 2.0f * l.b * dist, 0.0f)), 1e-20f);
+    const float bt2 = (u - l.vmax) * l.inv_b + (dist - d_brake) * l.inv_v;
+    const float bt = dist <= d_brake ? bt1 : bt2;
+    return u > l.vmax ? bt : rt;
+  }
 }
 
 struct RobotF {  // what the tables need of a robot, in float
@@ -69,9 +87,10 @@ struct RobotF {  // what the tables need of a robot, in float
 };
 
 // robot_time (sbip_detail) of robot r to the points o + u s_k, s_k = k kCell, k < m.
+template <bool Brake>
 TIKI_DPPS_CLONES void robot_time_line(const RobotF& r, float ox, float oy, float ux, float uy, int m, float* out) {
   const float px = r.px, py = r.py, vx = r.vx, vy = r.vy, reach = r.reach, react = r.react;
-  const float vmax = r.vmax, acc = r.acc, brk = r.brk;
+  const LimitsF l{r.vmax, r.acc, r.brk, 1.0f / r.vmax, 1.0f / r.acc, 1.0f / r.brk};
   const float qx = px + vx * react, qy = py + vy * react;
 #pragma GCC ivdep
   for (int k = 0; k < m; ++k) {
@@ -86,8 +105,8 @@ TIKI_DPPS_CLONES void robot_time_line(const RobotF& r, float ox, float oy, float
     const float inv = 1.0f / std::max(dist, 1e-12f);
     const float u = (vx * dx + vy * dy) * inv;
     const float w = std::fabs(vx * dy - vy * dx) * inv;
-    const float along = pass_time_f(dist, u, vmax, acc, brk);
-    const float across = w / brk + run_time_f(w * w / (2.0f * brk), 0.0f, vmax, acc);
+    const float along = pass_time_f<Brake>(dist, u, l);
+    const float across = w * l.inv_b + run_time_from_rest_f(w * w * (0.5f * l.inv_b), l);
     const float t = react + std::max(along, across);
     out[k] = e <= reach ? 0.0f : t;
   }
@@ -104,8 +123,9 @@ TIKI_DPPS_CLONES void lower_bound_line(const RobotF& r, float aq, float pq, floa
                                        float* slope_out) {
   const float ds = static_cast<float>(kCell);
   const float reach = r.reach, react = r.react, vm = r.vmax, a = r.acc, v0 = r.speed0, ks = r.kslope;
+  const float inv_vm = 1.0f / vm, inv_a = 1.0f / a, inv_v0 = 1.0f / std::max(v0, 1e-20f);
   // Distance bound: reaction time, then straight to the segment at full acceleration.
-  const float d_acc = (vm * vm - v0 * v0) / (2.0f * a);
+  const float d_acc = (vm * vm - v0 * v0) * (0.5f * inv_a);
 #pragma GCC ivdep
   for (int k = 0; k < m; ++k) {
     const float s0 = static_cast<float>(k) * ds, s1 = s0 + ds;
@@ -115,13 +135,13 @@ TIKI_DPPS_CLONES void lower_bound_line(const RobotF& r, float aq, float pq, floa
     const float dp = std::sqrt(pp * pp + ep * ep);
     const float d = std::max(dq, 0.0f);
     const float m1 = 2.0f * d / std::max(v0 + std::sqrt(v0 * v0 + 2.0f * a * d), 1e-20f);
-    const float m2 = (vm - v0) / a + (d - d_acc) / vm;
+    const float m2 = (vm - v0) * inv_a + (d - d_acc) * inv_vm;
     const float m12 = d <= d_acc ? m1 : m2;
-    const float mt = v0 >= vm ? d / std::max(v0, 1e-20f) : m12;
+    const float mt = v0 >= vm ? d * inv_v0 : m12;
     const float b1 = react + mt;
     // Slope bound between the ends.
-    const float dsafe = std::max(dq, 1e-6f);
-    const float slope = std::max(1.0f / vm, 1.0f / std::sqrt(2.0f * a * dsafe)) + ks * v0 / dsafe;
+    const float inv_d = 1.0f / std::max(dq, 1e-6f);
+    const float slope = std::max(inv_vm, std::sqrt(inv_d * (0.5f * inv_a))) + ks * v0 * inv_d;
     slope_out[k] = slope;
     const float b2_any = 0.5f * (g[k] + g[k + 1] - slope * ds);
     const float b2 = dq > 0.0f ? b2_any : -1.0f;
@@ -160,23 +180,25 @@ inline bool late_all_along(double sa, double ta, double fa, double sb, double tb
   return f_min > kSlack;
 }
 
-// Illinois regula falsi on a sign change (f(a) > 0 >= f(b)), narrowing [a, b] to kTol.
+// Illinois regula falsi on a sign change (f(a) > 0 >= f(b)), narrowing [a, b] to kTol; ya and yb
+// stay the values of f at the ends (the weights of an end kept twice are halved apart).
 template <class F>
 void falsi(const F& f, double& a, double& ya, double& b, double& yb) {
+  double wa = ya, wb = yb;
   int side = 0;
   for (int it = 0; it < 60 && b - a > kTol; ++it) {
-    double m = b - yb * (b - a) / (yb - ya);
+    double m = b - wb * (b - a) / (wb - wa);
     if (!(m > a && m < b)) m = 0.5 * (a + b);
     const double ym = f(m);
     if (ym <= 0) {
       b = m;
-      yb = ym;
-      if (side == -1) ya *= 0.5;
+      yb = wb = ym;
+      if (side == -1) wa *= 0.5;
       side = -1;
     } else {
       a = m;
-      ya = ym;
-      if (side == 1) yb *= 0.5;
+      ya = wa = ym;
+      if (side == 1) wb *= 0.5;
       side = 1;
     }
   }
@@ -220,6 +242,7 @@ class CpuBackend final : public Backend {
     int stride = 0;
     std::vector<int> ptr;
     std::vector<double> s_late;  // m: the robot is late before this for the speeds still to come
+    std::vector<double> g_late;  // s: its reach time at s_late (a speed-independent point)
     std::vector<float> lbt;
     std::vector<char> done;
     std::vector<unsigned char> blocked;  // cell wholly inside a defense area
@@ -285,6 +308,11 @@ class CpuBackend final : public Backend {
           low_[team][j].push_back({chip_[j].distance(wa[i]), wb[i] >= model::never<double>() ? 1e9 : chip_[j].distance(wb[i])});
       }
     }
+  }
+
+  static void set_late(Scratch& sc, int ri, double s, double g) {
+    sc.s_late[ri] = s;
+    sc.g_late[ri] = g;
   }
 
   // The exact first interception of robot ri inside the cells from its pointer on, or never.
@@ -361,7 +389,7 @@ class CpuBackend final : public Backend {
         // Ends on the grid take f from the tables (float, within kSlack), others exactly.
         const float* gk = &sc.g[row + k];
         const bool a_grid = s_a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
-        const double fa = a_grid ? double(gk[0]) - ta : f(ta);
+        const double fa = a_grid ? double(gk[0]) - ta : s_a == sc.s_late[ri] ? sc.g_late[ri] - ta : f(ta);
         if (fa <= 0) {
           at = ball.position(ta);
           return ta;
@@ -392,12 +420,12 @@ class CpuBackend final : public Backend {
         // the robot (the reach time may dip): SBIP's branch and bound, which cannot skip a window
         // longer than kCoarseEps (the reference's steps are 67 times coarser).
         if (near || yb > 0) {
-          double hi = b, ca = a, c = b;
+          double hi = b, ca = a, cya = ya, c = b;
           if (yb <= 0) {
             // Next to the robot with a crossing in the bracket: find it, then search only before
             // it for an earlier window (away from where the ball enters the reach circle the
             // bounds prune well).
-            double cya = ya, cyb = yb;
+            double cyb = yb;
             falsi(f, ca, cya, c, cyb);
             hi = std::max(ta, c - kCoarseEps);
           } else if (lb >= 0 && b < in.t_max && sb < s_stop &&
@@ -407,7 +435,7 @@ class CpuBackend final : public Backend {
           const auto res = sd::first_in(ball, R.r, R.reach, ta, hi, kCoarseEps);
           if (!res.found) {
             if (yb > 0) continue;
-            if (advance) sc.s_late[ri] = proto.distance(ca);
+            if (advance) set_late(sc, ri, proto.distance(ca), cya + ca);
             at = ball.position(c);
             return c;
           }
@@ -423,7 +451,7 @@ class CpuBackend final : public Backend {
           }
         }
         falsi(f, a, ya, b, yb);
-        if (advance) sc.s_late[ri] = proto.distance(a);
+        if (advance) set_late(sc, ri, proto.distance(a), ya + a);
         at = ball.position(b);
         return b;
       }
@@ -460,8 +488,13 @@ class CpuBackend final : public Backend {
       const RobotF& rf = robots_[i].f;
       const Vec2 p{rf.px, rf.py}, q = p + Vec2{rf.vx, rf.vy} * rf.react;
       const std::size_t row = static_cast<std::size_t>(i) * sc.stride;
-      robot_time_line(rf, static_cast<float>(o.x), static_cast<float>(o.y), static_cast<float>(u.x),
-                      static_cast<float>(u.y), kd + 1, &sc.g[row]);
+      const float ox = static_cast<float>(o.x), oy = static_cast<float>(o.y);
+      const float ux = static_cast<float>(u.x), uy = static_cast<float>(u.y);
+      if (rf.speed0 > rf.vmax) {
+        robot_time_line<true>(rf, ox, oy, ux, uy, kd + 1, &sc.g[row]);
+      } else {
+        robot_time_line<false>(rf, ox, oy, ux, uy, kd + 1, &sc.g[row]);
+      }
       lower_bound_line(rf, static_cast<float>((q - o).dot(u)), static_cast<float>(std::fabs(u.cross(q - o))),
                        static_cast<float>((p - o).dot(u)), static_cast<float>(std::fabs(u.cross(p - o))), kd,
                        &sc.g[row], robots_[i].r.keeper ? open.data() : sc.blocked.data(), &sc.lb[row],
@@ -469,6 +502,7 @@ class CpuBackend final : public Backend {
     }
     sc.ptr.resize(n);
     sc.s_late.resize(n);
+    sc.g_late.resize(n);
     sc.lbt.resize(n);
     sc.done.resize(n);
     for (int kind = 0; kind < kKinds; ++kind) {
