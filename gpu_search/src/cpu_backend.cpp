@@ -32,7 +32,7 @@ constexpr float kNeverF = 1e9f;
 
 // The two table loops in AVX2 where the CPU has it (resolved once at load), SSE2 otherwise.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define TIKI_DPPS_CLONES __attribute__((target_clones("arch=haswell", "default")))
+#define TIKI_DPPS_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define TIKI_DPPS_CLONES
 #endif
