@@ -275,7 +275,7 @@ class CpuBackend final : public Backend {
     tb_.assign(static_cast<std::size_t>(2) * S * (cells_ + 1), kNeverF);
     low_[0].assign(S, {});
     low_[1].assign(S, {});
-    landings_.resize(S);
+    landing_cells_.assign(static_cast<std::size_t>(S) * (cells_ + 1), 0);
     carry_.assign(2 * S, 0);
     for (int j = 0; j < S; ++j) {
       const double v = g.speed(j);
@@ -297,9 +297,17 @@ class CpuBackend final : public Backend {
         for (int k = 0; mono && k <= cells_; ++k) mono = now[k] <= now[k - (cells_ + 1)];
         carry_[kind * S + j] = mono;
       }
-      landings_[j].clear();  // where a chip lands, its speed jumps: f may cross twice in a cell
-      for (int i = 1; i < chip_[j].hops; ++i) landings_[j].push_back(chip_[j].hop[i].s0);
-      landings_[j].push_back(chip_[j].s_roll);
+      // Where a chip lands its speed jumps: f may cross twice in that cell (or the two a landing
+      // is the border of).
+      const auto mark = [&](double sl) {
+        if (!(sl >= 0) || sl > (cells_ + 1) * kCell) return;
+        unsigned char* row = &landing_cells_[static_cast<std::size_t>(j) * (cells_ + 1)];
+        const int k = static_cast<int>(std::floor(sl / kCell));
+        for (int kk = std::max(0, k - 1); kk <= std::min(cells_, k + 1); ++kk)
+          if (sl >= kk * kCell && sl <= (kk + 1) * kCell) row[kk] = 1;
+      };
+      for (int i = 1; i < chip_[j].hops; ++i) mark(chip_[j].hop[i].s0);
+      mark(chip_[j].s_roll);
       for (int team = 0; team < 2; ++team) {  // where a chip is low enough to touch, in s
         const double h = team == 0 ? in.our_params.height : in.their_params.height;
         double wa[sd::kMaxIntervals], wb[sd::kMaxIntervals];
@@ -319,7 +327,7 @@ class CpuBackend final : public Backend {
   template <class Proto>
   double refine(const PassSearchInput& in, const LineBall<Proto>& ball, const Proto& proto,
                 const float* tb, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
-                const std::vector<Span>* low, const std::vector<double>* landings, double s_exit,
+                const std::vector<Span>* low, const unsigned char* landing_cells, double s_exit,
                 double s_stop, double cutoff, Vec2& at) const {
     const Robot& R = robots_[ri];
     const auto f = [&](double t) { return sd::robot_time(R.r, R.reach, ball.position(t)) - t; };
@@ -334,9 +342,7 @@ class CpuBackend final : public Backend {
       const float lb = lbr[k];
       if (lb > tb[k + 1]) continue;
       bool near = lb < 0 || sc.close[row + k] > 0;
-      if (landings) {
-        for (const double sl : *landings) near = near || (sl >= k * kCell && sl <= (k + 1) * kCell);
-      }
+      if (landing_cells) near = near || landing_cells[k];
       if (tb[k] >= cutoff) return detail::kNever;
       if ((k + 1) * kCell > s_stop) advance = false;
       // The cell's allowed parts, in s: before the exit, out of the defense areas (non-keepers),
@@ -548,7 +554,8 @@ class CpuBackend final : public Backend {
                          best[team], at);
             } else {
               const LineBall<ChipBall> ball{&chip_[j], o, u};
-              t = refine(in, ball, chip_[j], tb, k_end, pick, sc, defense, ndef, &low_[low_team][j], &landings_[j], s_exit, s_stop,
+              t = refine(in, ball, chip_[j], tb, k_end, pick, sc, defense, ndef, &low_[low_team][j],
+                         &landing_cells_[static_cast<std::size_t>(j) * (cells_ + 1)], s_exit, s_stop,
                          best[team], at);
             }
             if (t < best[team]) {
@@ -578,7 +585,7 @@ class CpuBackend final : public Backend {
   std::vector<double> s_stop_;
   std::vector<float> tb_;               // [kind][speed][grid point]: ball time at s
   std::vector<std::vector<Span>> low_[2];  // [team][speed]: s-windows a chip can be touched in
-  std::vector<std::vector<double>> landings_;  // [speed]: s of a chip's landings
+  std::vector<unsigned char> landing_cells_;  // [speed][cell]: a chip lands in the cell
   std::vector<char> carry_;  // [kind][speed]: pointers may carry over from the slower speed
   std::vector<std::vector<Candidate>> found_;
   std::vector<Scratch> scratch_;
