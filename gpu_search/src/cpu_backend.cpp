@@ -180,26 +180,38 @@ inline bool late_all_along(double sa, double ta, double fa, double sb, double tb
   return f_min > kSlack;
 }
 
-// Illinois regula falsi on a sign change (f(a) > 0 >= f(b)), narrowing [a, b] to kTol; ya and yb
-// stay the values of f at the ends (the weights of an end kept twice are halved apart).
+// Regula falsi on a sign change (f(a) > 0 >= f(b)), narrowing [a, b] to kTol; ya and yb stay the
+// values of f at the ends. Each round tries the falsi point's two neighbours kTol/2 away: they do
+// not depend on each other, so the processor evaluates them side by side, and where the root is
+// within kTol/2 of the point (the usual second round) the bracket is done. An end kept twice has
+// its weight halved (Illinois) so that a curved f cannot keep one end still.
 template <class F>
 void falsi(const F& f, double& a, double& ya, double& b, double& yb) {
   double wa = ya, wb = yb;
   int side = 0;
   for (int it = 0; it < 60 && b - a > kTol; ++it) {
     double m = b - wb * (b - a) / (wb - wa);
-    if (!(m > a && m < b)) m = 0.5 * (a + b);
-    const double ym = f(m);
-    if (ym <= 0) {
-      b = m;
-      yb = wb = ym;
-      if (side == -1) wa *= 0.5;
-      side = -1;
-    } else {
-      a = m;
-      ya = wa = ym;
+    const double h = 0.45 * kTol;
+    m = std::clamp(m, a + h, b - h);
+    const double m0 = m - h, m1 = m + h;
+    const double y0 = f(m0), y1 = f(m1);
+    if (y0 > 0 && y1 <= 0) {
+      a = m0;
+      ya = y0;
+      b = m1;
+      yb = y1;
+      return;
+    }
+    if (y0 > 0) {  // and y1 > 0: the root is past m1
+      a = m1;
+      ya = wa = y1;
       if (side == 1) wb *= 0.5;
       side = 1;
+    } else {  // at or before m0
+      b = m0;
+      yb = wb = y0;
+      if (side == -1) wa *= 0.5;
+      side = -1;
     }
   }
 }
