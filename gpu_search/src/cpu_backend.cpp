@@ -256,7 +256,8 @@ class CpuBackend final : public Backend {
     std::vector<double> s_late;  // m: the robot is late before this for the speeds still to come
     std::vector<double> g_late;  // s: its reach time at s_late (a speed-independent point)
     std::vector<float> lbt;
-    std::vector<char> done;
+    std::vector<int> order;  // per team (ours, then theirs): robots by pointer
+    std::vector<int> cand;   // robots whose bound beats the team's best
     std::vector<unsigned char> blocked;  // cell wholly inside a defense area
   };
 
@@ -328,6 +329,16 @@ class CpuBackend final : public Backend {
           low_[team][j].push_back({chip_[j].distance(wa[i]), wb[i] >= model::never<double>() ? 1e9 : chip_[j].distance(wb[i])});
       }
     }
+  }
+
+  // Moves robot r's pointer past the cells its lower bound proves late for this ball; returns the
+  // ball's time at the pointer (a lower bound of the interception), or never.
+  float sweep(Scratch& sc, int r, const float* tb, int k_end) const {
+    int p = sc.ptr[r];
+    const float* lb = &sc.lb[static_cast<std::size_t>(r) * sc.stride];
+    while (p < k_end && lb[p] > tb[p + 1]) ++p;
+    sc.ptr[r] = p;
+    return p < k_end ? tb[p] : kNeverF;
   }
 
   static void set_late(Scratch& sc, int ri, double s, double g) {
@@ -522,11 +533,13 @@ class CpuBackend final : public Backend {
     sc.s_late.resize(n);
     sc.g_late.resize(n);
     sc.lbt.resize(n);
-    sc.done.resize(n);
+    sc.order.resize(n);
+    sc.cand.resize(n);
     for (int kind = 0; kind < kKinds; ++kind) {
       if ((kind == 0 && !g.flat) || (kind == 1 && !g.chip)) continue;
       std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
       std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
+      for (int r = 0; r < n; ++r) sc.order[r] = r;
       int last_win[2] = {-1, -1};
       for (int j = 0; j < g.speeds; ++j) {
         const float* tb = &tb_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
@@ -536,45 +549,63 @@ class CpuBackend final : public Backend {
           std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
           std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
         }
-        for (int r = 0; r < n; ++r) {
-          int p = sc.ptr[r];
-          const float* lb = &sc.lb[static_cast<std::size_t>(r) * sc.stride];
-          while (p < k_end && lb[p] > tb[p + 1]) ++p;
-          sc.ptr[r] = p;
-          sc.lbt[r] = p < k_end ? tb[p] : kNeverF;
-          sc.done[r] = 0;
-        }
         double best[2] = {detail::kNever, detail::kNever};
         int best_r[2] = {-1, -1};
         Vec2 best_p[2];
         for (int team = 0; team < 2; ++team) {
-          // The slower ball's winner first (usually the winner again): its time cuts the others short.
-          int pick = last_win[team] >= 0 && sc.lbt[last_win[team]] < kNeverF ? last_win[team] : -1;
-          for (;; pick = -1) {
-            if (pick < 0) {
-              for (int r = team == 0 ? 0 : n_mates_, r_end = team == 0 ? n_mates_ : n; r < r_end; ++r)
-                if (!sc.done[r] && sc.lbt[r] < best[team] && (pick < 0 || sc.lbt[r] < sc.lbt[pick])) pick = r;
-            }
-            if (pick < 0) break;
-            sc.done[pick] = 1;
+          const auto try_robot = [&](int r) {
             Vec2 at;
-            const int low_team = robots_[pick].mate ? 0 : 1;
             double t;
             if (kind == 0) {
               const LineBall<FlatBall> ball{&flat_[j], o, u};
-              t = refine(in, ball, flat_[j], tb, k_end, pick, sc, defense, ndef, nullptr, nullptr, s_exit, s_stop,
+              t = refine(in, ball, flat_[j], tb, k_end, r, sc, defense, ndef, nullptr, nullptr, s_exit, s_stop,
                          best[team], at);
             } else {
               const LineBall<ChipBall> ball{&chip_[j], o, u};
-              t = refine(in, ball, chip_[j], tb, k_end, pick, sc, defense, ndef, &low_[low_team][j],
+              t = refine(in, ball, chip_[j], tb, k_end, r, sc, defense, ndef, &low_[team][j],
                          &landing_cells_[static_cast<std::size_t>(j) * (cells_ + 1)], s_exit, s_stop,
                          best[team], at);
             }
             if (t < best[team]) {
               best[team] = t;
-              best_r[team] = pick;
+              best_r[team] = r;
               best_p[team] = at;
             }
+          };
+          // The slower ball's winner first (usually the winner again): its time cuts the others short.
+          const int lw = last_win[team];
+          if (lw >= 0 && sweep(sc, lw, tb, k_end) < kNeverF) try_robot(lw);
+          // The others in the order of their pointers: the ball's time at a robot's pointer bounds
+          // its interception from below, so past the first robot whose bound is no better than
+          // the best, none is; those robots' pointers wait (they stay valid for faster balls).
+          int* order = &sc.order[team == 0 ? 0 : n_mates_];
+          const int count = team == 0 ? n_mates_ : n - n_mates_;
+          int cand = 0;
+          for (int q = 0; q < count; ++q) {
+            const int r = order[q];
+            if (r == lw) continue;  // (its pointer has moved: it is out of order)
+            if (sc.ptr[r] >= k_end || tb[sc.ptr[r]] >= best[team]) break;
+            const float lbt = sweep(sc, r, tb, k_end);
+            if (lbt < best[team]) {
+              sc.lbt[r] = lbt;
+              sc.cand[cand++] = r;
+            }
+          }
+          // Then in the order of their bounds, each cutting the rest short.
+          while (cand > 0) {
+            int at = 0;
+            for (int q = 1; q < cand; ++q)
+              if (sc.lbt[sc.cand[q]] < sc.lbt[sc.cand[at]]) at = q;
+            const int r = sc.cand[at];
+            sc.cand[at] = sc.cand[--cand];
+            if (sc.lbt[r] < best[team]) try_robot(r);
+          }
+          // Pointers only grow, and only a few moved: insertion sort.
+          for (int q = 1; q < count; ++q) {
+            const int r = order[q];
+            int x = q;
+            for (; x > 0 && sc.ptr[order[x - 1]] > sc.ptr[r]; --x) order[x] = order[x - 1];
+            order[x] = r;
           }
         }
         last_win[0] = best_r[0];
