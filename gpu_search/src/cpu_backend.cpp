@@ -256,7 +256,6 @@ class CpuBackend final : public Backend {
     std::vector<double> s_late;  // m: the robot is late before this for the speeds still to come
     std::vector<double> g_late;  // s: its reach time at s_late (a speed-independent point)
     std::vector<float> lbt;
-    std::vector<int> order;  // per team (ours, then theirs): robots by pointer
     std::vector<int> cand;   // robots whose bound beats the team's best
     std::vector<unsigned char> blocked;  // cell wholly inside a defense area
   };
@@ -533,13 +532,11 @@ class CpuBackend final : public Backend {
     sc.s_late.resize(n);
     sc.g_late.resize(n);
     sc.lbt.resize(n);
-    sc.order.resize(n);
     sc.cand.resize(n);
     for (int kind = 0; kind < kKinds; ++kind) {
       if ((kind == 0 && !g.flat) || (kind == 1 && !g.chip)) continue;
       std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
       std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
-      for (int r = 0; r < n; ++r) sc.order[r] = r;
       int last_win[2] = {-1, -1};
       for (int j = 0; j < g.speeds; ++j) {
         const float* tb = &tb_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
@@ -575,16 +572,12 @@ class CpuBackend final : public Backend {
           // The slower ball's winner first (usually the winner again): its time cuts the others short.
           const int lw = last_win[team];
           if (lw >= 0 && sweep(sc, lw, tb, k_end) < kNeverF) try_robot(lw);
-          // The others in the order of their pointers: the ball's time at a robot's pointer bounds
-          // its interception from below, so past the first robot whose bound is no better than
-          // the best, none is; those robots' pointers wait (they stay valid for faster balls).
-          int* order = &sc.order[team == 0 ? 0 : n_mates_];
-          const int count = team == 0 ? n_mates_ : n - n_mates_;
+          // The others: the ball's time at a robot's pointer bounds its interception from below,
+          // so a robot whose bound at its pointer cannot beat the best is left as it is (its
+          // pointer waits, valid for faster balls); the rest are swept first.
           int cand = 0;
-          for (int q = 0; q < count; ++q) {
-            const int r = order[q];
-            if (r == lw) continue;  // (its pointer has moved: it is out of order)
-            if (sc.ptr[r] >= k_end || tb[sc.ptr[r]] >= best[team]) break;
+          for (int r = team == 0 ? 0 : n_mates_, r_end = team == 0 ? n_mates_ : n; r < r_end; ++r) {
+            if (r == lw || sc.ptr[r] >= k_end || tb[sc.ptr[r]] >= best[team]) continue;
             const float lbt = sweep(sc, r, tb, k_end);
             if (lbt < best[team]) {
               sc.lbt[r] = lbt;
@@ -599,13 +592,6 @@ class CpuBackend final : public Backend {
             const int r = sc.cand[at];
             sc.cand[at] = sc.cand[--cand];
             if (sc.lbt[r] < best[team]) try_robot(r);
-          }
-          // Pointers only grow, and only a few moved: insertion sort.
-          for (int q = 1; q < count; ++q) {
-            const int r = order[q];
-            int x = q;
-            for (; x > 0 && sc.ptr[order[x - 1]] > sc.ptr[r]; --x) order[x] = order[x - 1];
-            order[x] = r;
           }
         }
         last_win[0] = best_r[0];
