@@ -261,7 +261,6 @@ class CpuBackend final : public Backend {
   };
 
   void prepare(const PassSearchInput& in) {
-    const Grid& g = in.grid;
     robots_.clear();
     for (const RobotState& r : in.ours) {
       if (r.id == in.passer_id) continue;
@@ -277,7 +276,23 @@ class CpuBackend final : public Backend {
       r.f = {f(r.r.pos.x), f(r.r.pos.y), f(r.r.vel.x), f(r.r.vel.y), f(r.reach), f(p.reaction_time),
              f(p.max_speed), f(p.max_accel), f(p.max_brake), f(s0), f(sd::robot_time_slope_k(p, s0))};
     }
-    // Balls along +x from the origin; the line length is bounded by the field's diagonal.
+    prepare_balls(in);
+  }
+
+  // The balls of every speed along +x from the origin and their tables. They depend on none of
+  // the robots' states, so they are kept while what they do depend on stays the same (every
+  // frame of a match).
+  void prepare_balls(const PassSearchInput& in) {
+    const Grid& g = in.grid;
+    const model::BallParams& bp = in.ball;
+    const std::vector<double> key{bp.radius, bp.acc_slide, bp.acc_roll, bp.k_switch, bp.max_speed, bp.gravity,
+                                  bp.chip_damping_xy_first, bp.chip_damping_xy_others, bp.chip_damping_z,
+                                  bp.chip_min_hop_height, double(g.speeds), g.speed_min, g.speed_max,
+                                  g.chip_elevation, in.field.length, in.field.width, in.field.boundary,
+                                  in.our_params.height, in.their_params.height};
+    if (key == balls_key_) return;
+    balls_key_ = key;
+    // The line length is bounded by the field's diagonal.
     const double diag = std::hypot(in.field.length + 2 * in.field.boundary, in.field.width + 2 * in.field.boundary);
     cells_ = static_cast<int>(std::ceil(diag / kCell)) + 1;
     const int S = g.speeds;
@@ -616,6 +631,7 @@ class CpuBackend final : public Backend {
   std::vector<std::vector<Span>> low_[2];  // [team][speed]: s-windows a chip can be touched in
   std::vector<unsigned char> landing_cells_;  // [speed][cell]: a chip lands in the cell
   std::vector<char> carry_;  // [kind][speed]: pointers may carry over from the slower speed
+  std::vector<double> balls_key_;  // what the balls' tables were made for
   std::vector<std::vector<Candidate>> found_;
   std::vector<Scratch> scratch_;
 };
