@@ -226,17 +226,18 @@ class CpuBackend final : public Backend {
     const auto t0 = std::chrono::steady_clock::now();
     prepare(in);
     const Grid& g = in.grid;
-    out.cells.assign(static_cast<std::size_t>(kKinds) * g.directions * g.speeds, Cell{});
-    found_.resize(pool_.size());
+    if (in.want_cells) {
+      out.cells.assign(static_cast<std::size_t>(kKinds) * g.directions * g.speeds, Cell{});
+    } else {
+      out.cells.clear();
+    }
+    found_.resize(static_cast<std::size_t>(kKinds) * g.directions);
     scratch_.resize(pool_.size());
-    for (auto& f : found_) f.clear();
     const std::function<void(int, int)> job = [&](int d, int w) { direction(in, d, w, out); };
     pool_.run(g.directions, job);
+    // Each (kind, direction) holds its passes by speed: in that order they are sorted.
     out.feasible.clear();
     for (auto& f : found_) out.feasible.insert(out.feasible.end(), f.begin(), f.end());
-    std::sort(out.feasible.begin(), out.feasible.end(), [](const Candidate& a, const Candidate& b) {
-      return std::tie(a.kind, a.dir, a.speed) < std::tie(b.kind, b.dir, b.speed);
-    });
     detail::pick_best(out);
     out.elapsed_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
@@ -549,6 +550,8 @@ class CpuBackend final : public Backend {
     sc.lbt.resize(n);
     sc.cand.resize(n);
     for (int kind = 0; kind < kKinds; ++kind) {
+      std::vector<Candidate>& found = found_[static_cast<std::size_t>(kind) * g.directions + d];
+      found.clear();
       if ((kind == 0 && !g.flat) || (kind == 1 && !g.chip)) continue;
       std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
       std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
@@ -612,10 +615,11 @@ class CpuBackend final : public Backend {
         last_win[0] = best_r[0];
         last_win[1] = best_r[1];
         Candidate c;
+        Cell scratch_cell;
         const Kind kk = static_cast<Kind>(kind);
         if (detail::finish_cell(in, kk, d, j, best_r[0] >= 0 ? robots_[best_r[0]].id : -1, best[0], best_p[0], best[1],
-                                out.cells[out.cell_index(kk, d, j, g)], c))
-          found_[w].push_back(c);
+                                in.want_cells ? out.cells[out.cell_index(kk, d, j, g)] : scratch_cell, c))
+          found.push_back(c);
       }
     }
   }
@@ -632,7 +636,7 @@ class CpuBackend final : public Backend {
   std::vector<unsigned char> landing_cells_;  // [speed][cell]: a chip lands in the cell
   std::vector<char> carry_;  // [kind][speed]: pointers may carry over from the slower speed
   std::vector<double> balls_key_;  // what the balls' tables were made for
-  std::vector<std::vector<Candidate>> found_;
+  std::vector<std::vector<Candidate>> found_;  // [kind][direction]: feasible passes by speed
   std::vector<Scratch> scratch_;
 };
 

@@ -57,6 +57,37 @@ inline void expect_nobody_open_means_no_pass(Backend& b) {
   EXPECT_FALSE(out.best_chip.has_value());
 }
 
+// The same feasible passes (by kind, direction, speed) with the same scores, and the same bests.
+inline void expect_same_candidates(const PassSearchResult& a, const PassSearchResult& b) {
+  ASSERT_EQ(a.feasible.size(), b.feasible.size());
+  for (std::size_t i = 0; i < a.feasible.size(); ++i) {
+    EXPECT_EQ(a.feasible[i].kind, b.feasible[i].kind);
+    EXPECT_EQ(a.feasible[i].dir, b.feasible[i].dir);
+    EXPECT_EQ(a.feasible[i].speed, b.feasible[i].speed);
+    EXPECT_EQ(a.feasible[i].score, b.feasible[i].score);
+  }
+  ASSERT_EQ(a.best_flat.has_value(), b.best_flat.has_value());
+  ASSERT_EQ(a.best_chip.has_value(), b.best_chip.has_value());
+  if (a.best_flat) {
+    EXPECT_EQ(a.best_flat->score, b.best_flat->score);
+  }
+  if (a.best_chip) {
+    EXPECT_EQ(a.best_chip->score, b.best_chip->score);
+  }
+}
+
+// Without cells a backend finds the same passes and bests.
+inline void expect_same_passes_without_cells(Backend& b, PassSearchInput in) {
+  PassSearchResult with, without;
+  b.search(in, with);
+  in.want_cells = false;
+  b.search(in, without);
+  EXPECT_EQ(with.cells.size(), static_cast<std::size_t>(kKinds) * in.grid.directions * in.grid.speeds);
+  EXPECT_TRUE(without.cells.empty());
+  EXPECT_FALSE(with.feasible.empty());
+  expect_same_candidates(with, without);
+}
+
 // The CUDA backend, or nullptr and why not (built without CUDA, or no GPU present).
 inline std::unique_ptr<Backend> cuda_backend(std::string& why_not) {
 #if defined(TIKI_GPU_SEARCH_CUDA)

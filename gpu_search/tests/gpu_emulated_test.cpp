@@ -89,35 +89,9 @@ TEST(GpuEmulated, NobodyOpenMeansNoFeasiblePass) {
   test::expect_nobody_open_means_no_pass(*detail::make_emulated_gpu_backend());
 }
 
-void expect_same_candidates(const PassSearchResult& a, const PassSearchResult& b) {
-  ASSERT_EQ(a.feasible.size(), b.feasible.size());
-  for (std::size_t i = 0; i < a.feasible.size(); ++i) {
-    EXPECT_EQ(a.feasible[i].kind, b.feasible[i].kind);
-    EXPECT_EQ(a.feasible[i].dir, b.feasible[i].dir);
-    EXPECT_EQ(a.feasible[i].speed, b.feasible[i].speed);
-    EXPECT_EQ(a.feasible[i].score, b.feasible[i].score);
-  }
-  ASSERT_EQ(a.best_flat.has_value(), b.best_flat.has_value());
-  ASSERT_EQ(a.best_chip.has_value(), b.best_chip.has_value());
-  if (a.best_flat) {
-    EXPECT_EQ(a.best_flat->score, b.best_flat->score);
-  }
-  if (a.best_chip) {
-    EXPECT_EQ(a.best_chip->score, b.best_chip->score);
-  }
-}
-
 TEST(GpuEmulated, WithoutCellsTheCandidatesAndBestsAreUnchanged) {
   auto emu = detail::make_emulated_gpu_backend();
-  PassSearchInput in = scene(3);
-  PassSearchResult with, without;
-  emu->search(in, with);
-  in.want_cells = false;
-  emu->search(in, without);
-  EXPECT_EQ(with.cells.size(), static_cast<std::size_t>(kKinds) * in.grid.directions * in.grid.speeds);
-  EXPECT_TRUE(without.cells.empty());
-  EXPECT_FALSE(with.feasible.empty());
-  expect_same_candidates(with, without);
+  test::expect_same_passes_without_cells(*emu, scene(3));
 }
 
 // The CUDA backend against the emulated one: the same item functions, on the GPU.
@@ -163,7 +137,7 @@ TEST(GpuCuda, AgreesWithEmulated) {
     in.want_cells = false;
     cuda->search(in, c_lean);
     EXPECT_TRUE(c_lean.cells.empty());
-    expect_same_candidates(c, c_lean);
+    test::expect_same_candidates(c, c_lean);
   }
 }
 

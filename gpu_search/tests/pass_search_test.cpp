@@ -46,6 +46,12 @@ TEST(PassSearch, RepeatedSearchesGiveTheSameAnswer) {
   for (std::size_t i = 0; i < a.feasible.size(); ++i) EXPECT_EQ(a.feasible[i].score, b.feasible[i].score);
 }
 
+TEST(PassSearch, WithoutCellsTheCandidatesAndBestsAreUnchanged) {
+  PassSearchInput in = test::random_scene(3, 6);
+  in.grid = test::test_grid();
+  test::expect_same_passes_without_cells(*make_cpu_backend(2), in);
+}
+
 TEST(PassSearch, OpenTeammateGetsAFlatPass) { test::expect_open_mate_gets_flat_pass(*make_backend(Preference::cpu)); }
 
 TEST(PassSearch, BlockedLaneLeavesOnlyChips) {
