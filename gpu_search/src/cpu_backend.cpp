@@ -166,6 +166,16 @@ struct Span {
   double a, b;
 };
 
+// Whether a chip can be touched in a cell (by robots of one height): nowhere, all along, in parts.
+constexpr unsigned char kTouchNone = 0, kTouchAll = 1, kTouchPart = 2;
+
+// What refine needs of a chip at one speed, for one team.
+struct ChipCells {
+  const std::vector<Span>* low;  // s-windows it can be touched in
+  const unsigned char* touch;    // [cell]: kTouch*
+  const unsigned char* landing;  // [cell]: it lands in the cell
+};
+
 // Whether f = reach time - ball time stays positive over a part [sa, sb] of a cell whose ends are
 // late (fa, fb > 0), from the reach time's slope bound L over the cell: the reach time is above
 // max(ga - L x, gb - L (len - x)), and the ball's time below the chord between its ends (a ball
@@ -303,6 +313,8 @@ class CpuBackend final : public Backend {
     tb_.assign(static_cast<std::size_t>(2) * S * (cells_ + 1), kNeverF);
     low_[0].assign(S, {});
     low_[1].assign(S, {});
+    touch_[0].assign(static_cast<std::size_t>(S) * (cells_ + 1), kTouchNone);
+    touch_[1].assign(static_cast<std::size_t>(S) * (cells_ + 1), kTouchNone);
     landing_cells_.assign(static_cast<std::size_t>(S) * (cells_ + 1), 0);
     carry_.assign(2 * S, 0);
     for (int j = 0; j < S; ++j) {
@@ -342,6 +354,16 @@ class CpuBackend final : public Backend {
         const int n = chip_[j].touch_windows(h, wa, wb, sd::kMaxIntervals);
         for (int i = 0; i < n; ++i)
           low_[team][j].push_back({chip_[j].distance(wa[i]), wb[i] >= model::never<double>() ? 1e9 : chip_[j].distance(wb[i])});
+        unsigned char* touch = &touch_[team][static_cast<std::size_t>(j) * (cells_ + 1)];
+        for (int k = 0; k <= cells_; ++k) {
+          const double c0 = k * kCell, c1 = (k + 1) * kCell;
+          unsigned char t = kTouchNone;
+          for (const Span& w : low_[team][j]) {
+            if (w.a <= c0 && w.b >= c1) t = kTouchAll;
+            if (t != kTouchAll && w.a < c1 && w.b > c0) t = kTouchPart;
+          }
+          touch[k] = t;
+        }
       }
     }
   }
@@ -365,8 +387,7 @@ class CpuBackend final : public Backend {
   template <class Proto>
   double refine(const PassSearchInput& in, const LineBall<Proto>& ball, const Proto& proto,
                 const float* tb, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
-                const std::vector<Span>* low, const unsigned char* landing_cells, double s_exit,
-                double s_stop, double cutoff, Vec2& at) const {
+                const ChipCells* chip, double s_exit, double s_stop, double cutoff, Vec2& at) const {
     const Robot& R = robots_[ri];
     const auto f = [&](double t) { return sd::robot_time(R.r, R.reach, ball.position(t)) - t; };
     // Cells proven late from the pointer on stay late for every faster ball (it is earlier
@@ -380,9 +401,15 @@ class CpuBackend final : public Backend {
       const float lb = lbr[k];
       if (lb > tb[k + 1]) continue;
       bool near = lb < 0 || sc.close[row + k] > 0;
-      if (landing_cells) near = near || landing_cells[k];
+      if (chip) near = near || chip->landing[k];
       if (tb[k] >= cutoff) return detail::kNever;
       if ((k + 1) * kCell > s_stop) advance = false;
+      // A chip high all over the cell: nothing to search, and nothing proven for faster chips.
+      const unsigned char touch = chip ? chip->touch[k] : kTouchAll;
+      if (touch == kTouchNone) {
+        advance = false;
+        continue;
+      }
       // The cell's allowed parts, in s: before the exit, out of the defense areas (non-keepers),
       // where a chip is low.
       Span parts[8];
@@ -404,13 +431,13 @@ class CpuBackend final : public Backend {
           n = m;
         }
       }
-      if (low) {
+      if (touch == kTouchPart) {
         Span next[8];
         int m = 0;
         double cut = 0;
         for (int q = 0; q < n; ++q) {
           cut += parts[q].b - parts[q].a;
-          for (const Span& w : *low) {
+          for (const Span& w : *chip->low) {
             const double a = std::max(parts[q].a, w.a), b = std::min(parts[q].b, w.b);
             if (a < b && m < 8) {
               next[m++] = {a, b};
@@ -573,13 +600,12 @@ class CpuBackend final : public Backend {
             double t;
             if (kind == 0) {
               const LineBall<FlatBall> ball{&flat_[j], o, u};
-              t = refine(in, ball, flat_[j], tb, k_end, r, sc, defense, ndef, nullptr, nullptr, s_exit, s_stop,
-                         best[team], at);
+              t = refine(in, ball, flat_[j], tb, k_end, r, sc, defense, ndef, nullptr, s_exit, s_stop, best[team], at);
             } else {
               const LineBall<ChipBall> ball{&chip_[j], o, u};
-              t = refine(in, ball, chip_[j], tb, k_end, r, sc, defense, ndef, &low_[team][j],
-                         &landing_cells_[static_cast<std::size_t>(j) * (cells_ + 1)], s_exit, s_stop,
-                         best[team], at);
+              const std::size_t at_j = static_cast<std::size_t>(j) * (cells_ + 1);
+              const ChipCells cc{&low_[team][j], &touch_[team][at_j], &landing_cells_[at_j]};
+              t = refine(in, ball, chip_[j], tb, k_end, r, sc, defense, ndef, &cc, s_exit, s_stop, best[team], at);
             }
             if (t < best[team]) {
               best[team] = t;
@@ -633,6 +659,7 @@ class CpuBackend final : public Backend {
   std::vector<double> s_stop_;
   std::vector<float> tb_;               // [kind][speed][grid point]: ball time at s
   std::vector<std::vector<Span>> low_[2];  // [team][speed]: s-windows a chip can be touched in
+  std::vector<unsigned char> touch_[2];    // [team][speed][cell]: kTouch*
   std::vector<unsigned char> landing_cells_;  // [speed][cell]: a chip lands in the cell
   std::vector<char> carry_;  // [kind][speed]: pointers may carry over from the slower speed
   std::vector<double> balls_key_;  // what the balls' tables were made for
