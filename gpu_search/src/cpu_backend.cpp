@@ -311,6 +311,7 @@ class CpuBackend final : public Backend {
     chip_.resize(S);
     s_stop_.assign(2 * S, 0.0);
     tb_.assign(static_cast<std::size_t>(2) * S * (cells_ + 1), kNeverF);
+    tbd_.assign(tb_.size(), detail::kNever);
     low_[0].assign(S, {});
     low_[1].assign(S, {});
     touch_[0].assign(static_cast<std::size_t>(S) * (cells_ + 1), kTouchNone);
@@ -325,8 +326,12 @@ class CpuBackend final : public Backend {
       s_stop_[S + j] = chip_[j].s_stop();
       for (int k = 0; k <= cells_; ++k) {
         const double s = k * kCell;
-        tb_[static_cast<std::size_t>(j) * (cells_ + 1) + k] = static_cast<float>(flat_[j].time_at_distance(s));
-        tb_[static_cast<std::size_t>(S + j) * (cells_ + 1) + k] = static_cast<float>(chip_[j].time_at_distance(s));
+        const std::size_t at_flat = static_cast<std::size_t>(j) * (cells_ + 1) + k;
+        const std::size_t at_chip = static_cast<std::size_t>(S + j) * (cells_ + 1) + k;
+        tbd_[at_flat] = flat_[j].time_at_distance(s);
+        tbd_[at_chip] = chip_[j].time_at_distance(s);
+        tb_[at_flat] = static_cast<float>(tbd_[at_flat]);
+        tb_[at_chip] = static_cast<float>(tbd_[at_chip]);
       }
       // The sweep's pointers carry over from the slower speed only where this ball is no later
       // at any grid point: always for flat kicks; a chip that gains a hop rolls slower and may
@@ -386,7 +391,7 @@ class CpuBackend final : public Backend {
   // The exact first interception of robot ri inside the cells from its pointer on, or never.
   template <class Proto>
   double refine(const PassSearchInput& in, const LineBall<Proto>& ball, const Proto& proto,
-                const float* tb, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
+                const float* tb, const double* tbd, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
                 const ChipCells* chip, double s_exit, double s_stop, double cutoff, Vec2& at) const {
     const Robot& R = robots_[ri];
     const auto f = [&](double t) { return sd::robot_time(R.r, R.reach, ball.position(t)) - t; };
@@ -453,13 +458,14 @@ class CpuBackend final : public Backend {
         // Before the robot's last crossing (at a slower speed) it is late for this ball too.
         const double s_a = std::max(parts[q].a, sc.s_late[ri]);
         if (s_a >= parts[q].b) continue;
-        const double ta = proto.time_at_distance(s_a);
+        const bool a_grid = s_a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
+        const double ta = a_grid ? tbd[k] : proto.time_at_distance(s_a);
         if (ta > in.t_max || ta >= cutoff) return detail::kNever;
-        const double t_end = parts[q].b >= s_stop ? in.t_max : std::min(proto.time_at_distance(parts[q].b), in.t_max);
+        const double t_end =
+            parts[q].b >= s_stop ? in.t_max : std::min(b_grid ? tbd[k + 1] : proto.time_at_distance(parts[q].b), in.t_max);
         if (t_end >= in.t_max) advance = false;  // late up to the horizon is not late for good
         // Ends on the grid take f from the tables (float, within kSlack), others exactly.
         const float* gk = &sc.g[row + k];
-        const bool a_grid = s_a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
         const double fa = a_grid ? double(gk[0]) - ta : s_a == sc.s_late[ri] ? sc.g_late[ri] - ta : f(ta);
         if (fa <= 0) {
           at = ball.position(ta);
@@ -585,6 +591,7 @@ class CpuBackend final : public Backend {
       int last_win[2] = {-1, -1};
       for (int j = 0; j < g.speeds; ++j) {
         const float* tb = &tb_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
+        const double* tbd = &tbd_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
         const double s_stop = s_stop_[kind * g.speeds + j];
         const int k_end = std::min(kd, static_cast<int>(std::ceil(std::min(s_stop, s_exit) / kCell)));
         if (!carry_[kind * g.speeds + j]) {
@@ -600,12 +607,12 @@ class CpuBackend final : public Backend {
             double t;
             if (kind == 0) {
               const LineBall<FlatBall> ball{&flat_[j], o, u};
-              t = refine(in, ball, flat_[j], tb, k_end, r, sc, defense, ndef, nullptr, s_exit, s_stop, best[team], at);
+              t = refine(in, ball, flat_[j], tb, tbd, k_end, r, sc, defense, ndef, nullptr, s_exit, s_stop, best[team], at);
             } else {
               const LineBall<ChipBall> ball{&chip_[j], o, u};
               const std::size_t at_j = static_cast<std::size_t>(j) * (cells_ + 1);
               const ChipCells cc{&low_[team][j], &touch_[team][at_j], &landing_cells_[at_j]};
-              t = refine(in, ball, chip_[j], tb, k_end, r, sc, defense, ndef, &cc, s_exit, s_stop, best[team], at);
+              t = refine(in, ball, chip_[j], tb, tbd, k_end, r, sc, defense, ndef, &cc, s_exit, s_stop, best[team], at);
             }
             if (t < best[team]) {
               best[team] = t;
@@ -658,6 +665,7 @@ class CpuBackend final : public Backend {
   std::vector<ChipBall> chip_;
   std::vector<double> s_stop_;
   std::vector<float> tb_;               // [kind][speed][grid point]: ball time at s
+  std::vector<double> tbd_;             // the same, exact
   std::vector<std::vector<Span>> low_[2];  // [team][speed]: s-windows a chip can be touched in
   std::vector<unsigned char> touch_[2];    // [team][speed][cell]: kTouch*
   std::vector<unsigned char> landing_cells_;  // [speed][cell]: a chip lands in the cell
