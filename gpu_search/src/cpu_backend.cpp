@@ -42,12 +42,10 @@ constexpr float kSlack = 2e-4f;   // s, float rounding of the tables (conservati
 constexpr double kTol = 5e-5;     // s, refinement tolerance (SBIP's resolution)
 constexpr double kCoarseEps = 2.5e-4;  // s, SBIP's search resolution in cells it must search
 
-// ---- the robot time table, branch-free in float so that loops over robots vectorise ----
+// ---- the robot time table, branch-free in float so that the loops along a line vectorise ----
 
-// One robot's limits and their reciprocals: the loops multiply where the model divides.
-struct LimitsF {
-  float vmax, a, b, inv_v, inv_a, inv_b;
-};
+// One robot's limits and their reciprocals (model/'s, in float).
+using LimitsF = model::motion_detail::LimitsT<float>;
 
 inline float run_time_f(float d, float u, const LimitsF& l) {
   const float d_acc = (l.vmax * l.vmax - u * u) * (0.5f * l.inv_a);
@@ -90,7 +88,7 @@ struct RobotF {  // what the tables need of a robot, in float
 template <bool Brake>
 TIKI_DPPS_CLONES void robot_time_line(const RobotF& r, float ox, float oy, float ux, float uy, int m, float* out) {
   const float px = r.px, py = r.py, vx = r.vx, vy = r.vy, reach = r.reach, react = r.react;
-  const LimitsF l{r.vmax, r.acc, r.brk, 1.0f / r.vmax, 1.0f / r.acc, 1.0f / r.brk};
+  const LimitsF l(r.vmax, r.acc, r.brk);
   const float qx = px + vx * react, qy = py + vy * react;
 #pragma GCC ivdep
   for (int k = 0; k < m; ++k) {

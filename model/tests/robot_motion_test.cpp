@@ -197,7 +197,7 @@ double straight_line_bound(const RobotParams& r, Vec2 p0, Vec2 v0, Vec2 target) 
   const double d = (target - (p0 + v0 * r.reaction_time)).norm();
   const double s0 = v0.norm();
   if (s0 >= r.max_speed) return r.reaction_time + d / s0;
-  return r.reaction_time + motion_detail::run_time(d, s0, r.max_speed, r.max_accel);
+  return r.reaction_time + motion_detail::run_time(d, s0, motion_detail::LimitsT<double>(r));
 }
 
 TEST(TimeToReach, HandComputedCases) {

@@ -17,29 +17,48 @@ namespace tiki::model {
 
 namespace motion_detail {
 
+// A robot's speed limit, accelerations and their reciprocals: the closed forms below multiply by
+// them, so that their divisions are made once, apart from the data (none waits for another).
+template <class T>
+struct LimitsT {
+  T vmax, a, b, inv_v, inv_a, inv_b;
+  TIKI_HD LimitsT(T vmax_, T a_, T b_)
+      : vmax(vmax_), a(a_), b(b_), inv_v(T(1) / vmax_), inv_a(T(1) / a_), inv_b(T(1) / b_) {}
+  TIKI_HD explicit LimitsT(const RobotParamsT<T>& r) : LimitsT(r.max_speed, r.max_accel, r.max_brake) {}
+};
+
 // Time to cover d >= 0 from speed u in [0, vmax] (towards the goal), accelerating at a up to vmax,
 // passing the goal at speed. 2d / (u + sqrt(u^2 + 2ad)) is (sqrt(u^2 + 2ad) - u) / a without the
 // cancellation when u^2 >> 2ad.
 template <class T>
-TIKI_HD inline T run_time(T d, T u, T vmax, T a) {
+TIKI_HD inline T run_time(T d, T u, const LimitsT<T>& l) {
   if (d <= T(0)) return T(0);
-  const T d_acc = (vmax * vmax - u * u) / (T(2) * a);
-  if (d <= d_acc) return T(2) * d / (u + std::sqrt(u * u + T(2) * a * d));
-  return (vmax - u) / a + (d - d_acc) / vmax;
+  const T d_acc = (l.vmax * l.vmax - u * u) * (T(0.5) * l.inv_a);
+  if (d <= d_acc) return T(2) * d / (u + std::sqrt(u * u + T(2) * l.a * d));
+  return (l.vmax - u) * l.inv_a + (d - d_acc) * l.inv_v;
+}
+
+// run_time(d, 0, l): from rest the first case is sqrt(2 d / a).
+template <class T>
+TIKI_HD inline T run_time_from_rest(T d, const LimitsT<T>& l) {
+  if (d <= T(0)) return T(0);
+  const T d_acc = l.vmax * l.vmax * (T(0.5) * l.inv_a);
+  if (d <= d_acc) return std::sqrt(T(2) * d * l.inv_a);
+  return l.vmax * l.inv_a + (d - d_acc) * l.inv_v;
 }
 
 // 1-D pass-through: time to cover d >= 0 from speed u along the line (any sign). Moving away
 // (u < 0) is braked to rest first; a speed above vmax is braked at b down to vmax (the goal may
 // be passed while braking).
 template <class T>
-TIKI_HD inline T pass_time(T d, T u, T vmax, T a, T b) {
-  if (u < T(0)) return -u / b + run_time(d + u * u / (T(2) * b), T(0), vmax, a);
-  if (u > vmax) {
-    const T d_brake = (u * u - vmax * vmax) / (T(2) * b);
-    if (d <= d_brake) return T(2) * d / (u + std::sqrt(u * u - T(2) * b * d));
-    return (u - vmax) / b + (d - d_brake) / vmax;
+TIKI_HD inline T pass_time(T d, T u, const LimitsT<T>& l) {
+  if (u < T(0)) return -u * l.inv_b + run_time_from_rest(d + u * u * (T(0.5) * l.inv_b), l);
+  if (u > l.vmax) {
+    const T d_brake = (u * u - l.vmax * l.vmax) * (T(0.5) * l.inv_b);
+    if (d <= d_brake) return T(2) * d / (u + std::sqrt(u * u - T(2) * l.b * d));
+    return (u - l.vmax) * l.inv_b + (d - d_brake) * l.inv_v;
   }
-  return run_time(d, u, vmax, a);
+  return run_time(d, u, l);
 }
 
 // The phases (duration, acceleration) of the time-optimal 1-D profile from offset d to the goal
@@ -328,6 +347,7 @@ struct Trajectory2D {
 template <class T>
 TIKI_HD inline T time_to_reach(const RobotParamsT<T>& r, Vec2T<T> p0, Vec2T<T> v0,
                                Vec2T<T> target) {
+  const motion_detail::LimitsT<T> l(r);
   const Vec2T<T> d = target - (p0 + v0 * r.reaction_time);
   const T dist2 = d.norm2();
   if (!(dist2 > T(0))) return r.reaction_time;
@@ -335,10 +355,8 @@ TIKI_HD inline T time_to_reach(const RobotParamsT<T>& r, Vec2T<T> p0, Vec2T<T> v
   const T inv = T(1) / dist;
   const T u = v0.dot(d) * inv;
   const T w = std::fabs(v0.cross(d)) * inv;
-  const T along = motion_detail::pass_time(dist, u, r.max_speed, r.max_accel, r.max_brake);
-  const T across =
-      w / r.max_brake + motion_detail::run_time(w * w / (T(2) * r.max_brake), T(0), r.max_speed,
-                                                r.max_accel);
+  const T along = motion_detail::pass_time(dist, u, l);
+  const T across = w * l.inv_b + motion_detail::run_time_from_rest(w * w * (T(0.5) * l.inv_b), l);
   return r.reaction_time + max_of(along, across);
 }
 
