@@ -266,7 +266,8 @@ class CpuBackend final : public Backend {
     std::vector<double> g_late;  // s: its reach time at s_late (a speed-independent point)
     std::vector<float> lbt;
     std::vector<int> cand;   // robots whose bound beats the team's best
-    std::vector<unsigned char> blocked;  // cell wholly inside a defense area
+    std::vector<unsigned char> blocked;       // cell wholly inside a defense area
+    std::vector<unsigned char> defense_edge;  // cell partly inside one
   };
 
   void prepare(const PassSearchInput& in) {
@@ -418,7 +419,7 @@ class CpuBackend final : public Backend {
       Span parts[8];
       int n = 0;
       parts[n++] = {k * kCell, std::min((k + 1) * kCell, s_exit)};
-      if (!R.r.keeper) {
+      if (!R.r.keeper && sc.defense_edge[k]) {
         for (int i = 0; i < ndef; ++i) {
           Span next[8];
           int m = 0;
@@ -550,10 +551,19 @@ class CpuBackend final : public Backend {
       double s0 = 0, s1 = 0;
       if (area.clip(o, u, 1e3, s0, s1)) defense[ndef++] = {s0, s1};
     }
-    sc.blocked.assign(kd + 1, 0);  // for non-keepers: cells wholly inside a defense area
-    for (int k = 0; k < kd; ++k)
-      for (int a = 0; a < ndef; ++a)
-        if (defense[a].a <= k * kCell && defense[a].b >= std::min((k + 1) * kCell, s_exit)) sc.blocked[k] = 1;
+    // For non-keepers: cells wholly inside a defense area, and cells it cuts.
+    sc.blocked.assign(kd + 1, 0);
+    sc.defense_edge.assign(kd + 1, 0);
+    for (int k = 0; k < kd; ++k) {
+      const double c0 = k * kCell, c1 = std::min((k + 1) * kCell, s_exit);
+      for (int a = 0; a < ndef; ++a) {
+        if (defense[a].a <= c0 && defense[a].b >= c1) {
+          sc.blocked[k] = 1;
+        } else if (defense[a].a < c1 && defense[a].b > c0) {
+          sc.defense_edge[k] = 1;
+        }
+      }
+    }
     // Tables, one row per robot: reach time at every grid point, lower bound in every cell.
     sc.stride = (kd + 1 + 7) / 8 * 8;
     const std::size_t size = static_cast<std::size_t>(sc.stride) * n;
