@@ -175,3 +175,16 @@ TEST(Sbip, FloatAgreesWithDouble) {
   }
   EXPECT_GT(compared, 100);
 }
+
+// The distance bound's two forms are inverses: the farthest a robot gets in t, and the least time
+// it needs for a distance, from rest, below and at its speed limit.
+TEST(Sbip, MaxDistanceInvertsMinTime) {
+  const RobotParams p{};
+  for (const double s0 : {0.0, 1.0, p.max_speed, p.max_speed + 0.5}) {
+    for (const double t : {0.0, 0.05, 0.3, 1.0, 2.5}) {
+      const double d = sbip_detail::max_distance_in(p, s0, t);
+      EXPECT_NEAR(sbip_detail::min_time_for_distance(p, s0, d), t, 1e-12) << s0 << " " << t;
+    }
+    EXPECT_LT(sbip_detail::max_distance_in(p, s0, -0.1), 0.0);
+  }
+}

@@ -110,6 +110,17 @@ TIKI_HD T robot_time(const InterceptorT<T>& r, T reach, Vec2T<T> p) {
   return time_to_reach(r.params, r.pos, r.vel, p - d * (reach / dist));
 }
 
+// The farthest any robot of these limits gets in time t from speed s0 (the inverse of
+// min_time_for_distance; below zero for t < 0): comparing distances needs no square root.
+template <class T>
+TIKI_HD T max_distance_in(const RobotParamsT<T>& r, T s0, T t) {
+  if (t < T(0)) return -never<T>();
+  if (s0 >= r.max_speed) return s0 * t;
+  const T t_acc = (r.max_speed - s0) / r.max_accel;
+  if (t <= t_acc) return t * (s0 + T(0.5) * r.max_accel * t);
+  return T(0.5) * (s0 + r.max_speed) * t_acc + r.max_speed * (t - t_acc);
+}
+
 // An upper bound of |grad robot_time| over points at least dist_min from the robot's drift point
 // (robot_motion.hpp derives it for time_to_reach; shifting the target by the reach contracts).
 template <class T>
@@ -129,7 +140,7 @@ TIKI_HD T robot_time_slope(const RobotParamsT<T>& r, T speed0, T dist_min) {
 
 // The first t in [lo, hi] with robot_time(ball(t)) <= t; found = false if none. An interval
 // [a, b] is dropped when no time in it can work, by either bound:
-//  - distance: no robot gets onto the segment ball(a)..ball(b) before robot_time_bound;
+//  - distance: no robot gets onto the segment ball(a)..ball(b) by b (max_distance_in);
 //  - slope: robot_time changes by at most L per metre of the segment, so between the values at
 //    the ends it stays above (g(a) + g(b) - L (s(b) - s(a))) / 2 (only where robot_time is
 //    continuous: the segment keeps out of the reach circle and off the drift point).
@@ -152,7 +163,7 @@ TIKI_HD SbipResultT<T> first_in(const Ball& ball, const InterceptorT<T>& r, T re
     const T near_robot = distance_to_segment(r.pos, sp.pa, sp.pb);
     if (near_robot > reach) {
       const T d = distance_to_segment(drift, sp.pa, sp.pb) - reach;
-      if (r.params.reaction_time + min_time_for_distance(r.params, speed0, d) > sp.b) continue;
+      if (d > max_distance_in(r.params, speed0, sp.b - r.params.reaction_time)) continue;
       if (d > T(0)) {
         const T len = (sp.pb - sp.pa).norm();
         const T slope = robot_time_slope(r.params, speed0, d, k_slope);
