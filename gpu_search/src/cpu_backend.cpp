@@ -393,7 +393,8 @@ class CpuBackend final : public Backend {
                 const float* tb, const double* tbd, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
                 const ChipCells* chip, double s_exit, double s_stop, double cutoff, Vec2& at) const {
     const Robot& R = robots_[ri];
-    const auto f = [&](double t) { return sd::robot_time(R.r, R.reach, ball.position(t)) - t; };
+    const sd::RobotTimeT<double> g(R.r, R.reach);
+    const auto f = [&](double t) { return g(ball.position(t)) - t; };
     // Cells proven late from the pointer on stay late for every faster ball (it is earlier
     // everywhere): the pointer moves past them. For a chip only cells it could be touched in
     // all along (a faster chip is high there, or low and earlier).

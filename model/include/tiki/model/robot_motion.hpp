@@ -344,20 +344,28 @@ struct Trajectory2D {
 // K = max(1/max_accel, 1/max_brake + 1/sqrt(max_accel max_brake), (1 + |v0|/max_speed)/max_brake),
 // so a ray passing p1 at distance h has no jumps, only slopes bounded through h. Along a ray from
 // p1 it is non-decreasing in s (the along part grows, the across part is constant).
+//
+// This form takes what does not depend on the target made already: the limits l, the reaction
+// time and p1 (for callers that ask one robot about many targets); the form below makes them.
 template <class T>
-TIKI_HD inline T time_to_reach(const RobotParamsT<T>& r, Vec2T<T> p0, Vec2T<T> v0,
+TIKI_HD inline T time_to_reach(const motion_detail::LimitsT<T>& l, T reaction_time, Vec2T<T> p1, Vec2T<T> v0,
                                Vec2T<T> target) {
-  const motion_detail::LimitsT<T> l(r);
-  const Vec2T<T> d = target - (p0 + v0 * r.reaction_time);
+  const Vec2T<T> d = target - p1;
   const T dist2 = d.norm2();
-  if (!(dist2 > T(0))) return r.reaction_time;
+  if (!(dist2 > T(0))) return reaction_time;
   const T dist = std::sqrt(dist2);
   const T inv = T(1) / dist;
   const T u = v0.dot(d) * inv;
   const T w = std::fabs(v0.cross(d)) * inv;
   const T along = motion_detail::pass_time(dist, u, l);
   const T across = w * l.inv_b + motion_detail::run_time_from_rest(w * w * (T(0.5) * l.inv_b), l);
-  return r.reaction_time + max_of(along, across);
+  return reaction_time + max_of(along, across);
+}
+
+template <class T>
+TIKI_HD inline T time_to_reach(const RobotParamsT<T>& r, Vec2T<T> p0, Vec2T<T> v0,
+                               Vec2T<T> target) {
+  return time_to_reach(motion_detail::LimitsT<T>(r), r.reaction_time, p0 + v0 * r.reaction_time, v0, target);
 }
 
 // The time to be at target and at rest there (free kicks, positioning): the reaction time, then

@@ -101,13 +101,27 @@ TIKI_HD T min_time_for_distance(const RobotParamsT<T>& r, T s0, T d) {
 }
 
 // The robot's time to touch a ball at p: at once when already within reach, else the time to
-// reach the nearest point of the reach circle around p.
+// reach the nearest point of the reach circle around p. RobotTimeT keeps what does not depend on p
+// (for callers that ask one robot about many points); robot_time makes it for one question.
+template <class T>
+struct RobotTimeT {
+  motion_detail::LimitsT<T> l;
+  T reaction_time, reach;
+  Vec2T<T> pos, vel, drift;
+  TIKI_HD RobotTimeT(const InterceptorT<T>& r, T reach_)
+      : l(r.params), reaction_time(r.params.reaction_time), reach(reach_), pos(r.pos), vel(r.vel),
+        drift(r.pos + r.vel * r.params.reaction_time) {}
+  TIKI_HD T operator()(Vec2T<T> p) const {
+    const Vec2T<T> d = p - pos;
+    const T dist = d.norm();
+    if (dist <= reach) return T(0);
+    return time_to_reach(l, reaction_time, drift, vel, p - d * (reach / dist));
+  }
+};
+
 template <class T>
 TIKI_HD T robot_time(const InterceptorT<T>& r, T reach, Vec2T<T> p) {
-  const Vec2T<T> d = p - r.pos;
-  const T dist = d.norm();
-  if (dist <= reach) return T(0);
-  return time_to_reach(r.params, r.pos, r.vel, p - d * (reach / dist));
+  return RobotTimeT<T>(r, reach)(p);
 }
 
 // The farthest any robot of these limits gets in time t from speed s0 (the inverse of
@@ -154,9 +168,10 @@ TIKI_HD SbipResultT<T> first_in(const Ball& ball, const InterceptorT<T>& r, T re
   Span st[kStack];
   int top = 0;
   const T speed0 = r.vel.norm(), k_slope = robot_time_slope_k(r.params, speed0);
-  const Vec2T<T> drift = r.pos + r.vel * r.params.reaction_time;
+  const RobotTimeT<T> g(r, reach);
+  const Vec2T<T> drift = g.drift;
   const Vec2T<T> p_lo = ball.position(lo), p_hi = ball.position(hi);
-  st[top++] = {lo, hi, robot_time(r, reach, p_lo), robot_time(r, reach, p_hi), p_lo, p_hi};
+  st[top++] = {lo, hi, g(p_lo), g(p_hi), p_lo, p_hi};
   while (top > 0) {
     const Span sp = st[--top];
     if (sp.ga <= sp.a) return {true, sp.a, sp.pa};
@@ -176,7 +191,7 @@ TIKI_HD SbipResultT<T> first_in(const Ball& ball, const InterceptorT<T>& r, T re
     }
     const T m = T(0.5) * (sp.a + sp.b);
     const Vec2T<T> pm = ball.position(m);
-    const T gm = robot_time(r, reach, pm);
+    const T gm = g(pm);
     st[top++] = {m, sp.b, gm, sp.gb, pm, sp.pb};  // the later half below, the earlier one searched first
     st[top++] = {sp.a, m, sp.ga, gm, sp.pa, pm};
   }
