@@ -88,6 +88,26 @@ std::vector<double> run(const char* grid_name, Grid grid, int cpu_runs, int ref_
   return ref_ms;
 }
 
+// What the threads give on this machine now: the CPU backend with one thread and with the pool,
+// in turns, on the first scene. On a machine whose cores are shared with others, this ratio (and
+// with it the pool's figures) varies from run to run; one thread's figure varies much less.
+void run_threads(Grid grid, int runs, Backend& pool) {
+  PassSearchInput in = bench_scenes()[0].second;
+  in.grid = grid;
+  auto one = make_cpu_backend(1);
+  std::vector<double> t1, tn;
+  PassSearchResult r;
+  for (int i = 0; i < runs; ++i) {
+    one->search(in, r);
+    t1.push_back(r.elapsed_ms);
+    pool.search(in, r);
+    tn.push_back(r.elapsed_ms);
+  }
+  const double m1 = stats(t1).median, mn = stats(tn).median;
+  std::printf("paper  random 1     cpu x1 median %7.3f ms | %s median %7.3f ms | the threads give x%.2f\n", m1,
+              pool.name().c_str(), mn, m1 / mn);
+}
+
 // The shot search (32 rays) and the running points (four 3 x 2.25 m zones, 0.1 m) on random
 // scenes with 16 opponents: median ms of `runs` calls per scene, wall clock; where host results
 // are given, the largest difference from them.
@@ -177,6 +197,7 @@ int main(int argc, char** argv) {
   std::printf("backend: %s; grids: flat and chip together, 32 robots (16 + 16)\n", cpu->name().c_str());
   Grid paper;  // 128 x 64
   [[maybe_unused]] const std::vector<double> paper_ref = run("paper", paper, cpu_runs, ref_runs, *ref, *cpu);
+  run_threads(paper, std::clamp(cpu_runs / 5, 1, 20), *cpu);
   Grid fine;
   fine.directions = 512;
   fine.speeds = 256;
