@@ -1,15 +1,16 @@
 // The exact CPU backend (DESIGN.md §7). Per direction, every speed sends the ball down the same
-// line, so each robot's reach time is tabulated once on a grid of distances s along it (all
-// robots of a grid point in one vectorised loop), with a per-cell lower bound (distance and slope
+// line, so each robot's reach time is tabulated once on a grid of distances s along it (one
+// vectorised loop along the line per robot), with a per-cell lower bound (distance and slope
 // bounds, as SBIP prunes with). A ball's time at s depends on neither the direction nor the
-// robot: one table per (kind, speed). A cell whose lower bound exceeds the ball's time at its far
-// end is safe for that speed and every faster one, so one pointer per robot sweeps outward over
-// the speeds. The first teammate and opponent are resolved in the order of these bounds (the
-// slower ball's winner first); only they are refined inside the bracketing cell, from the robot's
-// last crossing at a slower speed on: regula falsi where f = reach time - ball time is smooth and
-// changes sign, a chord test where both ends are late, SBIP's branch and bound (at a 0.25 ms leaf)
-// where f may dip and rise again (within kNear of the robot, over a chip's landing) or nothing
-// else settles the cell.
+// robot: one table per (kind, speed), kept between searches. A cell whose lower bound exceeds the
+// ball's time at its far end is safe for that speed and every faster one, so one pointer per robot
+// moves outward over the speeds; the ball's time at it bounds the robot's interception, and a
+// robot whose bound cannot beat its team's best is left where it is. The first teammate and
+// opponent are resolved in the order of these bounds (the slower ball's winner first); only they
+// are refined inside the bracketing cell, from the robot's last crossing at a slower speed on:
+// regula falsi where f = reach time - ball time is smooth and changes sign, a chord test where
+// both ends are late, SBIP's branch and bound (at a 0.25 ms leaf) where f may dip and rise again
+// (within kNear of the robot, over a chip's landing) or nothing else settles the cell.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
