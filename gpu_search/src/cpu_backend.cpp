@@ -190,10 +190,10 @@ inline bool late_all_along(double sa, double ta, double fa, double sb, double tb
 }
 
 // Regula falsi on a sign change (f(a) > 0 >= f(b)), narrowing [a, b] to kTol; ya and yb stay the
-// values of f at the ends. Each round tries the falsi point's two neighbours kTol/2 away: they do
-// not depend on each other, so the processor evaluates them side by side, and where the root is
-// within kTol/2 of the point (the usual second round) the bracket is done. An end kept twice has
-// its weight halved (Illinois) so that a curved f cannot keep one end still.
+// values of f at the ends. Each round tries the two neighbours of the falsi point, just under
+// kTol/2 away: they do not depend on each other, so the processor evaluates them side by side,
+// and where the root lies between them (the usual second round) the bracket is done. An end kept
+// twice has its weight halved (Illinois) so that a curved f cannot keep one end still.
 template <class F>
 void falsi(const F& f, double& a, double& ya, double& b, double& yb) {
   double wa = ya, wb = yb;
@@ -268,6 +268,7 @@ class CpuBackend final : public Backend {
     std::vector<float> lbt;
     std::vector<int> cand;   // robots whose bound beats the team's best
     std::vector<unsigned char> blocked;       // cell wholly inside a defense area
+    std::vector<unsigned char> unblocked;     // all zero
     std::vector<unsigned char> defense_edge;  // cell partly inside one
   };
 
@@ -570,7 +571,7 @@ class CpuBackend final : public Backend {
     sc.stride = (kd + 1 + 7) / 8 * 8;
     const std::size_t size = static_cast<std::size_t>(sc.stride) * n;
     for (auto* v : {&sc.g, &sc.lb, &sc.close, &sc.slope}) v->resize(size);
-    const std::vector<unsigned char> open(kd + 1, 0);
+    sc.unblocked.assign(kd + 1, 0);  // for the keeper
     for (int i = 0; i < n; ++i) {
       const RobotF& rf = robots_[i].f;
       const Vec2 p{rf.px, rf.py}, q = p + Vec2{rf.vx, rf.vy} * rf.react;
@@ -584,7 +585,7 @@ class CpuBackend final : public Backend {
       }
       lower_bound_line(rf, static_cast<float>((q - o).dot(u)), static_cast<float>(std::fabs(u.cross(q - o))),
                        static_cast<float>((p - o).dot(u)), static_cast<float>(std::fabs(u.cross(p - o))), kd,
-                       &sc.g[row], robots_[i].r.keeper ? open.data() : sc.blocked.data(), &sc.lb[row],
+                       &sc.g[row], robots_[i].r.keeper ? sc.unblocked.data() : sc.blocked.data(), &sc.lb[row],
                        &sc.close[row], &sc.slope[row]);
     }
     sc.ptr.resize(n);
