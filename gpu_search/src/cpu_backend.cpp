@@ -31,7 +31,9 @@ namespace sd = model::sbip_detail;
 
 constexpr float kNeverF = 1e9f;
 
-// The two table loops in AVX2 where the CPU has it (resolved once at load), SSE2 otherwise.
+// The two table loops in AVX2 where the CPU has it (resolved once at load), SSE2 otherwise. The
+// clone is chosen by the processor's features (x86-64-v3: AVX2, FMA, ...); "arch=haswell" would
+// be chosen by its model, never on AMD processors.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define TIKI_DPPS_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
