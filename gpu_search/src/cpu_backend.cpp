@@ -255,11 +255,18 @@ class CpuBackend final : public Backend {
 
  private:
   struct Robot {
+    Robot(const model::RobotParams& p, const RobotState& s, double ball_radius)
+        : r{p, s.pos, s.vel, s.keeper, false}, reach(p.radius + ball_radius), id(s.id), time(r, reach) {
+      const double s0 = r.vel.norm();
+      const auto fl = [](double x) { return static_cast<float>(x); };
+      f = {fl(r.pos.x), fl(r.pos.y), fl(r.vel.x), fl(r.vel.y), fl(reach), fl(p.reaction_time), fl(p.max_speed),
+           fl(p.max_accel), fl(p.max_brake), fl(s0), fl(sd::robot_time_slope_k(p, s0))};
+    }
     Interceptor r;
     double reach;
     int id;
-    bool mate;
-    RobotF f;
+    sd::RobotTimeT<double> time;  // its exact reach time to a point
+    RobotF f;                     // what the tables need
   };
   struct Scratch {
     std::vector<float> g, lb, close, slope;  // [robot][grid point or cell], rows of stride
@@ -276,20 +283,10 @@ class CpuBackend final : public Backend {
 
   void prepare(const PassSearchInput& in) {
     robots_.clear();
-    for (const RobotState& r : in.ours) {
-      if (r.id == in.passer_id) continue;
-      robots_.push_back({{in.our_params, r.pos, r.vel, r.keeper, false}, in.our_params.radius + in.ball.radius, r.id, true, {}});
-    }
+    for (const RobotState& r : in.ours)
+      if (r.id != in.passer_id) robots_.emplace_back(in.our_params, r, in.ball.radius);
     n_mates_ = static_cast<int>(robots_.size());  // ours first, then theirs
-    for (const RobotState& r : in.theirs)
-      robots_.push_back({{in.their_params, r.pos, r.vel, r.keeper, false}, in.their_params.radius + in.ball.radius, r.id, false, {}});
-    for (Robot& r : robots_) {
-      const model::RobotParams& p = r.r.params;
-      const double s0 = r.r.vel.norm();
-      const auto f = [](double x) { return static_cast<float>(x); };
-      r.f = {f(r.r.pos.x), f(r.r.pos.y), f(r.r.vel.x), f(r.r.vel.y), f(r.reach), f(p.reaction_time),
-             f(p.max_speed), f(p.max_accel), f(p.max_brake), f(s0), f(sd::robot_time_slope_k(p, s0))};
-    }
+    for (const RobotState& r : in.theirs) robots_.emplace_back(in.their_params, r, in.ball.radius);
     prepare_balls(in);
   }
 
@@ -397,8 +394,7 @@ class CpuBackend final : public Backend {
                 const float* tb, const double* tbd, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
                 const ChipCells* chip, double s_exit, double s_stop, double cutoff, Vec2& at) const {
     const Robot& R = robots_[ri];
-    const sd::RobotTimeT<double> g(R.r, R.reach);
-    const auto f = [&](double t) { return g(ball.position(t)) - t; };
+    const auto f = [&](double t) { return R.time(ball.position(t)) - t; };
     // Cells proven late from the pointer on stay late for every faster ball (it is earlier
     // everywhere): the pointer moves past them. For a chip only cells it could be touched in
     // all along (a faster chip is high there, or low and earlier).

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 
@@ -88,14 +89,21 @@ inline void expect_same_passes_without_cells(Backend& b, PassSearchInput in) {
   expect_same_candidates(with, without);
 }
 
-// The CUDA backend, or nullptr and why not (built without CUDA, or no GPU present).
+// The CUDA backend, or nullptr and why not (built without CUDA, or no GPU present); either way it
+// says so on stdout, so that a log shows whether the CUDA tests ran.
 inline std::unique_ptr<Backend> cuda_backend(std::string& why_not) {
 #if defined(TIKI_GPU_SEARCH_CUDA)
-  return make_cuda_backend(why_not);
+  std::unique_ptr<Backend> b = make_cuda_backend(why_not);
 #else
+  std::unique_ptr<Backend> b;
   why_not = "not built with CUDA (no nvcc found)";
-  return nullptr;
 #endif
+  if (b) {
+    std::printf("CUDA backend: %s\n", b->name().c_str());
+  } else {
+    std::printf("CUDA backend not run: %s\n", why_not.c_str());
+  }
+  return b;
 }
 
 }  // namespace tiki::gpu_search::test

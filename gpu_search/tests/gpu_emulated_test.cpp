@@ -98,11 +98,7 @@ TEST(GpuEmulated, WithoutCellsTheCandidatesAndBestsAreUnchanged) {
 TEST(GpuCuda, AgreesWithEmulated) {
   std::string why_not;
   auto cuda = test::cuda_backend(why_not);
-  if (!cuda) {
-    std::printf("CUDA backend not run: %s\n", why_not.c_str());
-    GTEST_SKIP() << "CUDA backend not run: " << why_not;
-  }
-  std::printf("CUDA backend: %s\n", cuda->name().c_str());
+  if (!cuda) GTEST_SKIP() << "CUDA backend not run: " << why_not;
   auto emu = detail::make_emulated_gpu_backend();
   // The test grid, then the paper's with 16 + 16 robots (the device buffers grow).
   for (unsigned seed = 1; seed <= 11; ++seed) {

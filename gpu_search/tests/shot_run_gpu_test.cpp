@@ -169,11 +169,7 @@ bool margins_close(double a, double b, double tol) {
 TEST(GpuCuda, ShotSearchAndRunningPointsAgreeWithHost) {
   std::string why_not;
   auto cuda = test::cuda_backend(why_not);
-  if (!cuda) {
-    std::printf("CUDA backend not run: %s\n", why_not.c_str());
-    GTEST_SKIP() << "CUDA backend not run: " << why_not;
-  }
-  std::printf("CUDA backend: %s\n", cuda->name().c_str());
+  if (!cuda) GTEST_SKIP() << "CUDA backend not run: " << why_not;
   // A GPU's last bits may flip one SBIP verdict at the very edge of a window: a ray reached or
   // not, a point's pass danger on or off. A few such flips are allowed; nothing else.
   int rays = 0, rays_far = 0, rays_flipped = 0;

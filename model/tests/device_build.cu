@@ -2,21 +2,13 @@
 // architectures, proving the headers are device code), and the same functions on the host side of
 // nvcc, which the host test compares with the g++ build.
 #include "device_build.hpp"
-#include "tiki/model/sbip.hpp"
 
 namespace {
-
-using namespace tiki::model;
 
 __global__ void sbip_kernel(const float* in, float* out, int n) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
-  const BallParamsF b;
-  InterceptorT<float> r;
-  r.pos = {in[4 * i], in[4 * i + 1]};
-  const auto ball = FlatBallF::kick(b, {0.0f, 0.0f}, in[4 * i + 2], in[4 * i + 3]);
-  const auto res = sbip(ball, b, r, SbipLimitsT<float>{});
-  out[i] = res.found ? res.t : -1.0f;
+  out[i] = tiki::model_check::sbip_flat_case(in[4 * i], in[4 * i + 1], in[4 * i + 2], in[4 * i + 3]);
 }
 
 }  // namespace
@@ -24,11 +16,7 @@ __global__ void sbip_kernel(const float* in, float* out, int n) {
 namespace tiki::model_check {
 
 float sbip_flat_nvcc_host(float rx, float ry, float speed, float angle) {
-  const BallParamsF b;
-  InterceptorT<float> r;
-  r.pos = {rx, ry};
-  const auto res = sbip(FlatBallF::kick(b, {0.0f, 0.0f}, speed, angle), b, r, SbipLimitsT<float>{});
-  return res.found ? res.t : -1.0f;
+  return sbip_flat_case(rx, ry, speed, angle);
 }
 
 bool gpu_present() {

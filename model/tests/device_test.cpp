@@ -6,19 +6,8 @@
 #include <vector>
 
 #include "device_build.hpp"
-#include "tiki/model/sbip.hpp"
 
-using namespace tiki::model;
-
-namespace {
-float sbip_gxx(float rx, float ry, float speed, float angle) {
-  const BallParamsF b;
-  InterceptorT<float> r;
-  r.pos = {rx, ry};
-  const auto res = sbip(FlatBallF::kick(b, {0.0f, 0.0f}, speed, angle), b, r, SbipLimitsT<float>{});
-  return res.found ? res.t : -1.0f;
-}
-}  // namespace
+using tiki::model_check::sbip_flat_case;
 
 TEST(ModelOnCuda, NvccBuildAgreesWithGxx) {
   std::mt19937 rng(9);
@@ -27,7 +16,7 @@ TEST(ModelOnCuda, NvccBuildAgreesWithGxx) {
   for (int i = 0; i < 2000; ++i) {
     const float s[4] = {x(rng), x(rng) * 0.8f, v(rng), a(rng)};
     scenes.insert(scenes.end(), s, s + 4);
-    want.push_back(sbip_gxx(s[0], s[1], s[2], s[3]));
+    want.push_back(sbip_flat_case(s[0], s[1], s[2], s[3]));
     EXPECT_NEAR(tiki::model_check::sbip_flat_nvcc_host(s[0], s[1], s[2], s[3]), want.back(), 1e-3) << i;
   }
   if (!tiki::model_check::gpu_present()) {

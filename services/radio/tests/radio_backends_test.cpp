@@ -15,6 +15,7 @@
 #include "tiki/radio/command_table.hpp"
 #include "tiki/radio/grsim_backend.hpp"
 #include "tiki/radio/serial_backend.hpp"
+#include "commands.hpp"
 
 using namespace tiki::radio;
 namespace protocol = tiki::protocol;
@@ -24,16 +25,7 @@ namespace {
 tiki_msg_RobotCommand command(std::uint8_t id, double fwd, double left, double ang,
                               tiki_msg_KickKind kick = tiki_msg_KICK_NONE, double kick_speed = 0,
                               double dribbler = 0) {
-  tiki_msg_RobotCommand c{};
-  c.robot_id = id;
-  c.vel_forward = fwd;
-  c.vel_left = left;
-  c.vel_angular = ang;
-  c.kick_kind = kick;
-  c.kick_speed = kick_speed;
-  c.dribbler = dribbler;
-  c.t_issued = 1000.0;
-  return c;
+  return test::robot_command(id, fwd, left, ang, dribbler, 1000.0, kick, kick_speed);
 }
 
 // The frames in one tick's serial bytes, decoded as the dongle and a robot would.

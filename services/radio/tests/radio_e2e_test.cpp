@@ -18,6 +18,7 @@
 #include "tiki/common/loop.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/common/udp.hpp"
+#include "commands.hpp"
 
 using namespace tiki;
 using test::Proc;
@@ -131,15 +132,7 @@ class Rig {
   Loop loop_;
 };
 
-tiki_msg_RobotCommand command(std::uint8_t id) {
-  tiki_msg_RobotCommand c{};
-  c.robot_id = id;
-  c.vel_forward = 1.5;
-  c.vel_left = -0.5;
-  c.vel_angular = 2.0;
-  c.dribbler = 0.5;
-  return c;
-}
+tiki_msg_RobotCommand command(std::uint8_t id) { return radio::test::robot_command(id, 1.5, -0.5, 2.0, 0.5); }
 
 // Packets from index `from` on that carry robot `id` with a kick.
 int kicks_since(const Rig& rig, std::size_t from, std::uint32_t id, float* angle = nullptr) {

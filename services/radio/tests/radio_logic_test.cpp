@@ -11,6 +11,7 @@
 #include "ssl_simulation_robot_feedback.pb.h"
 #include "tiki/radio/command_table.hpp"
 #include "tiki/radio/sim_backend.hpp"
+#include "commands.hpp"
 
 using namespace tiki::radio;
 
@@ -18,15 +19,7 @@ namespace {
 
 tiki_msg_RobotCommand command(std::uint8_t id, double fwd = 1.5, double left = -0.5,
                               double ang = 2.0) {
-  tiki_msg_RobotCommand c{};
-  c.robot_id = id;
-  c.vel_forward = fwd;
-  c.vel_left = left;
-  c.vel_angular = ang;
-  c.kick_kind = tiki_msg_KICK_NONE;
-  c.dribbler = 0.5;
-  c.t_issued = 1000.0;
-  return c;
+  return test::robot_command(id, fwd, left, ang, 0.5, 1000.0);
 }
 
 tiki_msg_RobotCommand kick(std::uint8_t id, tiki_msg_KickKind kind, double speed) {

@@ -23,6 +23,7 @@
 #include "tiki/common/seq.hpp"
 #include "tiki/protocol/cobs.hpp"
 #include "tiki/protocol/frame.hpp"
+#include "commands.hpp"
 
 using namespace tiki;
 using test::Proc;
@@ -152,15 +153,7 @@ class PtyRig {
   std::uint8_t feedback_sequence_ = 0;
 };
 
-tiki_msg_RobotCommand command(std::uint8_t id) {
-  tiki_msg_RobotCommand c{};
-  c.robot_id = id;
-  c.vel_forward = 1.5;
-  c.vel_left = -0.5;
-  c.vel_angular = 2.0;
-  c.dribbler = 0.2;
-  return c;
-}
+tiki_msg_RobotCommand command(std::uint8_t id) { return radio::test::robot_command(id, 1.5, -0.5, 2.0, 0.2); }
 
 }  // namespace
 
