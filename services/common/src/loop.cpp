@@ -1,13 +1,18 @@
 #include "tiki/common/loop.hpp"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <pthread.h>
 #include <signal.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <spdlog/spdlog.h>
@@ -58,7 +63,12 @@ struct Loop::Impl {
   };
   dds_entity_t waitset = 0;
   dds_entity_t guard = 0;
-  std::vector<dds_entity_t> conditions;
+  struct Registered {
+    dds_entity_t reader;
+    dds_entity_t condition;  // a child of the reader: deleted (and detached) with it
+    std::string topic;
+  };
+  std::vector<Registered> readers;
   std::vector<std::function<void()>> handlers;
   std::vector<Timer> timers;
   std::atomic<bool> stop{false};
@@ -69,7 +79,20 @@ struct Loop::Impl {
     sockaddr_in from;
   };
   dds_entity_t datagram_guard = 0;
-  std::vector<DatagramFn> datagram_fns;
+  // A socket handed to on_datagram: the caller's descriptor, which file it named then, and the
+  // loop's own duplicate that the receiver reads (open until the receivers stop).
+  struct Socket {
+    int fd;
+    dev_t dev;
+    ino_t ino;
+    int own_fd;
+    DatagramFn fn;
+    bool still_open() const {
+      struct stat st {};
+      return fstat(fd, &st) == 0 && st.st_dev == dev && st.st_ino == ino;
+    }
+  };
+  std::vector<Socket> sockets;
   std::vector<std::thread> receivers;
   std::mutex queue_mutex;
   std::vector<Datagram> queue;
@@ -80,7 +103,15 @@ struct Loop::Impl {
       std::lock_guard lock(queue_mutex);
       batch.swap(queue);
     }
-    for (auto& d : batch) datagram_fns[d.socket](d.bytes, d.from);
+    for (auto& d : batch) {
+      const Socket& s = sockets[d.socket];
+      if (!s.still_open()) {
+        throw std::logic_error("Loop: the socket (fd " + std::to_string(s.fd) +
+                               ") handed to on_datagram was closed while the loop runs; keep it "
+                               "open until run() returns");
+      }
+      s.fn(d.bytes, d.from);
+    }
   }
 };
 
@@ -103,31 +134,50 @@ Loop::Loop(dds::Participant&) : impl_(std::make_unique<Impl>()) {
 }
 
 Loop::~Loop() {
-  impl_->receivers_stop = true;
-  for (auto& t : impl_->receivers) t.join();
+  stop_receivers();
   {
     std::lock_guard lock(g_loops_mutex);
     std::erase(g_guards, impl_->guard);
   }
-  for (auto c : impl_->conditions) dds_delete(c);
+  // A condition whose reader is gone went with it; its handle must not be deleted again (it may
+  // name a new entity by now).
+  for (const auto& r : impl_->readers) {
+    if (dds_get_parent(r.condition) == r.reader) dds_delete(r.condition);
+  }
   dds_delete(impl_->guard);
   dds_delete(impl_->datagram_guard);
   dds_delete(impl_->waitset);
 }
 
-void Loop::add_reader(dds_entity_t reader, std::function<void()> handler) {
+void Loop::add_reader(dds_entity_t reader, const char* topic, std::function<void()> handler) {
   dds_entity_t cond = dds::check(dds_create_readcondition(reader, DDS_ANY_STATE), "read condition");
   const auto index = static_cast<dds_attach_t>(impl_->handlers.size());
   dds::check(dds_waitset_attach(impl_->waitset, cond, index), "attach reader");
-  impl_->conditions.push_back(cond);
+  impl_->readers.push_back({reader, cond, topic});
   impl_->handlers.push_back(std::move(handler));
 }
 
+// A destroyed reader's condition leaves the waitset with it, so its handler is never called; but
+// its data would silently stop flowing: say so.
+void Loop::check_readers() const {
+  for (const auto& r : impl_->readers) {
+    if (dds_get_parent(r.condition) != r.reader) {
+      throw std::logic_error("Loop: the reader of " + r.topic +
+                             " handed to on_data was destroyed while the loop runs; keep it "
+                             "until run() returns");
+    }
+  }
+}
+
 void Loop::on_datagram(int fd, DatagramFn fn) {
-  const std::size_t index = impl_->datagram_fns.size();
-  impl_->datagram_fns.push_back(std::move(fn));
+  struct stat st {};
+  if (fstat(fd, &st) != 0) throw std::invalid_argument("Loop::on_datagram: fd is not open");
+  const int own_fd = fcntl(fd, F_DUPFD_CLOEXEC, 0);
+  if (own_fd < 0) throw std::runtime_error("Loop::on_datagram: cannot duplicate the socket");
+  const std::size_t index = impl_->sockets.size();
+  impl_->sockets.push_back({fd, st.st_dev, st.st_ino, own_fd, std::move(fn)});
   Impl* impl = impl_.get();
-  impl_->receivers.emplace_back([impl, fd, index] {
+  impl_->receivers.emplace_back([impl, fd = own_fd, index] {
     std::vector<std::uint8_t> buf(65536);
     while (!impl->receivers_stop) {
       pollfd p{fd, POLLIN, 0};
@@ -165,9 +215,19 @@ bool Loop::stopped() const { return impl_->stop || g_shutdown; }
 void Loop::run() {
   run_for(-1.0);
   // The sockets may close once run() returns: stop reading them now.
+  stop_receivers();
+}
+
+void Loop::stop_receivers() {
   impl_->receivers_stop = true;
   for (auto& t : impl_->receivers) t.join();
   impl_->receivers.clear();
+  for (auto& s : impl_->sockets) {
+    if (s.own_fd >= 0) close(s.own_fd);
+    s.own_fd = -1;
+  }
+  std::lock_guard lock(impl_->queue_mutex);
+  impl_->queue.clear();  // nothing of a socket no longer read is handed out later
 }
 
 bool Loop::run_until(const std::function<bool()>& done, double timeout_s) {
@@ -178,19 +238,25 @@ bool Loop::run_until(const std::function<bool()>& done, double timeout_s) {
 
 void Loop::run_for(double duration_s) {
   const double end = duration_s >= 0 ? steady_s() + duration_s : 0.0;
-  std::vector<dds_attach_t> fired(impl_->handlers.size() + 1);
+  std::vector<dds_attach_t> fired(impl_->handlers.size() + 2);
   while (!stopped()) {
     double now = steady_s();
     if (duration_s >= 0 && now >= end) break;
     double wake = duration_s >= 0 ? end : now + 1.0;
     for (const auto& t : impl_->timers) wake = std::min(wake, t.next);
     const double wait = std::max(0.0, wake - now);
-    fired.resize(impl_->handlers.size() + 1);
+    fired.resize(impl_->handlers.size() + 2);  // + both guards
     dds_return_t n = dds_waitset_wait(impl_->waitset, fired.data(), fired.size(),
                                       static_cast<dds_duration_t>(wait * 1e9));
+    check_readers();
     for (dds_return_t i = 0; i < n && !stopped(); ++i) {
       const dds_attach_t a = fired[static_cast<std::size_t>(i)];
-      if (a >= 0) impl_->handlers[static_cast<std::size_t>(a)]();
+      if (a >= 0) {
+        const auto k = static_cast<std::size_t>(a);
+        // An earlier handler of this batch may have destroyed it.
+        if (dds_get_parent(impl_->readers[k].condition) != impl_->readers[k].reader) check_readers();
+        impl_->handlers[k]();
+      }
       if (a == kDatagramGuard) {
         bool raised = false;
         dds_take_guardcondition(impl_->datagram_guard, &raised);

@@ -9,3 +9,6 @@ add_dependencies(dds_test dds_peer)
 tiki_test(config_test SOURCES config_test.cpp LIBS tiki::common)
 tiki_test(physics_test SOURCES physics_test.cpp LIBS tiki::common)
 tiki_test(pass_merge_test SOURCES pass_merge_test.cpp LIBS tiki::common)
+
+# The loop's checks of what it is handed (readers, sockets): DDS and UDP, so in a namespace.
+tiki_test(loop_test NETNS SOURCES loop_test.cpp LIBS tiki::common TIMEOUT 60)

@@ -1,5 +1,11 @@
 // The wait loop every service runs: wakes on DDS data, on timers and on shutdown, all in one thread,
 // so service logic never needs locks.
+//
+// Lifetimes: a reader or socket handed to the loop must live until run() returns; the loop checks it
+// rather than trusting a comment. A reader destroyed while the loop still runs, or a socket closed
+// meanwhile, makes the loop throw std::logic_error naming it (never a call into a dead object), and
+// the loop reads sockets through a descriptor of its own, so a closed one's number, reused by a new
+// file, is never read from.
 #pragma once
 
 #include <netinet/in.h>
@@ -25,14 +31,13 @@ class Loop {
   // Calls fn with every batch of samples the reader receives (the loop takes them all).
   template <class T, class Fn>
   void on_data(dds::Reader<T>& reader, Fn fn) {
-    add_reader(reader.handle(), [&reader, fn = std::move(fn)]() mutable {
+    add_reader(reader.handle(), reader.topic().name, [&reader, fn = std::move(fn)]() mutable {
       auto samples = reader.take(256);
       if (!samples.empty()) fn(samples);
     });
   }
   // Calls fn, on the loop's thread, with every datagram that arrives on the socket (received by a
-  // helper thread so the loop still sleeps on DDS). The socket must stay open until run() returns
-  // (or the loop is destroyed).
+  // helper thread so the loop still sleeps on DDS). The socket must stay open until run() returns.
   using DatagramFn = std::function<void(std::span<const std::uint8_t>, const sockaddr_in& from)>;
   void on_datagram(int fd, DatagramFn fn);
   // Calls fn every period_s seconds (fixed rate; skips ahead when it fell behind).
@@ -53,7 +58,9 @@ class Loop {
   bool stopped() const;
 
  private:
-  void add_reader(dds_entity_t reader, std::function<void()> handler);
+  void add_reader(dds_entity_t reader, const char* topic, std::function<void()> handler);
+  void check_readers() const;
+  void stop_receivers();
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
