@@ -14,9 +14,9 @@ serial_baud: 460800         # baud, default 460800: the serial line's speed (USB
 serial_retry_s: 1.0         # s, default 1.0: a dongle that cannot be opened or went away is tried again after this long
 rate_hz: 100                # Hz, default 100: how often every robot's command is sent
 command_timeout_s: 0.1      # s, default 0.1, live: a robot whose newest command is older than this is sent a stop
-max_speed_mps: 4.0          # m/s, default 4.0, live: commands faster than this (|forward, left|) are dropped
+# physics: <deploy>/config/physics.yaml  # path, default <deploy>/config/physics.yaml: the shared physics parameters: commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped
+speed_margin_mps: 1.0       # m/s, default 1.0, live: commands up to this much faster than the robots' top speed still pass (a controller may briefly ask more than a robot can do; the robot clips it)
 max_angular_radps: 10.0     # rad/s, default 10.0, live: commands turning faster than this are dropped
-max_kick_speed_mps: 6.5     # m/s, default 6.5, live: commands kicking harder than this are dropped
 chip_angle_deg: 45          # deg, default 45, live: kick angle sent for a chip kick (flat kicks send 0)
 max_dribbler_rpm: 10000     # rpm, default 10000, live: dribbler speed sent for dribbler 1.0 (scaled linearly; sim only)
 charge_kickers: true        # -, default true, live: robots with a fresh command may charge their kickers (serial)

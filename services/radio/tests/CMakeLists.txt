@@ -25,3 +25,9 @@ tiki_test(radio_sim_test NETNS SOURCES radio_sim_test.cpp LIBS tiki::radio tiki:
 target_compile_definitions(radio_sim_test PRIVATE TIKI_RADIO_BIN="$<TARGET_FILE:tiki-radio>"
                            TIKI_SIM_BIN="$<TARGET_FILE:tiki-sim>")
 add_dependencies(radio_sim_test tiki-radio tiki-sim)
+
+# The Radio (send tick, staleness, HALT, bounds from physics, health) with a fake link and clock.
+tiki_test(radio_service_test SOURCES radio_service_test.cpp LIBS tiki::radio)
+
+# The serial line kept open (reopen, retry period, frames in and out) against a pseudo-terminal.
+tiki_test(radio_serial_link_test SOURCES radio_serial_link_test.cpp LIBS tiki::radio TIMEOUT 60)

@@ -107,7 +107,7 @@ TEST(SerialBackend, RobotFaultsComeBackAsErrorsAndBadFramesAreRefused) {
 }
 
 TEST(SerialBackend, SixteenRobotsGoThreeToAFrameWithRisingSequence) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   for (std::uint8_t id = 0; id < 16; ++id) {
     ASSERT_FALSE(table.accept(command(id, 0.1 * id, -0.05 * id, 0.2 * id), 1.0).rejected);
   }
@@ -135,7 +135,7 @@ TEST(SerialBackend, SixteenRobotsGoThreeToAFrameWithRisingSequence) {
 }
 
 TEST(SerialBackend, KickGoesOutOnceAndStaleRobotsGetAStop) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(command(2, 1.0, 0, 0, tiki_msg_KICK_CHIP, 4.0, 0.5), 1.0);
   const SerialBackend serial;
   auto f = frames_of(serial.encode(table.tick(1.01).robots));
@@ -152,7 +152,7 @@ TEST(SerialBackend, KickGoesOutOnceAndStaleRobotsGetAStop) {
 }
 
 TEST(Halt, EveryRobotStopsAndKicksAreDropped) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(command(1, 1.0, 0, 0), 1.0);
   table.accept(command(4, 0, 1.0, 1.0, tiki_msg_KICK_FLAT, 3.0), 1.0);
   table.set_halt(true);

@@ -54,7 +54,7 @@ const RobotOutput* find(const CommandTable::Tick& t, int id) {
 // Command table
 
 TEST(CommandTable, FreshCommandIsSentAsIs) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   ASSERT_FALSE(table.accept(command(3), 10.0).rejected);
   const auto t = table.tick(10.01);
   ASSERT_EQ(t.robots.size(), 1u);
@@ -70,7 +70,7 @@ TEST(CommandTable, FreshCommandIsSentAsIs) {
 }
 
 TEST(CommandTable, RobotsNeverHeardOfAreNotSent) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   EXPECT_TRUE(table.tick(1.0).robots.empty());
   table.accept(command(7), 1.0);
   table.accept(command(2), 1.0);
@@ -82,7 +82,7 @@ TEST(CommandTable, RobotsNeverHeardOfAreNotSent) {
 }
 
 TEST(CommandTable, NewestCommandWins) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(command(1, 1.0), 1.0);
   table.accept(command(1, 2.0), 1.005);
   const auto t = table.tick(1.01);
@@ -91,7 +91,7 @@ TEST(CommandTable, NewestCommandWins) {
 }
 
 TEST(CommandTable, StaleRobotIsSentAStopAndReportedOnce) {
-  CommandTable table;  // timeout 0.1 s
+  CommandTable table(test::kLimits);  // timeout 0.1 s
   const auto first = table.accept(command(4), 5.0);
   EXPECT_TRUE(first.first);
   EXPECT_FALSE(table.tick(5.099).robots[0].stop);
@@ -122,7 +122,7 @@ TEST(CommandTable, StaleRobotIsSentAStopAndReportedOnce) {
 }
 
 TEST(CommandTable, OneStaleRobotDoesNotStopTheOthers) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(command(1), 1.0);
   table.accept(command(2), 1.08);
   const auto t = table.tick(1.15);
@@ -131,7 +131,7 @@ TEST(CommandTable, OneStaleRobotDoesNotStopTheOthers) {
 }
 
 TEST(CommandTable, TimeoutFollowsTheLimits) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.set_limits({4.0, 10.0, 6.5, 0.5});
   table.accept(command(1), 1.0);
   EXPECT_FALSE(table.tick(1.4).robots[0].stop);
@@ -139,7 +139,7 @@ TEST(CommandTable, TimeoutFollowsTheLimits) {
 }
 
 TEST(CommandTable, KickIsSentOncePerSample) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(kick(1, tiki_msg_KICK_FLAT, 3.0), 1.0);
   const auto t1 = table.tick(1.01);
   EXPECT_EQ(t1.robots[0].kick, Kick::Flat);
@@ -160,7 +160,7 @@ TEST(CommandTable, KickIsSentOncePerSample) {
 }
 
 TEST(CommandTable, KickSurvivesANewerSampleBeforeTheTick) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(kick(1, tiki_msg_KICK_FLAT, 3.0), 1.0);
   table.accept(command(1), 1.002);  // no kick: the writer is faster than the radio
   const auto t = table.tick(1.01);
@@ -169,7 +169,7 @@ TEST(CommandTable, KickSurvivesANewerSampleBeforeTheTick) {
 }
 
 TEST(CommandTable, KickKindWithoutSpeedOrSpeedWithoutKindIsNoKick) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(kick(1, tiki_msg_KICK_FLAT, 0.0), 1.0);
   table.accept(kick(2, tiki_msg_KICK_NONE, 3.0), 1.0);
   const auto t = table.tick(1.01);
@@ -179,7 +179,7 @@ TEST(CommandTable, KickKindWithoutSpeedOrSpeedWithoutKindIsNoKick) {
 }
 
 TEST(CommandTable, StaleRobotNeverKicksLate) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(kick(1, tiki_msg_KICK_FLAT, 3.0), 1.0);
   const auto t = table.tick(1.5);  // the first tick after the command is already too late
   EXPECT_TRUE(t.robots[0].stop);
@@ -192,7 +192,7 @@ TEST(CommandTable, StaleRobotNeverKicksLate) {
 // Checks
 
 TEST(Validation, NaNAndInfinityAreDroppedAndCounted) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   auto a = command(1);
@@ -215,7 +215,7 @@ TEST(Validation, NaNAndInfinityAreDroppedAndCounted) {
 }
 
 TEST(Validation, DroppedCommandLeavesThePreviousOneInPlace) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(command(1, 1.0), 1.0);
   auto bad = command(1, 1.0);
   bad.vel_left = std::numeric_limits<double>::quiet_NaN();
@@ -228,7 +228,7 @@ TEST(Validation, DroppedCommandLeavesThePreviousOneInPlace) {
 }
 
 TEST(Validation, OutOfRangeValuesAreDroppedByKind) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   struct Case {
     tiki_msg_RobotCommand cmd;
     const char* kind;
@@ -256,7 +256,7 @@ TEST(Validation, OutOfRangeValuesAreDroppedByKind) {
 }
 
 TEST(Validation, LimitsThemselvesAreAllowedAndConfigurable) {
-  Limits limits;
+  Limits limits = test::kLimits;
   EXPECT_FALSE(validate(command(15, 4.0, 0.0, 10.0), limits));
   EXPECT_FALSE(validate(kick(0, tiki_msg_KICK_CHIP, 6.5), limits));
   limits.max_speed_mps = 2.0;
@@ -310,7 +310,7 @@ TEST(SimBackend, ChipAngleAndDribblerScaleAreParameters) {
 }
 
 TEST(SimBackend, StopIsZeroVelocityNoKickNoDribbler) {
-  CommandTable table;
+  CommandTable table(test::kLimits);
   table.accept(kick(2, tiki_msg_KICK_FLAT, 4.0), 1.0);
   const auto t = table.tick(2.0);
   const auto control = decode_control(SimBackend({}).encode(t.robots));

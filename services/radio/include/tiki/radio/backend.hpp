@@ -10,14 +10,16 @@
 #include <string_view>
 #include <vector>
 
+#include "tiki/model/robot.hpp"
+
 extern "C" {
 #include "control.h"
 }
 
 namespace tiki::radio {
 
-// Robot ids 0..15: what the league's patterns and tiki's sequences (16 per team) allow.
-inline constexpr int kMaxRobotId = 15;
+// Robot ids per team, as the league's patterns and tiki's sequences allow.
+inline constexpr int kMaxRobotId = model::kMaxRobotsPerTeam - 1;
 
 enum class Kick : std::uint8_t { None, Flat, Chip };
 

@@ -13,11 +13,13 @@
 
 namespace tiki::radio {
 
+// tiki-radio fills them from its settings and the physics file (Radio::limits), so none is a copy
+// of a robot's or the ball's limit here.
 struct Limits {
-  double max_speed_mps = 4.0;        // |(forward, left)|
-  double max_angular_radps = 10.0;
-  double max_kick_speed_mps = 6.5;   // the rule's ball speed limit
-  double command_timeout_s = 0.1;    // older than this: the robot is sent a stop
+  double max_speed_mps = 0;       // |(forward, left)|
+  double max_angular_radps = 0;
+  double max_kick_speed_mps = 0;
+  double command_timeout_s = 0;   // older than this: the robot is sent a stop
 };
 
 // Why a command was refused: a BadInput kind and what was wrong.
@@ -31,7 +33,7 @@ std::optional<Rejection> validate(const tiki_msg_RobotCommand& cmd, const Limits
 
 class CommandTable {
  public:
-  explicit CommandTable(Limits limits = {}) : limits_(limits) {}
+  explicit CommandTable(Limits limits) : limits_(limits) {}
   CommandTable(const CommandTable&) = delete;
   CommandTable& operator=(const CommandTable&) = delete;
   void set_limits(const Limits& limits) { limits_ = limits; }

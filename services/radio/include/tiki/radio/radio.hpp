@@ -1,0 +1,105 @@
+// tiki-radio's logic: takes control/command and game/referee, sends every robot's newest command
+// on each tick through a link (stale ones as stops, all stops at once on HALT), turns replies into
+// feedback, and says whether the link is healthy. No DDS, sockets or clock of its own: the caller
+// hands samples in, gets feedback, ticks and health out through callbacks, and may give a clock.
+#pragma once
+
+#include <netinet/in.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <set>
+#include <span>
+#include <string>
+
+#include "tiki/common/bad_input.hpp"
+#include "tiki/common/clock.hpp"
+#include "tiki/common/physics.hpp"
+#include "tiki/radio/backend.hpp"
+#include "tiki/radio/command_table.hpp"
+#include "tiki/radio/link.hpp"
+
+namespace tiki::radio {
+
+struct Settings {
+  LinkSettings link;
+  double rate_hz = 100.0;           // every robot's command is sent this often
+  double command_timeout_s = 0.1;   // a robot whose newest command is older is sent a stop
+  // Commands may ask this much more than the robots' top speed (physics ours.max_speed): a
+  // controller may briefly ask more than a robot can do, and the robot clips it itself.
+  double speed_margin_mps = 1.0;
+  double max_angular_radps = 10.0;
+  double chip_angle_deg = 45.0;      // kick angle sent for a chip (sim, grsim)
+  double max_dribbler_rpm = 10000.0; // dribbler speed sent for dribbler 1.0 (sim)
+  bool charge_kickers = true;        // robots with a fresh command may charge (serial)
+  bool charge_in_halt = false;       // and may go on charging during HALT (serial)
+  double response_timeout_s = 1.0;   // no reply for this long: degraded (0: never)
+};
+
+// The two clocks: steady (staleness, timeouts; never jumps) and wall (message time stamps).
+struct Clock {
+  std::function<double()> steady = steady_s;
+  std::function<double()> wall = now_s;
+};
+
+// What the radio hands back to the service.
+struct Outputs {
+  std::function<void(const Feedback&)> feedback;  // one robot's reply (radio/feedback)
+  // A tick's packet went out; latency_s from the oldest fresh command's t_issued (negative: none).
+  std::function<void(double latency_s)> sent;
+  // After every tick: what is wrong with the link, empty when nothing is.
+  std::function<void(const std::string& problem)> health;
+};
+
+class Radio {
+ public:
+  // settings is read at every use (live parameters write it) and must outlive the Radio, as must
+  // link. The command bounds come from physics: ours.max_speed (plus speed_margin_mps) and
+  // ball.max_speed. Throws ConfigError on settings it cannot run with.
+  Radio(const Settings& settings, const Physics& physics, Link& link, Outputs outputs,
+        Clock clock = {});
+  ~Radio();
+  Radio(const Radio&) = delete;
+  Radio& operator=(const Radio&) = delete;
+
+  void on_command(const tiki_msg_RobotCommand& cmd);
+  // HALT stops every robot at once (a tick right away), not at the next tick.
+  void on_referee(const tiki_msg_RefereeState& referee);
+  // A datagram on the link's socket: a reply when it comes from the peer, else bad input.
+  void on_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from);
+  // One reply (a datagram, or a frame of the serial line).
+  void on_reply(std::span<const std::uint8_t> bytes);
+  // The send tick: every 1/rate_hz seconds.
+  void tick();
+
+  double period_s() const { return 1.0 / settings_.rate_hz; }
+  // The limits commands are checked against now.
+  Limits limits() const;
+  const CommandTable& table() const { return table_; }
+  const BadInput& bad_replies() const { return bad_replies_; }
+  // One line for the start-up log.
+  std::string summary() const;
+
+ private:
+  void apply_settings();
+  void update_health(double now);
+
+  const Settings& settings_;
+  double robot_max_speed_mps_;
+  double ball_max_speed_mps_;
+  Link& link_;
+  Outputs out_;
+  Clock clock_;
+  LinkKind kind_;
+  Team team_;
+  std::unique_ptr<Backend> backend_;
+  CommandTable table_;
+  BadInput bad_replies_;
+  std::set<std::string> reported_;  // peer errors already logged, by text
+  double first_send_ = -1;          // steady s
+  double last_reply_ = -1;
+  bool send_failing_ = false;
+};
+
+}  // namespace tiki::radio

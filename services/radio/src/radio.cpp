@@ -1,0 +1,170 @@
+#include "tiki/radio/radio.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "tiki/common/config.hpp"
+#include "tiki/common/udp.hpp"
+#include "tiki/radio/grsim_backend.hpp"
+#include "tiki/radio/serial_backend.hpp"
+#include "tiki/radio/sim_backend.hpp"
+
+namespace tiki::radio {
+
+namespace {
+
+std::unique_ptr<Backend> make_backend(LinkKind kind, Team team) {
+  switch (kind) {
+    case LinkKind::Sim: return std::make_unique<SimBackend>(SimOptions{team});
+    case LinkKind::GrSim: return std::make_unique<GrSimBackend>(GrSimOptions{team});
+    case LinkKind::Serial: break;
+  }
+  return std::make_unique<SerialBackend>();
+}
+
+}  // namespace
+
+Radio::Radio(const Settings& settings, const Physics& physics, Link& link, Outputs outputs,
+             Clock clock)
+    : settings_(settings),
+      robot_max_speed_mps_(physics.ours.max_speed),
+      ball_max_speed_mps_(physics.ball.max_speed),
+      link_(link),
+      out_(std::move(outputs)),
+      clock_(std::move(clock)),
+      kind_(link_kind(settings.link)),
+      team_(our_team(settings.link)),
+      backend_(make_backend(kind_, team_)),
+      table_(limits()),
+      bad_replies_(link.name()) {
+  if (!(settings_.rate_hz > 0 && settings_.rate_hz <= 1000)) {
+    throw ConfigError("rate_hz must be in (0, 1000]");
+  }
+  apply_settings();
+}
+
+Radio::~Radio() = default;
+
+Limits Radio::limits() const {
+  return {robot_max_speed_mps_ + settings_.speed_margin_mps, settings_.max_angular_radps,
+          ball_max_speed_mps_, settings_.command_timeout_s};
+}
+
+// Live parameters change `settings_` between calls: what the table and backend hold follows it.
+void Radio::apply_settings() {
+  table_.set_limits(limits());
+  table_.set_charging(settings_.charge_kickers, settings_.charge_in_halt);
+  if (auto* sim = dynamic_cast<SimBackend*>(backend_.get())) {
+    sim->set_options({team_, settings_.chip_angle_deg, settings_.max_dribbler_rpm});
+  } else if (auto* grsim = dynamic_cast<GrSimBackend*>(backend_.get())) {
+    grsim->set_options({team_, settings_.chip_angle_deg, 0.0});
+  }
+}
+
+void Radio::on_command(const tiki_msg_RobotCommand& cmd) {
+  table_.set_limits(limits());
+  const auto a = table_.accept(cmd, clock_.steady());
+  if (a.rejected) return;  // counted and logged by the table
+  if (a.first) {
+    spdlog::info("robot {}: first command, now sent at {} Hz", cmd.robot_id, settings_.rate_hz);
+  } else if (a.resumed) {
+    spdlog::info("robot {}: commanded again", cmd.robot_id);
+  }
+}
+
+void Radio::on_referee(const tiki_msg_RefereeState& referee) {
+  const bool halt = referee.command == tiki_msg_CMD_HALT;
+  if (halt == table_.halted()) return;
+  table_.set_halt(halt);
+  if (halt) {
+    spdlog::warn("HALT: stopping every robot");
+    tick();
+  } else {
+    spdlog::info("HALT is over: robots follow their commands again");
+  }
+}
+
+void Radio::on_datagram(std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
+  if (!link_.is_peer(from)) {
+    bad_replies_.drop("unexpected_sender", Endpoint::from(from).str());
+    return;
+  }
+  on_reply(bytes);
+}
+
+void Radio::on_reply(std::span<const std::uint8_t> bytes) {
+  Reply reply;
+  std::string why;
+  if (!backend_->decode(bytes, clock_.wall(), reply, why)) {
+    bad_replies_.drop("malformed_reply", why);
+    return;
+  }
+  last_reply_ = clock_.steady();
+  if (reply.dropped > 0) {
+    bad_replies_.drop("bad_feedback", std::to_string(reply.dropped) +
+                                          " entries with a bad id or the other team's robot");
+  }
+  for (const auto& e : reply.errors) {
+    // Once per distinct error; the set is bounded so a chatty peer cannot grow it.
+    if (reported_.size() < 64 && reported_.insert(e).second) {
+      spdlog::warn("{} reports: {}", kind_ == LinkKind::Serial ? "robot link" : "simulator", e);
+    }
+  }
+  if (out_.feedback) {
+    for (const auto& f : reply.feedback) out_.feedback(f);
+  }
+}
+
+void Radio::tick() {
+  apply_settings();
+  const double now = clock_.steady();
+  const auto tick = table_.tick(now);
+  for (auto id : tick.went_stale) {
+    spdlog::warn("robot {}: no command for {} s, sending stops", id, settings_.command_timeout_s);
+  }
+  link_.receive(now, [this](std::span<const std::uint8_t> bytes) { on_reply(bytes); });
+  if (tick.robots.empty()) {
+    update_health(now);
+    return;
+  }
+  if (!link_.send(backend_->encode(tick.robots), now)) {
+    send_failing_ = true;  // the link logs why
+  } else {
+    if (send_failing_) spdlog::info("sending to {} works again", link_.name());
+    send_failing_ = false;
+    if (first_send_ < 0) first_send_ = now;
+    double oldest = std::numeric_limits<double>::infinity();
+    for (const auto& r : tick.robots) {
+      if (!r.stop && r.t_issued > 0) oldest = std::min(oldest, r.t_issued);
+    }
+    if (out_.sent) out_.sent(std::isfinite(oldest) ? clock_.wall() - oldest : -1.0);
+  }
+  update_health(now);
+}
+
+void Radio::update_health(double now) {
+  std::string problem;
+  const std::string silence = link_.silence_problem();
+  if (send_failing_) {
+    problem = "cannot send to " + link_.name();
+  } else if (!silence.empty() && settings_.response_timeout_s > 0 && first_send_ >= 0 &&
+             now - std::max(first_send_, last_reply_) > settings_.response_timeout_s) {
+    problem = silence;
+  }
+  if (out_.health) out_.health(problem);
+}
+
+std::string Radio::summary() const {
+  const Limits l = limits();
+  return fmt::format("radio: {} backend, {} robots to {} at {} Hz, stop after {} s without a "
+                     "command; commands up to {} m/s and {} rad/s, kicks up to {} m/s",
+                     backend_->name(), settings_.link.our_color, link_.name(), settings_.rate_hz,
+                     l.command_timeout_s, l.max_speed_mps, l.max_angular_radps,
+                     l.max_kick_speed_mps);
+}
+
+}  // namespace tiki::radio

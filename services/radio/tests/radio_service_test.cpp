@@ -1,0 +1,253 @@
+// tiki-radio's logic (Radio) without DDS, sockets or a real clock: a fake link records what goes out
+// and can fail; the test's clock moves only when told. The send tick, staleness, HALT at once, the
+// bounds from the physics file, live settings, replies to feedback, and the link's health.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+
+#include <string>
+#include <vector>
+
+#include "ssl_simulation_robot_control.pb.h"
+#include "ssl_simulation_robot_feedback.pb.h"
+#include "tiki/common/udp.hpp"
+#include "tiki/radio/radio.hpp"
+#include "commands.hpp"
+
+using namespace tiki;
+using namespace tiki::radio;
+
+namespace {
+
+class FakeLink final : public Link {
+ public:
+  const std::string& name() const override { return name_; }
+  std::string silence_problem() const override { return answers ? "silent peer" : ""; }
+  bool send(std::span<const std::uint8_t> bytes, double now) override {
+    if (!works) return false;
+    sent.push_back({now, ssl::RobotControl()});
+    EXPECT_TRUE(sent.back().control.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())));
+    return true;
+  }
+  bool is_peer(const sockaddr_in& from) const override { return from.sin_port == htons(10301); }
+
+  struct Packet {
+    double t;
+    ssl::RobotControl control;
+  };
+  std::vector<Packet> sent;
+  bool works = true;
+  bool answers = true;
+
+ private:
+  std::string name_ = "fake peer";
+};
+
+struct Rig {
+  explicit Rig(Settings s = {}) : settings(s) {
+    physics.ours.max_speed = 2.0;
+    physics.ball.max_speed = 5.0;
+    radio = std::make_unique<Radio>(
+        settings, physics, link,
+        Outputs{.feedback = [this](const Feedback& f) { feedback.push_back(f); },
+                .sent = [this](double latency_s) { latencies.push_back(latency_s); },
+                .health = [this](const std::string& p) { health = p; }},
+        Clock{.steady = [this] { return t; }, .wall = [this] { return 1000.0 + t; }});
+  }
+  const ssl::RobotCommand* last(int id) const {
+    if (link.sent.empty()) return nullptr;
+    for (const auto& c : link.sent.back().control.robot_commands()) {
+      if (c.id() == static_cast<unsigned>(id)) return &c;
+    }
+    return nullptr;
+  }
+  static bool is_stop(const ssl::RobotCommand& c) {
+    const auto& v = c.move_command().local_velocity();
+    return v.forward() == 0.0F && v.left() == 0.0F && v.angular() == 0.0F;
+  }
+
+  Settings settings;
+  Physics physics;
+  FakeLink link;
+  double t = 10.0;
+  std::vector<Feedback> feedback;
+  std::vector<double> latencies;
+  std::string health = "not reported";
+  std::unique_ptr<Radio> radio;
+};
+
+tiki_msg_RobotCommand command(std::uint8_t id, double fwd, double t_issued = 1000.0) {
+  return test::robot_command(id, fwd, 0.0, 0.5, 0.0, t_issued);
+}
+
+sockaddr_in from_port(std::uint16_t port) { return Endpoint{"127.0.0.1", port}.sockaddr(); }
+
+std::vector<std::uint8_t> response_for(int id) {
+  ssl::RobotControlResponse r;
+  auto* f = r.add_feedback();
+  f->mutable_id()->set_id(static_cast<unsigned>(id));
+  f->set_dribbler_ball_contact(true);
+  std::vector<std::uint8_t> b(r.ByteSizeLong());
+  r.SerializeToArray(b.data(), static_cast<int>(b.size()));
+  return b;
+}
+
+}  // namespace
+
+TEST(Radio, SendsFreshCommandsAndReportsTheirLatency) {
+  Rig rig;
+  rig.radio->on_command(command(3, 1.5, 1009.98));
+  rig.radio->tick();
+  ASSERT_EQ(rig.link.sent.size(), 1u);
+  const auto* c = rig.last(3);
+  ASSERT_NE(c, nullptr);
+  EXPECT_FLOAT_EQ(c->move_command().local_velocity().forward(), 1.5F);
+  ASSERT_EQ(rig.latencies.size(), 1u);
+  EXPECT_NEAR(rig.latencies[0], 0.02, 1e-9);  // wall clock 1010 against t_issued 1009.98
+  EXPECT_EQ(rig.health, "");
+}
+
+TEST(Radio, NothingIsSentBeforeAnyCommand) {
+  Rig rig;
+  rig.radio->tick();
+  EXPECT_TRUE(rig.link.sent.empty());
+  EXPECT_EQ(rig.health, "");
+}
+
+TEST(Radio, StaleCommandBecomesAStop) {
+  Rig rig;
+  rig.radio->on_command(command(3, 1.5));
+  rig.t += 0.05;
+  rig.radio->tick();
+  EXPECT_FALSE(Rig::is_stop(*rig.last(3)));
+  rig.t += 0.1;  // past command_timeout_s (0.1 s) since the command
+  rig.radio->tick();
+  EXPECT_TRUE(Rig::is_stop(*rig.last(3)));
+  EXPECT_EQ(rig.latencies.back(), -1.0);  // only stops went out
+}
+
+TEST(Radio, HaltStopsEveryRobotAtOnceAndEndsOnAnyOtherCommand) {
+  Rig rig;
+  rig.radio->on_command(command(1, 1.0));
+  rig.radio->on_command(command(2, 1.0));
+  tiki_msg_RefereeState referee{};
+  referee.command = tiki_msg_CMD_HALT;
+  rig.radio->on_referee(referee);  // no tick of the timer: the radio sends at once
+  ASSERT_EQ(rig.link.sent.size(), 1u);
+  EXPECT_TRUE(Rig::is_stop(*rig.last(1)));
+  EXPECT_TRUE(Rig::is_stop(*rig.last(2)));
+  rig.radio->on_referee(referee);  // still halted: nothing more at once
+  EXPECT_EQ(rig.link.sent.size(), 1u);
+
+  referee.command = tiki_msg_CMD_STOP;
+  rig.radio->on_referee(referee);
+  rig.radio->on_command(command(1, 1.0));
+  rig.radio->tick();
+  EXPECT_FALSE(Rig::is_stop(*rig.last(1)));
+}
+
+TEST(Radio, SpeedBoundIsThePhysicsTopSpeedPlusTheMarginAndKicksTheBallsLimit) {
+  Settings s;
+  s.speed_margin_mps = 0.5;
+  Rig rig(s);
+  EXPECT_DOUBLE_EQ(rig.radio->limits().max_speed_mps, 2.5);  // ours.max_speed 2.0 + 0.5
+  EXPECT_DOUBLE_EQ(rig.radio->limits().max_kick_speed_mps, 5.0);
+  rig.radio->on_command(command(1, 2.4));
+  rig.radio->on_command(command(2, 2.6));
+  auto kick = command(3, 1.0);
+  kick.kick_kind = tiki_msg_KICK_FLAT;
+  kick.kick_speed = 5.5;
+  rig.radio->on_command(kick);
+  rig.radio->tick();
+  EXPECT_NE(rig.last(1), nullptr);
+  EXPECT_EQ(rig.last(2), nullptr) << "a command over the bound reached the link";
+  EXPECT_EQ(rig.last(3), nullptr) << "a kick over the ball's limit reached the link";
+  EXPECT_EQ(rig.radio->table().bad_input().count("speed_over_limit"), 1u);
+  EXPECT_EQ(rig.radio->table().bad_input().count("kick_out_of_range"), 1u);
+}
+
+TEST(Radio, LiveSettingsApplyAtTheirNextUse) {
+  Rig rig;
+  rig.radio->on_command(command(1, 2.8));  // within the default bound, 2.0 + 1.0
+  rig.settings.speed_margin_mps = 0.5;     // as a live update writes it
+  rig.radio->on_command(command(2, 2.8));  // over 2.0 + 0.5
+  rig.settings.chip_angle_deg = 30.0;
+  auto chip = command(1, 1.0);
+  chip.kick_kind = tiki_msg_KICK_CHIP;
+  chip.kick_speed = 3.0;
+  rig.radio->on_command(chip);
+  rig.radio->tick();
+  ASSERT_NE(rig.last(1), nullptr);
+  EXPECT_EQ(rig.last(2), nullptr);
+  EXPECT_FLOAT_EQ(rig.last(1)->kick_angle(), 30.0F);
+}
+
+TEST(Radio, RepliesFromThePeerBecomeFeedbackOthersAreBadInput) {
+  Rig rig;
+  rig.radio->on_datagram(response_for(4), from_port(10301));
+  ASSERT_EQ(rig.feedback.size(), 1u);
+  EXPECT_EQ(rig.feedback[0].id, 4);
+  EXPECT_TRUE(rig.feedback[0].ball_in_dribbler);
+  EXPECT_DOUBLE_EQ(rig.feedback[0].t_received, 1010.0);  // the wall clock
+
+  rig.radio->on_datagram(response_for(5), from_port(9999));
+  const std::vector<std::uint8_t> junk{0xff, 0xff, 0xff};
+  rig.radio->on_datagram(junk, from_port(10301));
+  EXPECT_EQ(rig.feedback.size(), 1u);
+  EXPECT_EQ(rig.radio->bad_replies().count("unexpected_sender"), 1u);
+  EXPECT_EQ(rig.radio->bad_replies().count("malformed_reply"), 1u);
+}
+
+TEST(Radio, SilentPeerIsDegradedUntilItAnswers) {
+  Rig rig;  // response_timeout_s 1.0
+  rig.radio->on_command(command(1, 1.0));
+  rig.radio->tick();
+  EXPECT_EQ(rig.health, "");
+  for (int i = 0; i < 11; ++i) {
+    rig.t += 0.1;
+    rig.radio->on_command(command(1, 1.0));
+    rig.radio->tick();
+  }
+  EXPECT_EQ(rig.health, "silent peer");
+  rig.radio->on_reply(response_for(1));
+  rig.radio->tick();
+  EXPECT_EQ(rig.health, "");
+}
+
+TEST(Radio, PeerThatNeverAnswersIsNeverSilent) {
+  Rig rig;
+  rig.link.answers = false;  // grSim
+  rig.radio->on_command(command(1, 1.0));
+  rig.radio->tick();
+  rig.t += 5.0;
+  rig.radio->on_command(command(1, 1.0));
+  rig.radio->tick();
+  EXPECT_EQ(rig.health, "");
+}
+
+TEST(Radio, FailedSendIsDegradedUntilALaterOneWorks) {
+  Rig rig;
+  rig.radio->on_command(command(1, 1.0));
+  rig.link.works = false;
+  rig.radio->tick();
+  EXPECT_EQ(rig.health, "cannot send to fake peer");
+  EXPECT_TRUE(rig.latencies.empty());
+  rig.link.works = true;
+  rig.radio->tick();
+  EXPECT_EQ(rig.health, "");
+  EXPECT_EQ(rig.latencies.size(), 1u);
+}
+
+TEST(Radio, SettingsItCannotRunWithAreConfigErrors) {
+  Physics physics;
+  FakeLink link;
+  Settings s;
+  s.rate_hz = 0;
+  EXPECT_THROW(Radio(s, physics, link, {}), ConfigError);
+  s = {};
+  s.link.backend = "carrier pigeon";
+  EXPECT_THROW(Radio(s, physics, link, {}), ConfigError);
+  s = {};
+  s.link.our_color = "green";
+  EXPECT_THROW(Radio(s, physics, link, {}), ConfigError);
+}
