@@ -9,3 +9,6 @@ add_dependencies(sim_e2e_test tiki-sim)
 
 # The sim's ball against model/'s closed forms (flat kick, chip), with the shared physics file.
 tiki_test(sim_ball_model_test SOURCES ball_model_test.cpp LIBS tiki::sim tiki::common)
+
+# The running simulation (steps owed, frame and truth rates, latency, datagrams) with the test's clock.
+tiki_test(sim_simulation_test SOURCES simulation_test.cpp LIBS tiki::sim)
