@@ -15,6 +15,8 @@ file(GLOB TIKI_PROTO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proto/*
 add_library(tiki_proto STATIC ${TIKI_PROTO_FILES})
 # APPEND_PATH: protoc's root is proto/ itself, so the files are named as they import each other
 # ("ssl_gc_common.proto", not "proto/ssl_gc_common.proto") and the headers land in proto/ directly.
+# protoc writes into this folder but does not make it (Ninja makes it; Make does not).
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/proto)
 protobuf_generate(TARGET tiki_proto LANGUAGE cpp APPEND_PATH
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/proto
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/proto)

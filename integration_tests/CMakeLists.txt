@@ -11,3 +11,10 @@ foreach(svc sim gc vision referee worldmodel passsearch decision skills radio to
   add_test(NAME config_file_${svc} COMMAND tiki-${svc} --print_config)
 endforeach()
 add_test(NAME config_file_launch COMMAND tiki-launch ${TIKI_DEPLOY_DIR}/stacks/match.yaml --print_config)
+# ... and is exactly what the parameters' declarations make (defaults, units, meanings).
+add_test(NAME config_files_match_declarations
+         COMMAND ${TIKI_DEPLOY_DIR}/config-files.sh --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+
+# The plain CMake way (the default generator, Make) configures and builds the protocol library.
+add_test(NAME plain_cmake_build COMMAND ${TIKI_DEPLOY_DIR}/plain-build-check.sh)
+set_tests_properties(plain_cmake_build PROPERTIES TIMEOUT 900)

@@ -1,10 +1,16 @@
-# tiki-worldmodel: camera frames -> world/state in our frame.
-# Every parameter: value  # unit, default: meaning. Flags (--name=value) override this file.
-our_color: blue  # -, default blue: our team's colour: blue or yellow
-defend_positive_x: false  # -, default false: our half until the referee says which one we defend
-camera_timeout_s: 0.1  # s, default 0.1: a camera frame older than this (vs the newest) is left out
-keep_lost_s: 0.5  # s, default 0.5: how long an object not seen is kept
-domain: 0  # -, default 0: DDS domain id of our team's stack
-# instance: worldmodel  # -, default worldmodel: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path, default <deploy>/cyclonedds/loopback.xml: Cyclone DDS configuration (the default stays on loopback)
-log_level: info  # -, default info: trace, debug, info, warn or error
+# tiki-worldmodel: camera frames to one world state in our frame (we attack +x).
+# Every parameter: value  # unit: meaning. Flags (--name=value) override this file.
+# Made from the declarations (tiki-worldmodel --print_defaults); a test checks they agree.
+our_color: blue  # -: our team's colour: blue or yellow
+defend_positive_x: false  # -: our half until the referee says which one we defend
+camera_timeout_s: 0.1  # s: a camera frame older than this (vs the newest) is left out
+keep_lost_s: 0.5  # s: how long an object not seen is kept
+max_prediction_s: 0.1  # s: the state is predicted to now, at most this far past the newest frame
+robot_noise_m: 0.003  # m: position noise of a robot's detection
+ball_noise_m: 0.003  # m: position noise of the ball's detection
+robot_accel_noise: 6  # m/s^2: how hard a robot may change its speed unannounced
+# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
+domain: 0  # -: DDS domain id of our team's stack
+# instance: worldmodel  # -: instance name, unique per process (a standby needs its own)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+log_level: info  # -: trace, debug, info, warn or error

@@ -10,4 +10,9 @@ target_compile_definitions(tiki_common PUBLIC TIKI_DEPLOY_DIR="${TIKI_DEPLOY_DIR
 tiki_warnings(tiki_common)
 add_library(tiki::common ALIAS tiki_common)
 
+# Prints the physics file the declarations make (deploy/config-files.sh).
+add_executable(tiki-physics-file tools/physics_file.cpp)
+target_link_libraries(tiki-physics-file PRIVATE tiki::common)
+tiki_warnings(tiki-physics-file)
+
 add_subdirectory(tests)

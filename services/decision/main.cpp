@@ -4,6 +4,7 @@
 
 #include "tiki/common/clock.hpp"
 #include "tiki/common/pass_merge.hpp"
+#include "tiki/common/physics.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/decision/simple_play.hpp"
@@ -12,10 +13,9 @@ int main(int argc, char** argv) {
   tiki::Config cfg("decision", "decides what every robot of ours does (a decider)");
   auto& strength = cfg.add("strength", 10, "-",
                            "ownership strength: the strongest live decider owns the robots");
-  auto& play = cfg.add("play_without_referee", false, "-",
-                       "before any referee packet: play (true) or keep the robots halted (false)");
-  auto& length = cfg.add("field_length", 12.0, "m", "field length until vision geometry arrives");
-  auto& width = cfg.add("field_width", 9.0, "m", "field width until vision geometry arrives");
+  tiki::decision::Settings s;
+  cfg.bind("play_without_referee", s.play_without_referee, "-",
+           "before any referee packet: play (true) or keep the robots halted (false)");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     auto& p = svc.participant();
     tiki::dds::Reader<tiki_msg_WorldState> world(p, tiki::topics::world_state);
@@ -26,14 +26,10 @@ int main(int argc, char** argv) {
     wo.ownership_strength = strength();
     tiki::dds::Writer<tiki_msg_RobotIntent> out(p, tiki::topics::decision_intent, wo);
 
-    tiki::decision::Settings s;
     s.name = svc.instance();
-    s.play_without_referee = play();
-    s.field_length = length();
-    s.field_width = width();
     std::optional<tiki::dds::Sample<tiki_msg_RefereeState>> ref;
     spdlog::info("deciding with strength {}{}", strength(),
-                 play() ? "; plays until a referee speaks" : "; halted until a referee speaks");
+                 s.play_without_referee ? "; plays until a referee speaks" : "; halted until a referee speaks");
     svc.loop().on_data(referee, [&](auto& samples) {
       for (auto& r : samples) {
         if (r.valid()) ref = std::move(r);
@@ -41,10 +37,7 @@ int main(int argc, char** argv) {
     });
     svc.loop().on_data(geometry, [&](auto& samples) {
       for (auto& g : samples) {
-        if (g.valid() && g->field_length > 0) {
-          s.field_length = g->field_length;
-          s.field_width = g->field_width;
-        }
+        if (g.valid() && g->field_length > 0) s.field = tiki::field_from(*g);
       }
     });
     tiki::PassMapMerger pass_maps;  // the shards of the newest state's pass search

@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   bool help = false, no_stack = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--help" || a == "-h" || a == "--print_config" || a == "--print-config") {
+    if (a == "--help" || a == "-h" || a == "--print_config" || a == "--print-config" ||
+        a == "--print_defaults" || a == "--print-defaults") {
       no_stack = true;  // run_service answers these without running the body
       help = help || a == "--help" || a == "-h";
       flags.push_back(argv[i]);

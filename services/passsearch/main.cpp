@@ -2,7 +2,7 @@
 // the newest state (the paper's DPPS, gpu_search/: CUDA where built and present, else the CPU).
 #include <spdlog/spdlog.h>
 
-#include <numbers>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -15,26 +15,26 @@
 int main(int argc, char** argv) {
   namespace gs = tiki::gpu_search;
   tiki::Config cfg("passsearch", "finds the passes a teammate wins, for every world state");
-  const gs::Grid g0;
-  const gs::Weights w0;
+  gs::Grid grid;            // the whole search's; this shard takes its share of the directions
+  gs::PassSearchInput in;   // what every search is given: the grid, the margin, the weights, ...
   auto& shard = cfg.add("shard", "0/1", "K/N", "this process's share of the directions out of N");
   auto& backend_pref = cfg.add("backend", "auto", "-", "auto (CUDA when present), cpu or cuda");
   auto& threads = cfg.add("threads", 0, "-", "CPU backend threads; 0: every core");
-  auto& physics = cfg.add("physics", tiki::default_physics_path(), "path",
-                          "the shared physics parameters (ball, robot classes)");
-  auto& directions = cfg.add("directions", g0.directions, "-", "kick directions over the full circle", true);
-  auto& speeds = cfg.add("speeds", g0.speeds, "-", "kick speeds searched", true);
-  auto& speed_min = cfg.add("speed_min", g0.speed_min, "m/s", "slowest kick searched", true);
-  auto& speed_max = cfg.add("speed_max", g0.speed_max, "m/s", "fastest kick searched", true);
-  auto& flat = cfg.add("flat", g0.flat, "-", "search flat kicks", true);
-  auto& chip = cfg.add("chip", g0.chip, "-", "search chip kicks", true);
-  auto& elevation = cfg.add("chip_elevation_deg", 45.0, "deg", "chip kick elevation", true);
-  auto& margin = cfg.add("margin", 0.1, "s", "a teammate must be first by more than this", true);
-  auto& w_time = cfg.add("w_time", w0.time, "1/s", "weight of the receiving time", true);
-  auto& w_angle = cfg.add("w_shot_angle", w0.shot_angle, "-", "weight of the open shot angle", true);
-  auto& w_goal = cfg.add("w_goal_distance", w0.goal_distance, "-", "weight of the distance to goal", true);
-  auto& w_refr = cfg.add("w_refraction", w0.refraction, "-", "weight of the refraction angle", true);
-  auto& w_margin = cfg.add("w_margin", w0.margin, "1/s", "weight of the time margin", true);
+  auto& physics = tiki::add_physics_param(cfg);
+  cfg.bind("directions", grid.directions, "-", "kick directions over the full circle", true);
+  cfg.bind("speeds", grid.speeds, "-", "kick speeds searched", true);
+  cfg.bind("speed_min", grid.speed_min, "m/s", "slowest kick searched", true);
+  cfg.bind("speed_max", grid.speed_max, "m/s",
+           "fastest kick searched (never above the physics file's ball.max_speed)", true);
+  cfg.bind("flat", grid.flat, "-", "search flat kicks", true);
+  cfg.bind("chip", grid.chip, "-", "search chip kicks", true);
+  cfg.bind("margin", in.margin_threshold, "s", "a teammate must be first by more than this", true);
+  auto& w = in.weights;
+  cfg.bind("w_time", w.time, "1/s", "weight of the receiving time", true);
+  cfg.bind("w_shot_angle", w.shot_angle, "-", "weight of the open shot angle", true);
+  cfg.bind("w_goal_distance", w.goal_distance, "-", "weight of the distance to goal", true);
+  cfg.bind("w_refraction", w.refraction, "-", "weight of the refraction angle", true);
+  cfg.bind("w_margin", w.margin, "1/s", "weight of the time margin", true);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     tiki::passsearch::Shard sh;
     if (!tiki::passsearch::parse_shard(shard(), sh)) {
@@ -46,7 +46,6 @@ int main(int argc, char** argv) {
                                                  : throw tiki::ConfigError("backend: auto, cpu or cuda");
     auto backend = gs::make_backend(pref, threads());
     const tiki::Physics phys = tiki::load_physics(physics());
-    gs::PassSearchInput in;
     in.ball = phys.ball;
     in.our_params = phys.ours;
     in.their_params = phys.theirs;
@@ -83,22 +82,17 @@ int main(int argc, char** argv) {
         if (w.valid()) newest = &w;
       }
       if (newest == nullptr || !tiki::passsearch::make_input(**newest, our_goalie, their_goalie, in)) return;
-      gs::Grid grid;
-      grid.directions = std::max(1, directions());
-      grid.speeds = std::max(1, speeds());
-      grid.speed_min = speed_min();
-      grid.speed_max = speed_max();
-      grid.flat = flat();
-      grid.chip = chip();
-      grid.chip_elevation = elevation() * std::numbers::pi / 180;
-      in.grid = tiki::passsearch::shard_grid(grid, sh);
-      in.margin_threshold = margin();
+      gs::Grid g = grid;
+      g.directions = std::max(1, g.directions);
+      g.speeds = std::max(1, g.speeds);
+      g.speed_max = std::min(g.speed_max, phys.ball.max_speed);
+      g.chip_elevation = phys.ours.chip_elevation;
+      in.grid = tiki::passsearch::shard_grid(g, sh);
       in.want_cells = false;  // pass/map carries the feasible candidates and the bests only
-      in.weights = {w_time(), w_angle(), w_goal(), w_refr(), w_margin()};
       try {
         backend->search(in, result);
       } catch (const std::invalid_argument& e) {
-        // A state (or a live parameter) no search can take: a NaN, more than 16 robots a team.
+        // A state (or a live parameter) no search can take: a NaN, more than kMaxRobotsPerTeam robots a team.
         bad_state.drop("unsearchable", "frame " + std::to_string((*newest)->frame_id) + ": " + e.what());
         return;
       } catch (const std::exception& e) {

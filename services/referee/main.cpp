@@ -14,12 +14,11 @@ int main(int argc, char** argv) {
   auto& port = cfg.add("port", 10003, "UDP port", "referee port");
   auto& interface = cfg.add("interface", "lo", "-", "network interface to join the group on");
   auto& color = cfg.add("our_color", "blue", "-", "our team's colour: blue or yellow");
-  auto& defend_pos = cfg.add("defend_positive_x", false, "-",
-                             "our half until the game controller says (blue_team_on_positive_half)");
+  tiki::referee::Settings settings;
+  cfg.bind("defend_positive_x", settings.default_we_defend_positive_x, "-",
+           "our half until the game controller says (blue_team_on_positive_half)");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
-    tiki::referee::Settings settings;
     settings.our_color = tiki::team_color(color());
-    settings.default_we_defend_positive_x = defend_pos();
     tiki::BadInput bad("referee " + group() + ":" + std::to_string(port()));
     tiki::referee::Decoder decoder(settings, bad);
     tiki::dds::Writer<tiki_msg_RefereeState> out(svc.participant(), tiki::topics::game_referee);

@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
   o.timeout = &cfg.add("timeout", 0.0, "s", "echo: give up (exit 1) when --count samples did not come in time; 0: wait");
   o.discovery = &cfg.add("discovery_s", 1.0, "s", "list: how long to wait for discovery at most");
 
-  const auto cl = topic::split_command_line(argc, argv, {"json", "print_config"});
+  const auto cl = topic::split_command_line(argc, argv, {"json", "print_config", "print_defaults"});
   std::vector<char*> flags{argv[0]};
   std::vector<std::string> flag_text(cl.flags.begin(), cl.flags.end());
   for (auto& f : flag_text) flags.push_back(f.data());
@@ -251,6 +251,10 @@ int main(int argc, char** argv) {
   if (!cfg.load(static_cast<int>(flags.size()) - 1, flags.data())) {
     std::fprintf(stderr, "tiki-topic: %s\n", cfg.error().c_str());
     return 2;
+  }
+  if (cfg.defaults_requested()) {
+    std::fputs(cfg.file_text().c_str(), stdout);
+    return 0;
   }
   if (cfg.print_requested()) {
     std::fputs(cfg.dump().c_str(), stdout);

@@ -9,32 +9,25 @@
 
 int main(int argc, char** argv) {
   tiki::Config cfg("worldmodel", "camera frames to one world state in our frame (we attack +x)");
+  tiki::worldmodel::Settings s;
   auto& color = cfg.add("our_color", "blue", "-", "our team's colour: blue or yellow");
-  auto& defend_pos = cfg.add("defend_positive_x", false, "-",
-                             "our half until the referee says which one we defend");
-  auto& camera_timeout = cfg.add("camera_timeout_s", 0.1, "s",
-                                 "a camera frame older than this (vs the newest) is left out");
-  auto& keep_lost = cfg.add("keep_lost_s", 0.5, "s", "how long an object not seen is kept");
-  auto& max_prediction = cfg.add("max_prediction_s", 0.1, "s",
-                                 "the state is predicted to now, at most this far past the newest frame");
-  auto& vision_noise = cfg.add("vision_noise_m", 0.003, "m", "position noise of the vision");
-  auto& robot_accel_noise = cfg.add("robot_accel_noise", 6.0, "m/s^2",
-                                    "how hard a robot may change its speed unannounced");
-  auto& physics = cfg.add("physics", tiki::default_physics_path(), "path",
-                          "the shared physics parameters (ball, robot classes)");
+  cfg.bind("defend_positive_x", s.default_defend_positive_x, "-",
+           "our half until the referee says which one we defend");
+  cfg.bind("camera_timeout_s", s.camera_timeout_s, "s",
+           "a camera frame older than this (vs the newest) is left out");
+  cfg.bind("keep_lost_s", s.keep_lost_s, "s", "how long an object not seen is kept");
+  cfg.bind("max_prediction_s", s.max_prediction_s, "s",
+           "the state is predicted to now, at most this far past the newest frame");
+  cfg.bind("robot_noise_m", s.filter.robot_sigma_pos, "m", "position noise of a robot's detection");
+  cfg.bind("ball_noise_m", s.filter.ball_sigma_pos, "m", "position noise of the ball's detection");
+  cfg.bind("robot_accel_noise", s.filter.robot_accel_noise, "m/s^2",
+           "how hard a robot may change its speed unannounced");
+  auto& physics = tiki::add_physics_param(cfg);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
-    tiki::worldmodel::Settings s;
     s.our_color = tiki::team_color(color());
-    s.default_defend_positive_x = defend_pos();
-    s.camera_timeout_s = camera_timeout();
-    s.keep_lost_s = keep_lost();
-    s.max_prediction_s = max_prediction();
-    s.filter.robot_sigma_pos = vision_noise();
-    s.filter.ball_sigma_pos = vision_noise();
-    s.filter.robot_accel_noise = robot_accel_noise();
     const tiki::Physics phys = tiki::load_physics(physics());
     s.ball = phys.ball;
-    s.robot_radius = phys.ours.radius;
+    s.ours = phys.ours;
     tiki::worldmodel::WorldBuilder world(s);
 
     auto& p = svc.participant();
@@ -55,20 +48,13 @@ int main(int argc, char** argv) {
         spdlog::info("sides changed: league frame {}mirrored", flipped ? "" : "not ");
       }
     });
-    // The camera positions, and the ball models the vision sends (they replace the configured ones).
     svc.loop().on_data(geometry, [&](auto& samples) {
       for (auto& g : samples) {
-        if (!g.valid()) continue;
-        world.set_geometry(*g);
-        tiki::model::BallParams b = phys.ball;
-        tiki::apply_ball_models(b, g->ball_models);
-        if (b.acc_slide != s.ball.acc_slide || b.acc_roll != s.ball.acc_roll ||
-            b.k_switch != s.ball.k_switch) {
-          spdlog::info("ball model from the vision: slide {} m/s^2, roll {} m/s^2, k {}", b.acc_slide,
-                       b.acc_roll, b.k_switch);
-          s.ball = b;
-          world.set_ball_params(b);
-        }
+        if (!g.valid() || !world.set_geometry(*g)) continue;
+        const auto& b = world.ball_params();
+        spdlog::info("ball model from the vision: slide {} m/s^2, roll {} m/s^2, k {}; chip dampings "
+                     "{} / {} / {}", b.acc_slide, b.acc_roll, b.k_switch, b.chip_damping_xy_first,
+                     b.chip_damping_xy_others, b.chip_damping_z);
       }
     });
     svc.loop().on_data(feedback, [&](auto& samples) {

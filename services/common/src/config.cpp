@@ -16,13 +16,11 @@ struct Config::Entry {
   std::string unit;
   std::string meaning;
   bool live = false;
+  bool per_process = false;  // differs per process: the shipped file shows it as a comment
   std::string default_text;
   std::string origin = "default";
-  std::variant<Param<double>*, Param<int>*, Param<bool>*, Param<std::string>*> target;
-  std::unique_ptr<Param<double>> d;
-  std::unique_ptr<Param<int>> i;
-  std::unique_ptr<Param<bool>> b;
-  std::unique_ptr<Param<std::string>> s;
+  std::variant<double*, int*, bool*, std::string*> target;  // the value: a Param's or a bound field
+  std::shared_ptr<void> owned;  // the Param of add(); none for bind()
   std::vector<std::function<void()>> watchers;
 };
 
@@ -55,10 +53,10 @@ bool parse_bool(const std::string& t, bool& out) {
   return false;
 }
 
-std::string current_text(const Config::Param<double>& p) { return fmt_double(p()); }
-std::string current_text(const Config::Param<int>& p) { return std::to_string(p()); }
-std::string current_text(const Config::Param<bool>& p) { return p() ? "true" : "false"; }
-std::string current_text(const Config::Param<std::string>& p) { return p(); }
+std::string text_of(double v) { return fmt_double(v); }
+std::string text_of(int v) { return std::to_string(v); }
+std::string text_of(bool v) { return v ? "true" : "false"; }
+std::string text_of(const std::string& v) { return v; }
 
 }  // namespace
 
@@ -79,42 +77,57 @@ Config::Entry& Config::declare(const std::string& key, const std::string& unit,
   return *entries_.back();
 }
 
+template <class T>
+Config::Param<T>& Config::add_param(const std::string& key, T def, const std::string& unit,
+                                    const std::string& meaning, bool live) {
+  auto p = std::make_unique<Param<T>>();
+  p->value_ = std::move(def);
+  bind(key, p->value_, unit, meaning, live);
+  Param<T>& out = *p;
+  find(key)->owned = std::shared_ptr<void>(std::move(p));
+  return out;
+}
+
 Config::Param<double>& Config::add(const std::string& key, double def, const std::string& unit,
                                    const std::string& meaning, bool live) {
-  Entry& e = declare(key, unit, meaning, live);
-  e.d = std::make_unique<Param<double>>();
-  e.d->value_ = def;
-  e.target = e.d.get();
-  e.default_text = fmt_double(def);
-  return *e.d;
+  return add_param(key, def, unit, meaning, live);
 }
 Config::Param<int>& Config::add(const std::string& key, int def, const std::string& unit,
                                 const std::string& meaning, bool live) {
-  Entry& e = declare(key, unit, meaning, live);
-  e.i = std::make_unique<Param<int>>();
-  e.i->value_ = def;
-  e.target = e.i.get();
-  e.default_text = std::to_string(def);
-  return *e.i;
+  return add_param(key, def, unit, meaning, live);
 }
 Config::Param<bool>& Config::add(const std::string& key, bool def, const std::string& unit,
                                  const std::string& meaning, bool live) {
-  Entry& e = declare(key, unit, meaning, live);
-  e.b = std::make_unique<Param<bool>>();
-  e.b->value_ = def;
-  e.target = e.b.get();
-  e.default_text = def ? "true" : "false";
-  return *e.b;
+  return add_param(key, def, unit, meaning, live);
 }
 Config::Param<std::string>& Config::add(const std::string& key, const std::string& def,
                                         const std::string& unit, const std::string& meaning,
                                         bool live) {
+  return add_param(key, def, unit, meaning, live);
+}
+
+template <class T>
+void Config::bind_value(const std::string& key, T& field, const std::string& unit,
+                        const std::string& meaning, bool live) {
   Entry& e = declare(key, unit, meaning, live);
-  e.s = std::make_unique<Param<std::string>>();
-  e.s->value_ = def;
-  e.target = e.s.get();
-  e.default_text = def;
-  return *e.s;
+  e.target = &field;
+  e.default_text = text_of(field);
+}
+void Config::bind(const std::string& key, double& field, const std::string& unit,
+                  const std::string& meaning, bool live) {
+  bind_value(key, field, unit, meaning, live);
+}
+void Config::bind(const std::string& key, int& field, const std::string& unit,
+                  const std::string& meaning, bool live) {
+  bind_value(key, field, unit, meaning, live);
+}
+void Config::bind(const std::string& key, bool& field, const std::string& unit,
+                  const std::string& meaning, bool live) {
+  bind_value(key, field, unit, meaning, live);
+}
+void Config::bind(const std::string& key, std::string& field, const std::string& unit,
+                  const std::string& meaning, bool live) {
+  bind_value(key, field, unit, meaning, live);
 }
 
 Config::Entry* Config::find(const std::string& key) {
@@ -133,11 +146,11 @@ const Config::Entry* Config::find(const std::string& key) const {
 bool Config::set(Entry& e, const std::string& text, const std::string& origin) {
   bool ok = std::visit(
       [&](auto* p) {
-        using P = std::remove_pointer_t<decltype(p)>;
-        if constexpr (std::is_same_v<P, Param<double>>) return parse_double(text, p->value_);
-        else if constexpr (std::is_same_v<P, Param<int>>) return parse_int(text, p->value_);
-        else if constexpr (std::is_same_v<P, Param<bool>>) return parse_bool(text, p->value_);
-        else { p->value_ = text; return true; }
+        using V = std::remove_pointer_t<decltype(p)>;
+        if constexpr (std::is_same_v<V, double>) return parse_double(text, *p);
+        else if constexpr (std::is_same_v<V, int>) return parse_int(text, *p);
+        else if constexpr (std::is_same_v<V, bool>) return parse_bool(text, *p);
+        else { *p = text; return true; }
       },
       e.target);
   if (!ok) {
@@ -163,6 +176,7 @@ bool Config::load(int argc, char** argv) {
     std::string a = argv[k];
     if (a == "--help" || a == "-h") { help_ = true; continue; }
     if (a == "--print_config" || a == "--print-config") { print_ = true; continue; }
+    if (a == "--print_defaults" || a == "--print-defaults") { defaults_ = true; continue; }
     if (a.rfind("--", 0) != 0) {
       error_ = "unexpected argument '" + a + "' (flags are --name=value)";
       return false;
@@ -180,7 +194,7 @@ bool Config::load(int argc, char** argv) {
     if (key == "config") file = value;
     else flags.emplace_back(key, value);
   }
-  if (help_) return true;
+  if (help_ || defaults_) return true;
 
   file_ = file ? *file : default_file();
   if (file || std::filesystem::exists(file_)) {
@@ -228,7 +242,8 @@ std::string Config::help() const {
   o << "tiki-" << name_ << ": " << summary_ << "\n\n"
     << "Usage: tiki-" << name_ << " [--config FILE] [--name=value ...]\n"
     << "Parameters come from " << default_file() << " (or --config FILE), then the flags.\n"
-    << "--print_config prints the values in effect and exits.\n\n";
+    << "--print_config prints the values in effect and exits; --print_defaults prints the\n"
+    << "shipped file (" << name_ << ".yaml) these declarations make.\n\n";
   for (const auto& e : entries_) {
     o << fmt::format("  --{:<24} {} [{}; default {}{}]\n", e->key, e->meaning,
                      e->unit.empty() ? "-" : e->unit,
@@ -240,7 +255,7 @@ std::string Config::help() const {
 std::string Config::dump() const {
   std::ostringstream o;
   for (const auto& e : entries_) {
-    std::string v = std::visit([](auto* p) { return current_text(*p); }, e->target);
+    std::string v = std::visit([](auto* p) { return text_of(*p); }, e->target);
     o << fmt::format("{}: {}  # {}, default {}: {}{}{}\n", e->key, v.empty() ? "\"\"" : v,
                      e->unit.empty() ? "-" : e->unit,
                      e->default_text.empty() ? "\"\"" : e->default_text, e->meaning,
@@ -248,6 +263,30 @@ std::string Config::dump() const {
                      e->origin == "default" ? "" : " [from " + e->origin + "]");
   }
   return o.str();
+}
+
+std::string Config::file_text() const {
+  std::ostringstream o;
+  o << "# tiki-" << name_ << ": " << summary_ << ".\n"
+    << "# Every parameter: value  # unit: meaning. Flags (--name=value) override this file.\n"
+    << "# Made from the declarations (tiki-" << name_ << " --print_defaults); a test checks they agree.\n";
+  for (const auto& e : entries_) {
+    std::string v = e->default_text.empty() ? "\"\"" : e->default_text;
+#ifdef TIKI_DEPLOY_DIR
+    // A path inside this checkout is written relative to deploy/, as it differs per machine.
+    if (const std::string dir = TIKI_DEPLOY_DIR; v.rfind(dir, 0) == 0) v = "<deploy>" + v.substr(dir.size());
+#endif
+    const bool comment = e->per_process || v.rfind("<deploy>", 0) == 0;
+    o << fmt::format("{}{}: {}  # {}: {}{}\n", comment ? "# " : "", e->key, v,
+                     e->unit.empty() ? "-" : e->unit, e->meaning, e->live ? " (live)" : "");
+  }
+  return o.str();
+}
+
+void Config::per_process(const std::string& key) {
+  Entry* e = find(key);
+  if (e == nullptr) throw std::logic_error("per_process for unknown parameter " + key);
+  e->per_process = true;
 }
 
 bool Config::set_live(const std::string& key, const std::string& text, std::string* why) {

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "tiki/common/config.hpp"
@@ -12,26 +13,38 @@ namespace tiki {
 
 namespace {
 
-using Fields = std::vector<std::pair<const char*, double*>>;
+// Every parameter of the file, declared once: name, where it lives, unit, meaning. The shipped
+// file is physics_file_text() (a test checks they agree).
+struct Field {
+  const char* name;
+  double* value;
+  const char* unit;
+  const char* meaning;
+};
+using Fields = std::vector<Field>;
 
 Fields ball_fields(model::BallParams& b) {
-  return {{"radius", &b.radius},
-          {"acc_slide", &b.acc_slide},
-          {"acc_roll", &b.acc_roll},
-          {"k_switch", &b.k_switch},
-          {"max_speed", &b.max_speed},
-          {"gravity", &b.gravity},
-          {"chip_damping_xy_first", &b.chip_damping_xy_first},
-          {"chip_damping_xy_others", &b.chip_damping_xy_others},
-          {"chip_damping_z", &b.chip_damping_z},
-          {"chip_min_hop_height", &b.chip_min_hop_height}};
+  return {{"radius", &b.radius, "m", "ball radius"},
+          {"acc_slide", &b.acc_slide, "m/s^2", "deceleration while sliding after a flat kick"},
+          {"acc_roll", &b.acc_roll, "m/s^2", "deceleration while rolling"},
+          {"k_switch", &b.k_switch, "-", "sliding turns into rolling at this fraction of the kick speed"},
+          {"max_speed", &b.max_speed, "m/s", "the rule's ball speed limit: no kick is asked or sent faster"},
+          {"gravity", &b.gravity, "m/s^2", "gravity, for chips"},
+          {"chip_damping_xy_first", &b.chip_damping_xy_first, "-", "horizontal speed kept at a chip's first landing"},
+          {"chip_damping_xy_others", &b.chip_damping_xy_others, "-", "horizontal speed kept at each later landing"},
+          {"chip_damping_z", &b.chip_damping_z, "-", "vertical speed kept at each landing"},
+          {"chip_min_hop_height", &b.chip_min_hop_height, "m", "a hop lower than this counts as rolling"}};
 }
 
 Fields robot_fields(model::RobotParams& r) {
-  return {{"radius", &r.radius},           {"height", &r.height},
-          {"max_speed", &r.max_speed},     {"max_accel", &r.max_accel},
-          {"max_brake", &r.max_brake},     {"reaction_time", &r.reaction_time},
-          {"dribbler_reach", &r.dribbler_reach}};
+  return {{"radius", &r.radius, "m", "robot radius"},
+          {"height", &r.height, "m", "robot height (a chip above it passes)"},
+          {"max_speed", &r.max_speed, "m/s", "top speed"},
+          {"max_accel", &r.max_accel, "m/s^2", "acceleration"},
+          {"max_brake", &r.max_brake, "m/s^2", "braking deceleration"},
+          {"reaction_time", &r.reaction_time, "s", "delay before a robot reacts"},
+          {"dribbler_reach", &r.dribbler_reach, "m", "extra reach when receiving with the dribbler"},
+          {"chip_elevation", &r.chip_elevation, "rad", "elevation of a chip kick above the ground"}};
 }
 
 void read_section(const YAML::Node& node, const std::string& section, Fields fields,
@@ -41,8 +54,8 @@ void read_section(const YAML::Node& node, const std::string& section, Fields fie
   for (const auto& kv : node) {
     const auto key = kv.first.as<std::string>();
     double* target = nullptr;
-    for (auto& [name, ptr] : fields) {
-      if (key == name) target = ptr;
+    for (auto& f : fields) {
+      if (key == f.name) target = f.value;
     }
     if (target == nullptr) throw ConfigError(path + ": unknown parameter " + section + "." + key);
     double v = 0;
@@ -61,6 +74,11 @@ void read_section(const YAML::Node& node, const std::string& section, Fields fie
 }  // namespace
 
 std::string default_physics_path() { return TIKI_DEPLOY_DIR "/config/physics.yaml"; }
+
+Config::Param<std::string>& add_physics_param(Config& cfg) {
+  return cfg.add("physics", default_physics_path(), "path",
+                 "the shared physics parameters (ball, robot classes)");
+}
 
 Physics load_physics(const std::string& path) {
   Physics p;
@@ -88,6 +106,25 @@ Physics load_physics(const std::string& path) {
     if (!(v > 0)) throw ConfigError(path + ": decelerations, speeds and accelerations must be > 0");
   }
   return p;
+}
+
+std::string physics_file_text() {
+  Physics p;
+  std::string out =
+      "# The physics every predicting and driving process shares (world model, pass search, decision,\n"
+      "# skills, radio, sim): one ball and two robot classes, ours (what our robots do) and theirs (what\n"
+      "# opponents are assumed to do). The vision's ball models (SSL_GeometryModels), when sent,\n"
+      "# replace the ball's decelerations, k_switch and chip dampings. Made from the declarations in\n"
+      "# services/common/src/physics.cpp (a test checks they agree). Each line: value  # unit: meaning.\n";
+  const std::pair<const char*, Fields> sections[] = {
+      {"ball", ball_fields(p.ball)}, {"ours", robot_fields(p.ours)}, {"theirs", robot_fields(p.theirs)}};
+  for (const auto& [name, fields] : sections) {
+    out += std::string(name) + ":\n";
+    for (const auto& f : fields) {
+      out += fmt::format("  {}: {}  # {}: {}\n", f.name, *f.value, f.unit, f.meaning);
+    }
+  }
+  return out;
 }
 
 void apply_ball_models(model::BallParams& ball, const tiki_msg_BallModels& m) {

@@ -126,6 +126,7 @@ int run_service(Config& config, int argc, char** argv, const std::function<void(
   auto& domain = config.add("domain", 0, "-", "DDS domain id of our team's stack");
   auto& instance = config.add("instance", config.name(), "-",
                               "instance name, unique per process (a standby needs its own)");
+  config.per_process("instance");
   auto& dds_config = config.add("dds_config", dds::default_config_path(), "path",
                                 "Cyclone DDS configuration (the default stays on loopback)");
   auto& log_level = config.add("log_level", "info", "-", "trace, debug, info, warn or error");
@@ -135,6 +136,10 @@ int run_service(Config& config, int argc, char** argv, const std::function<void(
   }
   if (config.help_requested()) {
     std::fputs(config.help().c_str(), stdout);
+    return 0;
+  }
+  if (config.defaults_requested()) {
+    std::fputs(config.file_text().c_str(), stdout);
     return 0;
   }
   if (config.print_requested()) {

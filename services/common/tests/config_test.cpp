@@ -99,3 +99,60 @@ TEST(Config, HelpListsEveryParameter) {
   EXPECT_NE(h.find("[Hz; default 60; live]"), std::string::npos);
   EXPECT_NE(h.find("[IPv4; default 224.5.23.2]"), std::string::npos);
 }
+
+// A bound field is the parameter: its value is the default; the file, the flags and live updates
+// write into it, and the shipped file is made from the declaration.
+TEST(Config, BoundFieldsAreTheParameters) {
+  struct Settings {
+    double gain = 2.5;
+    int steps = 7;
+    bool loud = false;
+    std::string mode = "fast";
+  } s;
+  Config c("test", "a test service");
+  c.bind("gain", s.gain, "1/s", "position gain", true);
+  c.bind("steps", s.steps, "-", "how many steps");
+  c.bind("loud", s.loud, "-", "whether to log more");
+  c.bind("mode", s.mode, "-", "fast or careful");
+  c.add("path", std::string(TIKI_DEPLOY_DIR) + "/config/x.yaml", "path", "a file of this checkout");
+  c.add("who", "test", "-", "differs per process");
+  c.per_process("who");
+  EXPECT_EQ(c.file_text(),
+            "# tiki-test: a test service.\n"
+            "# Every parameter: value  # unit: meaning. Flags (--name=value) override this file.\n"
+            "# Made from the declarations (tiki-test --print_defaults); a test checks they agree.\n"
+            "gain: 2.5  # 1/s: position gain (live)\n"
+            "steps: 7  # -: how many steps\n"
+            "loud: false  # -: whether to log more\n"
+            "mode: fast  # -: fast or careful\n"
+            "# path: <deploy>/config/x.yaml  # path: a file of this checkout\n"
+            "# who: test  # -: differs per process\n");
+  const auto file = tiki::test::write_temp_file("steps: 9\nmode: careful\n");
+  ASSERT_TRUE(load(c, {"--config", file, "--loud"})) << c.error();
+  std::remove(file.c_str());
+  EXPECT_EQ(s.steps, 9);
+  EXPECT_EQ(s.mode, "careful");
+  EXPECT_TRUE(s.loud);
+  EXPECT_DOUBLE_EQ(s.gain, 2.5);
+  int changes = 0;
+  c.on_change("gain", [&] { ++changes; });
+  EXPECT_TRUE(c.set_live("gain", "3.5"));
+  EXPECT_DOUBLE_EQ(s.gain, 3.5);
+  EXPECT_EQ(changes, 1);
+  EXPECT_FALSE(c.set_live("steps", "3"));  // not live
+  EXPECT_FALSE(c.set_live("gain", "fast"));
+  EXPECT_DOUBLE_EQ(s.gain, 3.5);  // a bad value leaves the field as it was
+  EXPECT_NE(c.dump().find("gain: 3.5  # 1/s, default 2.5: position gain (live) [from system/parameter]"),
+            std::string::npos);
+  EXPECT_THROW(c.bind("gain", s.gain, "1/s", "twice"), std::logic_error);
+}
+
+// --print_defaults reads no file: it answers even where the shipped file would not load.
+TEST(Config, PrintDefaultsReadsNoFile) {
+  Config c("test", "a test service");
+  c.add("rate_hz", 60.0, "Hz", "how often");
+  const auto file = tiki::test::write_temp_file("nonsense: 1\n");
+  ASSERT_TRUE(load(c, {"--config", file, "--print_defaults"})) << c.error();
+  std::remove(file.c_str());
+  EXPECT_TRUE(c.defaults_requested());
+}

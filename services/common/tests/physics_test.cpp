@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 
 #include "files.hpp"
 #include "tiki/common/config.hpp"
@@ -11,7 +12,12 @@
 
 using namespace tiki;
 
-TEST(Physics, TheShippedFileHoldsTheModelDefaults) {
+// The shipped file is what the declarations make: regenerate it with
+// `deploy/config-files.sh --update` when a parameter changes.
+TEST(Physics, TheShippedFileIsTheDeclarations) {
+  std::ifstream in(default_physics_path());
+  const std::string shipped((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(shipped, physics_file_text());
   const Physics p = load_physics();
   const model::BallParams b;
   const model::RobotParams r;

@@ -47,7 +47,7 @@ std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& w,
     }
   }
 
-  const double hl = s.field_length / 2, hw = s.field_width / 2;
+  const double hl = s.field.length / 2, hw = s.field.width / 2;
   std::size_t spot = 0;
   for (const auto& r : ours) {
     tiki_msg_RobotIntent in{};

@@ -22,7 +22,7 @@ tiki_msg_RobotCommand Motion::command(const tiki_msg_RobotState& robot,
                                       const tiki_msg_BallState& ball, double now, double dt) {
   tiki_msg_RobotCommand c = stop(robot.id, now);
   c.frame_id = intent.frame_id;
-  Vec2& last = last_vel_[robot.id % 16];
+  Vec2& last = last_vel_[robot.id % model::kMaxRobotsPerTeam];
   const bool moving = intent.kind == tiki_msg_INTENT_GO_TO || intent.kind == tiki_msg_INTENT_GET_BALL ||
                       intent.kind == tiki_msg_INTENT_RECEIVE || intent.kind == tiki_msg_INTENT_KEEP_GOAL ||
                       intent.kind == tiki_msg_INTENT_KICK;
@@ -35,22 +35,22 @@ tiki_msg_RobotCommand Motion::command(const tiki_msg_RobotState& robot,
   Vec2 target = vec(intent.target);
   if (intent.kind == tiki_msg_INTENT_GET_BALL || intent.kind == tiki_msg_INTENT_KICK) {
     // Stop with the front just short of the ball, on the robot's side of it.
-    const double reach = limits_.robot_radius + limits_.ball_radius + limits_.ball_gap;
+    const double reach = limits_.robot.radius + limits_.ball.radius + limits_.ball_gap;
     const Vec2 from_ball = (pos - b).unit();
     target = b + (from_ball.norm2() > 0 ? from_ball : Vec2{-1, 0}) * reach;
   }
-  const double vmax = intent.max_speed > 0 ? std::min(intent.max_speed, limits_.max_speed)
-                                           : limits_.max_speed;
+  const double top = limits_.robot.max_speed;
+  const double vmax = intent.max_speed > 0 ? std::min(intent.max_speed, top) : top;
   const Vec2 to = target - pos;
   const double d = to.norm();
   // Fast enough to be there soon, slow enough to brake in time.
   double speed = 0;
   if (d > limits_.position_tolerance) {
-    speed = std::min({vmax, std::sqrt(2 * limits_.max_brake * d), 4.0 * d + 0.05});
+    speed = std::min({vmax, std::sqrt(2 * limits_.robot.max_brake * d), 4.0 * d + 0.05});
   }
   Vec2 want = to.unit() * speed;
   const Vec2 dv = want - last;
-  const double max_dv = limits_.max_accel * std::clamp(dt, 0.0, 0.1);
+  const double max_dv = limits_.robot.max_accel * std::clamp(dt, 0.0, 0.1);
   if (dv.norm() > max_dv && dv.norm() > 0 && (want.norm() > last.norm())) {
     want = last + dv.unit() * max_dv;  // accelerate within limits; braking is never held back
   }
@@ -69,7 +69,7 @@ tiki_msg_RobotCommand Motion::command(const tiki_msg_RobotState& robot,
   c.dribbler = std::clamp(intent.dribbler, 0.0, 1.0);
   if (intent.kind == tiki_msg_INTENT_KICK) {
     c.kick_kind = intent.kick_kind;
-    c.kick_speed = std::clamp(intent.kick_speed, 0.0, 6.5);
+    c.kick_speed = std::clamp(intent.kick_speed, 0.0, limits_.ball.max_speed);
   }
   return c;
 }

@@ -39,7 +39,7 @@ tiki_msg_RobotState drive(skills::Motion& m, tiki_msg_RobotState r, tiki_msg_Rob
 }  // namespace
 
 TEST(Motion, ReachesTargetWithinLimits) {
-  skills::Motion m({});
+  skills::Motion m;
   tiki_msg_RobotState r{};
   r.orientation = 1.0;  // not facing the way it drives: the robot frame matters
   tiki_msg_BallState ball{};
@@ -48,14 +48,14 @@ TEST(Motion, ReachesTargetWithinLimits) {
   auto end = drive(m, r, go_to(2.0, -1.0, 0), ball, 4.0, &top);
   EXPECT_NEAR(end.pos.x, 2.0, 0.02);
   EXPECT_NEAR(end.pos.y, -1.0, 0.02);
-  EXPECT_LE(top, 2.5 + 1e-9);
+  EXPECT_LE(top, model::RobotParams{}.max_speed + 1e-9);  // the physics file's top speed
   // It turned to face the ball.
   EXPECT_NEAR(std::remainder(end.orientation - std::atan2(3.0 - end.pos.y, -end.pos.x),
                              2 * std::numbers::pi), 0.0, 0.05);
 }
 
 TEST(Motion, GetBallStopsJustShortOfIt) {
-  skills::Motion m({});
+  skills::Motion m;
   tiki_msg_RobotState r{};
   r.pos = {-1, 0};
   tiki_msg_BallState ball{};
@@ -64,11 +64,12 @@ TEST(Motion, GetBallStopsJustShortOfIt) {
   in.kind = tiki_msg_INTENT_GET_BALL;
   auto end = drive(m, r, in, ball, 4.0);
   const double d = std::hypot(end.pos.x - 1, end.pos.y - 0.5);
-  EXPECT_NEAR(d, 0.09 + 0.0215 + 0.01, 0.02);
+  const skills::Limits lim;
+  EXPECT_NEAR(d, lim.robot.radius + lim.ball.radius + lim.ball_gap, 0.02);
 }
 
 TEST(Motion, StopSpeedIsRespectedAndStaleIntentsStop) {
-  skills::Motion m({});
+  skills::Motion m;
   tiki_msg_RobotState r{};
   tiki_msg_BallState ball{};
   auto in = go_to(5, 0, 0);

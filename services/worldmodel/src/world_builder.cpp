@@ -1,8 +1,10 @@
 #include "tiki/worldmodel/world_builder.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include "tiki/common/physics.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/common/vec.hpp"
 
@@ -21,10 +23,10 @@ bool WorldBuilder::add_frame(const tiki_msg_VisionFrame& f) {
   t_newest_ = std::max(t_newest_, f.t_capture);
   const FilterSettings& fs = settings_.filter;
   for (const auto& r : view(f.robots_blue)) {
-    if (r.id < 16) blue_[r.id].measure(vec(r.pos), r.orientation, f.t_capture, fs);
+    if (r.id < model::kMaxRobotsPerTeam) blue_[r.id].measure(vec(r.pos), r.orientation, f.t_capture, fs);
   }
   for (const auto& r : view(f.robots_yellow)) {
-    if (r.id < 16) yellow_[r.id].measure(vec(r.pos), r.orientation, f.t_capture, fs);
+    if (r.id < model::kMaxRobotsPerTeam) yellow_[r.id].measure(vec(r.pos), r.orientation, f.t_capture, fs);
   }
   update_ball(f);
   for (const auto& [_, cam] : cameras_) {
@@ -39,7 +41,7 @@ double WorldBuilder::nearest_robot(Vec2 p, double t, int* who) const {
   for (int team = 0; team < 2; ++team) {
     const auto& tracks = team == 0 ? blue_ : yellow_;
     const bool ours = (team == 0) == we_are_blue;
-    for (int id = 0; id < 16; ++id) {
+    for (int id = 0; id < model::kMaxRobotsPerTeam; ++id) {
       const RobotTrack& r = tracks[static_cast<std::size_t>(id)];
       if (!r.initialised || t - r.t_seen > settings_.keep_lost_s) continue;
       const double d = (r.pos_at(t) - p).norm();
@@ -52,7 +54,7 @@ double WorldBuilder::nearest_robot(Vec2 p, double t, int* who) const {
   return best;
 }
 
-void WorldBuilder::set_geometry(const tiki_msg_FieldGeometry& g) {
+bool WorldBuilder::set_geometry(const tiki_msg_FieldGeometry& g) {
   for (const auto& c : view(g.cameras)) {
     if (!c.has_derived_position || c.derived_z <= 0) continue;
     Camera& cam = cameras_[c.camera_id];
@@ -60,12 +62,21 @@ void WorldBuilder::set_geometry(const tiki_msg_FieldGeometry& g) {
     cam.position = {c.derived_x, c.derived_y};
     cam.height = c.derived_z;
   }
+  model::BallParams b = settings_.ball;
+  apply_ball_models(b, g.ball_models);
+  const auto fields = [](const model::BallParams& p) {
+    return std::array{p.acc_slide, p.acc_roll, p.k_switch, p.chip_damping_xy_first,
+                      p.chip_damping_xy_others, p.chip_damping_z};
+  };
+  if (fields(b) == fields(ball_now_)) return false;
+  ball_now_ = b;
+  return true;
 }
 
 void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
   const auto balls = view(f.balls);
   if (balls.empty()) return;
-  const model::BallParams& bp = settings_.ball;
+  const model::BallParams& bp = ball_now_;
   // Several candidates: the one nearest the prediction while tracking, else the most confident.
   const bool tracking = ball_.initialised && f.t_capture - ball_.t_seen < settings_.keep_lost_s;
   const Vec2 predicted = tracking ? ball_.pos_at(f.t_capture, bp) : Vec2{};
@@ -116,7 +127,7 @@ void WorldBuilder::set_referee(const tiki_msg_RefereeState& r) {
 }
 
 void WorldBuilder::set_feedback(const tiki_msg_RobotFeedback& f) {
-  if (f.robot_id < 16) ball_in_dribbler_[f.robot_id] = f.ball_in_dribbler;
+  if (f.robot_id < model::kMaxRobotsPerTeam) ball_in_dribbler_[f.robot_id] = f.ball_in_dribbler;
 }
 
 bool WorldBuilder::flipped() const {
@@ -126,7 +137,7 @@ bool WorldBuilder::flipped() const {
 WorldSample WorldBuilder::build(double t_now) {
   for (auto& [_, cam] : cameras_) cam.used = false;
   const double t = std::clamp(t_now, t_newest_, t_newest_ + settings_.max_prediction_s);
-  const model::BallParams& bp = settings_.ball;
+  const model::BallParams& bp = ball_now_;
 
   WorldSample w(&tiki_msg_WorldState_desc);
   w->frame_id = ++frame_id_;
@@ -143,7 +154,7 @@ WorldSample WorldBuilder::build(double t_now) {
   for (bool blue : {true, false}) {
     const auto& tracks = blue ? blue_ : yellow_;
     const bool ours = blue == we_are_blue;
-    for (std::size_t id = 0; id < 16; ++id) {
+    for (std::size_t id = 0; id < blue_.size(); ++id) {
       const RobotTrack& tr = tracks[id];
       if (!tr.initialised || t - tr.t_seen >= settings_.keep_lost_s) continue;
       tiki_msg_RobotState r{};
@@ -162,10 +173,10 @@ WorldSample WorldBuilder::build(double t_now) {
   // A ball out of sight in one of our dribblers is held there.
   if (!ball_.initialised || t_newest_ - ball_.t_seen > 0.05) {
     const auto& mine = we_are_blue ? blue_ : yellow_;
-    for (std::size_t id = 0; id < 16; ++id) {
+    for (std::size_t id = 0; id < blue_.size(); ++id) {
       if (!ball_in_dribbler_[id] || !mine[id].initialised) continue;
       const double o = mine[id].orientation_at(t);
-      ball_.hold(mine[id].pos_at(t) + Vec2{std::cos(o), std::sin(o)} * (settings_.robot_radius + bp.radius),
+      ball_.hold(mine[id].pos_at(t) + Vec2{std::cos(o), std::sin(o)} * (settings_.ours.radius + bp.radius),
                  t);
       ball_.initialised = true;
       ball_.t_seen = t_newest_;

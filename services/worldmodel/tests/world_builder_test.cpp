@@ -102,3 +102,26 @@ TEST(WorldBuilder, LostRobotsAreKeptBrieflyThenDropped) {
   w.add_frame(*Frame(0, 1.7));
   EXPECT_TRUE(view(w.build(0)->ours).empty());
 }
+
+// The vision's ball models replace the configured ball's, the chip's dampings on their own too.
+TEST(WorldBuilder, TakesTheVisionsBallModelsChipDampingsIncluded) {
+  worldmodel::WorldBuilder w({});
+  dds::Sample<tiki_msg_FieldGeometry> g{&tiki_msg_FieldGeometry_desc};
+  EXPECT_FALSE(w.set_geometry(*g));  // no models sent: the configured ball stays
+  g->ball_models.has_chip_fixed_loss = true;
+  g->ball_models.damping_xy_first_hop = 0.6;
+  g->ball_models.damping_xy_other_hops = 0.9;
+  g->ball_models.damping_z = 0.4;
+  EXPECT_TRUE(w.set_geometry(*g));
+  EXPECT_DOUBLE_EQ(w.ball_params().chip_damping_xy_first, 0.6);
+  EXPECT_DOUBLE_EQ(w.ball_params().chip_damping_z, 0.4);
+  EXPECT_DOUBLE_EQ(w.ball_params().acc_roll, model::BallParams{}.acc_roll);
+  EXPECT_FALSE(w.set_geometry(*g));  // the same models again: nothing changed
+  g->ball_models.has_straight_two_phase = true;
+  g->ball_models.acc_slide = -4.0;
+  g->ball_models.acc_roll = -0.35;
+  g->ball_models.k_switch = 0.6;
+  EXPECT_TRUE(w.set_geometry(*g));
+  EXPECT_DOUBLE_EQ(w.ball_params().acc_roll, 0.35);
+  EXPECT_DOUBLE_EQ(w.ball_params().chip_damping_xy_first, 0.6);
+}

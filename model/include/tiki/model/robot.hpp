@@ -18,11 +18,12 @@ struct RobotParamsT {
   T max_brake = T(5.0);        // m/s^2 (slowing down)
   T reaction_time = T(0.1);    // s before a robot of this class reacts to anything
   T dribbler_reach = T(0.0);   // m added to the reach when it receives with the dribbler
+  T chip_elevation = T(0.78539816339744831);  // rad above the ground: its kicker's chip (45 deg)
 
   template <class U>
   TIKI_HD RobotParamsT<U> as() const {
-    return {U(radius),    U(height),        U(max_speed),     U(max_accel),
-            U(max_brake), U(reaction_time), U(dribbler_reach)};
+    return {U(radius),    U(height),        U(max_speed),      U(max_accel),
+            U(max_brake), U(reaction_time), U(dribbler_reach), U(chip_elevation)};
   }
 };
 

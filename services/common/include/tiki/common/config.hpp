@@ -52,6 +52,19 @@ class Config {
     return add(key, std::string(def), unit, meaning, live);
   }
 
+  // Declares a parameter whose value lives in `field` (a settings struct's member): its current
+  // value is the default, loading and live updates write it. The one way to declare a setting
+  // that a part's struct already holds, so the default is written once. `field` must outlive
+  // the Config.
+  void bind(const std::string& key, double& field, const std::string& unit,
+            const std::string& meaning, bool live = false);
+  void bind(const std::string& key, int& field, const std::string& unit,
+            const std::string& meaning, bool live = false);
+  void bind(const std::string& key, bool& field, const std::string& unit,
+            const std::string& meaning, bool live = false);
+  void bind(const std::string& key, std::string& field, const std::string& unit,
+            const std::string& meaning, bool live = false);
+
   // Loads the YAML file (--config FILE, else deploy/config/<name>.yaml when it exists) and the
   // flags. Returns false with `error()` set on a bad file, an unknown name or an unparsable value;
   // `help_requested()` when --help was given (print `help()` and exit 0).
@@ -59,10 +72,16 @@ class Config {
   bool help_requested() const { return help_; }
   // --print_config: print dump() and exit 0 (also checks the file loads).
   bool print_requested() const { return print_; }
+  // --print_defaults: print file_text() and exit 0 (no file is read).
+  bool defaults_requested() const { return defaults_; }
   const std::string& error() const { return error_; }
   std::string help() const;
   // The effective values as YAML, with their units and meanings as comments.
   std::string dump() const;
+  // The shipped file (deploy/config/<name>.yaml): every default, with its unit and meaning. A
+  // default that differs per process or per checkout is written as a comment.
+  std::string file_text() const;
+  void per_process(const std::string& key);
 
   // A live update (from system/parameter): false when the name is unknown, not live, or the text
   // does not parse. Calls the watcher of that parameter on success.
@@ -75,6 +94,12 @@ class Config {
 
  private:
   struct Entry;
+  template <class T>
+  Param<T>& add_param(const std::string& key, T def, const std::string& unit,
+                      const std::string& meaning, bool live);
+  template <class T>
+  void bind_value(const std::string& key, T& field, const std::string& unit,
+                  const std::string& meaning, bool live);
   Entry* find(const std::string& key);
   const Entry* find(const std::string& key) const;
   bool set(Entry& e, const std::string& text, const std::string& origin);
@@ -88,6 +113,7 @@ class Config {
   std::string error_;
   bool help_ = false;
   bool print_ = false;
+  bool defaults_ = false;
 };
 
 }  // namespace tiki

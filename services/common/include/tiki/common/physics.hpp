@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "tiki/common/config.hpp"
 #include "tiki/idl/topics.hpp"
 #include "tiki/model/ball.hpp"
 #include "tiki/model/field.hpp"
@@ -19,9 +20,14 @@ struct Physics {
 };
 
 std::string default_physics_path();
+// The `physics` parameter (the file's path) of every process that predicts or drives.
+Config::Param<std::string>& add_physics_param(Config& cfg);
 
 // Strict: unknown sections or keys, values that are not positive numbers: ConfigError naming them.
 Physics load_physics(const std::string& path = default_physics_path());
+
+// The shipped physics file (deploy/config/physics.yaml): every parameter's default, unit, meaning.
+std::string physics_file_text();
 
 // The ball models the vision sends (SSL_GeometryModels) replace the configured values.
 void apply_ball_models(model::BallParams& ball, const tiki_msg_BallModels& models);

@@ -7,14 +7,14 @@
 #include <vector>
 
 #include "tiki/idl/topics.hpp"
+#include "tiki/model/field.hpp"
 
 namespace tiki::decision {
 
 struct Settings {
   std::string name = "decision";   // written into every intent (which decider owns the robot)
   bool play_without_referee = false;  // before any referee packet: play (true) or halt (false)
-  double field_length = 12.0;      // m
-  double field_width = 9.0;        // m
+  model::Field field = model::Field::division_a();  // the vision's, once its geometry arrives
 };
 
 // Intents for every robot of ours in the world state. best_pass (may be null): the pass search's

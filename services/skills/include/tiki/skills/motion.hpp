@@ -7,26 +7,27 @@
 #include <optional>
 
 #include "tiki/idl/topics.hpp"
+#include "tiki/model/ball.hpp"
+#include "tiki/model/robot.hpp"
 #include "tiki/model/vec2.hpp"
 
 namespace tiki::skills {
 
 struct Limits {
-  double max_speed = 2.5;        // m/s
-  double max_accel = 3.0;        // m/s^2
-  double max_brake = 4.0;        // m/s^2
+  // Our robots and the ball as the physics file has them (speed, acceleration, braking, radii,
+  // the kick speed limit): the same numbers the predictors use.
+  model::RobotParams robot;
+  model::BallParams ball;
   double max_angular = 6.0;      // rad/s
   double angle_gain = 4.0;       // 1/s
   double position_tolerance = 0.01;  // m: closer than this counts as there
   double ball_gap = 0.01;        // m between the robot's front and the ball when getting it
-  double robot_radius = 0.09;    // m
-  double ball_radius = 0.0215;   // m
   double intent_timeout = 0.5;   // s: an intent older than this is not followed (stop instead)
 };
 
 class Motion {
  public:
-  explicit Motion(Limits l) : limits_(l) {}
+  explicit Motion(Limits l = {}) : limits_(l) {}
   // The command for one robot; dt: time since its last command (for acceleration limits).
   tiki_msg_RobotCommand command(const tiki_msg_RobotState& robot, const tiki_msg_RobotIntent& intent,
                                 const tiki_msg_BallState& ball, double now, double dt);
@@ -36,7 +37,7 @@ class Motion {
 
  private:
   Limits limits_;
-  std::array<model::Vec2, 16> last_vel_{};  // field frame, per robot
+  std::array<model::Vec2, model::kMaxRobotsPerTeam> last_vel_{};  // field frame, per robot
 };
 
 }  // namespace tiki::skills

@@ -10,6 +10,7 @@
 
 #include "tiki/common/dds.hpp"
 #include "tiki/model/ball.hpp"
+#include "tiki/model/robot.hpp"
 #include "tiki/worldmodel/chip.hpp"
 #include "tiki/worldmodel/tracks.hpp"
 
@@ -24,22 +25,24 @@ struct Settings {
   double keep_lost_s = 0.5;       // a robot or ball not seen is kept this long, then dropped
   double max_prediction_s = 0.1;  // the state is predicted at most this far past the newest frame
   FilterSettings filter;
-  model::BallParams ball;
-  double robot_radius = 0.09;     // m, for holding the ball at a dribbler
+  model::BallParams ball;    // the physics file's ball, until the vision sends its ball models
+  model::RobotParams ours;   // the physics file's robots of ours (radius: a ball at a dribbler)
 };
 
 class WorldBuilder {
  public:
-  explicit WorldBuilder(Settings s) : settings_(s) {}
+  explicit WorldBuilder(Settings s) : settings_(s), ball_now_(s.ball) {}
 
   // Adds a camera frame. True when every live camera has sent a frame since the last build():
   // the moment to publish, once per vision cycle.
   bool add_frame(const tiki_msg_VisionFrame& f);
   void set_referee(const tiki_msg_RefereeState& r);
   void set_feedback(const tiki_msg_RobotFeedback& f);
-  void set_ball_params(const model::BallParams& b) { settings_.ball = b; }
-  // The cameras' positions (calibration), for seeing a ball in the air as the cameras do.
-  void set_geometry(const tiki_msg_FieldGeometry& g);
+  // The cameras' positions (calibration), for seeing a ball in the air as the cameras do, and the
+  // ball models the vision sends (they replace the configured ball's, flat and chip alike). True
+  // when the ball model in use changed.
+  bool set_geometry(const tiki_msg_FieldGeometry& g);
+  const model::BallParams& ball_params() const { return ball_now_; }
 
   // The state, in our frame, predicted to t_now (host clock; at most max_prediction_s past the
   // newest frame).
@@ -61,11 +64,12 @@ class WorldBuilder {
   double nearest_robot(Vec2 p, double t, int* team_id) const;
 
   Settings settings_;
+  model::BallParams ball_now_;  // settings_.ball with the vision's ball models applied
   std::map<std::uint32_t, Camera> cameras_;
   std::optional<bool> referee_defend_positive_x_;
-  std::array<RobotTrack, 16> blue_{}, yellow_{};
+  std::array<RobotTrack, model::kMaxRobotsPerTeam> blue_{}, yellow_{};
   BallTrack ball_;
-  std::array<bool, 16> ball_in_dribbler_{};
+  std::array<bool, model::kMaxRobotsPerTeam> ball_in_dribbler_{};
   double t_newest_ = -1e9;
   std::uint64_t frame_id_ = 0;
   std::uint64_t kicks_ = 0, chips_ = 0;
