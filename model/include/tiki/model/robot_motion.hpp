@@ -29,22 +29,33 @@ struct LimitsT {
 
 // Time to cover d >= 0 from speed u in [0, vmax] (towards the goal), accelerating at a up to vmax,
 // passing the goal at speed. 2d / (u + sqrt(u^2 + 2ad)) is (sqrt(u^2 + 2ad) - u) / a without the
-// cancellation when u^2 >> 2ad.
+// cancellation when u^2 >> 2ad. Here and below the guards are selects at the end, not early
+// returns: a vectorised loop over targets (the CPU backend's tables) then needs no nested masks.
 template <class T>
 TIKI_HD inline T run_time(T d, T u, const LimitsT<T>& l) {
-  if (d <= T(0)) return T(0);
   const T d_acc = (l.vmax * l.vmax - u * u) * (T(0.5) * l.inv_a);
-  if (d <= d_acc) return T(2) * d / (u + std::sqrt(u * u + T(2) * l.a * d));
-  return (l.vmax - u) * l.inv_a + (d - d_acc) * l.inv_v;
+  const T t = d <= d_acc ? T(2) * d / (u + std::sqrt(u * u + T(2) * l.a * d))
+                         : (l.vmax - u) * l.inv_a + (d - d_acc) * l.inv_v;
+  return d <= T(0) ? T(0) : t;
 }
 
 // run_time(d, 0, l): from rest the first case is sqrt(2 d / a).
 template <class T>
 TIKI_HD inline T run_time_from_rest(T d, const LimitsT<T>& l) {
-  if (d <= T(0)) return T(0);
   const T d_acc = l.vmax * l.vmax * (T(0.5) * l.inv_a);
-  if (d <= d_acc) return std::sqrt(T(2) * d * l.inv_a);
-  return l.vmax * l.inv_a + (d - d_acc) * l.inv_v;
+  const T t = d <= d_acc ? std::sqrt(T(2) * d * l.inv_a) : l.vmax * l.inv_a + (d - d_acc) * l.inv_v;
+  return d <= T(0) ? T(0) : t;
+}
+
+// 1-D pass-through for u <= vmax (a larger u, from rounding, counts as vmax): time to cover
+// d >= 0 from speed u along the line. Moving away (u < 0) is braked to rest first, then run from
+// rest over the longer distance: the inputs are chosen first and one run_time follows, so that
+// a loop over targets computes one square root, not one per case (the CPU's tables vectorise it).
+template <class T>
+TIKI_HD inline T pass_time_within_limit(T d, T u, const LimitsT<T>& l) {
+  const bool away = u < T(0);
+  const T brake = away ? -u * l.inv_b : T(0);
+  return brake + run_time(away ? d + u * u * (T(0.5) * l.inv_b) : d, away ? T(0) : min_of(u, l.vmax), l);
 }
 
 // 1-D pass-through: time to cover d >= 0 from speed u along the line (any sign). Moving away
@@ -52,13 +63,12 @@ TIKI_HD inline T run_time_from_rest(T d, const LimitsT<T>& l) {
 // be passed while braking).
 template <class T>
 TIKI_HD inline T pass_time(T d, T u, const LimitsT<T>& l) {
-  if (u < T(0)) return -u * l.inv_b + run_time_from_rest(d + u * u * (T(0.5) * l.inv_b), l);
   if (u > l.vmax) {
     const T d_brake = (u * u - l.vmax * l.vmax) * (T(0.5) * l.inv_b);
     if (d <= d_brake) return T(2) * d / (u + std::sqrt(u * u - T(2) * l.b * d));
     return (u - l.vmax) * l.inv_b + (d - d_brake) * l.inv_v;
   }
-  return run_time(d, u, l);
+  return pass_time_within_limit(d, u, l);
 }
 
 // The phases (duration, acceleration) of the time-optimal 1-D profile from offset d to the goal
@@ -347,19 +357,20 @@ struct Trajectory2D {
 //
 // This form takes what does not depend on the target made already: the limits l, the reaction
 // time and p1 (for callers that ask one robot about many targets); the form below makes them.
-template <class T>
+// WithinLimit: the robot is no faster than its limit (|v0| <= vmax), so the braking down to vmax
+// is left out (pass_time_within_limit): the same times, less work in a vectorised loop.
+template <bool WithinLimit = false, class T>
 TIKI_HD inline T time_to_reach(const motion_detail::LimitsT<T>& l, T reaction_time, Vec2T<T> p1, Vec2T<T> v0,
                                Vec2T<T> target) {
   const Vec2T<T> d = target - p1;
   const T dist2 = d.norm2();
-  if (!(dist2 > T(0))) return reaction_time;
   const T dist = std::sqrt(dist2);
   const T inv = T(1) / dist;
   const T u = v0.dot(d) * inv;
   const T w = std::fabs(v0.cross(d)) * inv;
-  const T along = motion_detail::pass_time(dist, u, l);
+  const T along = WithinLimit ? motion_detail::pass_time_within_limit(dist, u, l) : motion_detail::pass_time(dist, u, l);
   const T across = w * l.inv_b + motion_detail::run_time_from_rest(w * w * (T(0.5) * l.inv_b), l);
-  return reaction_time + max_of(along, across);
+  return dist2 > T(0) ? reaction_time + max_of(along, across) : reaction_time;  // at p1: at once
 }
 
 template <class T>

@@ -111,11 +111,14 @@ struct RobotTimeT {
   TIKI_HD RobotTimeT(const InterceptorT<T>& r, T reach_)
       : l(r.params), reaction_time(r.params.reaction_time), reach(reach_), pos(r.pos), vel(r.vel),
         drift(r.pos + r.vel * r.params.reaction_time) {}
-  TIKI_HD T operator()(Vec2T<T> p) const {
+  TIKI_HD T operator()(Vec2T<T> p) const { return at<false>(p); }
+  // WithinLimit: as time_to_reach's, for a robot no faster than its limit.
+  template <bool WithinLimit>
+  TIKI_HD T at(Vec2T<T> p) const {
     const Vec2T<T> d = p - pos;
     const T dist = d.norm();
-    if (dist <= reach) return T(0);
-    return time_to_reach(l, reaction_time, drift, vel, p - d * (reach / dist));
+    const T t = time_to_reach<WithinLimit>(l, reaction_time, drift, vel, p - d * (reach / dist));
+    return dist <= reach ? T(0) : t;  // (a select: see run_time)
   }
 };
 
