@@ -5,17 +5,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dpps_constants.hpp"
 #include "tiki/gpu_search/pass_search.hpp"
 
 namespace tiki::gpu_search::detail {
 
-constexpr double kNever = 1e9;
+using dpps::kNever;
 
 // Without cells a first opponent later than this after the teammate changes neither the verdict
 // nor the score (the margin feature saturates), and a search need not look that far: every
-// backend then reports none (kNever). The 0.1 ms covers the searches' resolution.
+// backend then reports none (kNever). The margin covers the searches' resolution.
 inline double opp_horizon(const PassSearchInput& in) {
-  return std::max(in.margin_cap, in.margin_threshold) + 1e-4;
+  return std::max(in.margin_cap, in.margin_threshold) + dpps::kBoundMargin;
 }
 inline double reported_opp_t(const PassSearchInput& in, double t, double opp_t) {
   return !in.want_cells && opp_t >= t + opp_horizon(in) ? kNever : opp_t;

@@ -71,6 +71,7 @@ class ReferenceBackend final : public Backend {
       model::SbipLimitsT<double> lim;
       lim.field = in.field;
       lim.t_max = in.t_max;
+      lim.eps = dpps::kTol;
       const model::SbipResultT<double> res = model::sbip(b, in.ball, r, lim);
       at = res.point;
       return res.found ? res.t : detail::kNever;

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "../dpps_constants.hpp"
 #include "../scoring_hd.hpp"
 #include "tiki/model/sbip.hpp"
 
@@ -33,14 +34,6 @@ namespace tiki::gpu_search::dpps {
 
 using model::Vec2;
 namespace sd = model::sbip_detail;
-
-constexpr double kCell = 0.1;        // m, grid of s along a direction
-constexpr float kSlack = 2e-4f;      // s, float rounding of the tables (conservative side)
-constexpr double kClear = 1e-3;      // m: a cell this close to the reach circle or drift point has no bound
-constexpr double kEps = 5e-5;        // s, SBIP's resolution (model::SbipLimitsT's default)
-constexpr double kUbMargin = 1e-4;   // s searched beyond the team's upper bound (float rounding)
-constexpr double kNever = 1e9;
-constexpr float kNeverF = 1e9f;
 
 struct Robot {
   model::Interceptor ic;
@@ -103,9 +96,9 @@ struct Hit {
 struct CellOut {
   std::int16_t mate_id = -1;
   bool feasible = false;
-  float mate_t = 1e9f;
+  float mate_t = kNeverF;
   float point_x = 0, point_y = 0;
-  float opp_t = 1e9f;
+  float opp_t = kNeverF;
   float margin = 0;
 };
 
@@ -210,13 +203,13 @@ TIKI_HD inline void line_item(const Scene& sc, const Buffers& b, int d) {
   const double angle = sc.direction(d);
   Line l;
   l.u = {std::cos(angle), std::sin(angle)};
-  l.s_exit = sc.field.exit_distance(sc.origin, l.u, 1e3);
+  l.s_exit = sc.field.exit_distance(sc.origin, l.u, kLineMax);
   l.kd = model::min_of(sc.points - 1, static_cast<int>(std::ceil(l.s_exit / kCell)));
   l.ndef = 0;
   for (int a = 0; a < 2; ++a) {
     const model::RectT<double> area = a == 0 ? sc.field.our_defense_area() : sc.field.their_defense_area();
     double s0 = 0, s1 = 0;
-    if (area.clip(sc.origin, l.u, 1e3, s0, s1)) {
+    if (area.clip(sc.origin, l.u, kLineMax, s0, s1)) {
       l.def_a[l.ndef] = s0;
       l.def_b[l.ndef] = s1;
       ++l.ndef;
@@ -357,12 +350,12 @@ TIKI_HD Hit search_on(const Scene& sc, const Ball& ball, const Robot& R, const B
   model::SbipLimitsT<double> lim;
   lim.field = sc.field;
   lim.t_max = sc.t_max;
-  lim.eps = kEps;
+  lim.eps = kTol;
   sd::Intervals<double> iv = sd::allowed(ball, R.ic, lim);
   const double lo = ball.time_at_distance(br.cell * kCell);
-  const double hi = ub < kNever ? ub + kUbMargin : kNever;
+  const double hi = ub < kNever ? ub + kBoundMargin : kNever;
   iv.keep(&lo, &hi, 1);
-  const model::SbipResultT<double> res = sd::first_over(ball, R.ic, R.reach, iv, kEps);
+  const model::SbipResultT<double> res = sd::first_over(ball, R.ic, R.reach, iv, kTol);
   Hit h{kNever, {}};
   if (res.found) h = {res.t, res.point};
   // A window at the bound shorter than SBIP's resolution: the bound itself is an interception.

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "../dpps_constants.hpp"
 #include "../scoring_hd.hpp"
 #include "tiki/model/robot_motion.hpp"
 #include "tiki/model/sbip.hpp"
@@ -17,7 +18,7 @@ namespace tiki::gpu_search::shot_run {
 
 using model::Vec2;
 
-constexpr double kNever = 1e9;
+using dpps::kNever;
 
 struct Opponent {
   Vec2 pos, vel;  // m, m/s
@@ -67,7 +68,7 @@ TIKI_HD inline double shot_ray_item(const ShotScene& sc, int i) {
   const model::FlatBall ball = model::FlatBall::kick(sc.ball, sc.origin, sc.kick_speed, d.angle());
   // The whole ball over the line: its centre a radius beyond it.
   const double t_goal = ball.time_at_distance(d.norm() + sc.ball.radius);
-  if (t_goal >= model::never<double>()) return -kNever;
+  if (t_goal >= kNever) return -kNever;
   model::SbipLimitsT<double> lim;
   lim.field = sc.field;
   lim.respect_field = false;  // the search ends at the goal line anyway
@@ -145,8 +146,8 @@ TIKI_HD inline double run_point_score(const RunScene& sc, Vec2 p) {
   const double t_arrive = ball.time_at_distance(d.norm());
   model::SbipLimitsT<double> lim;
   lim.field = f;
-  lim.t_max = t_arrive >= model::never<double>() ? 10.0 : t_arrive;
-  bool danger = t_arrive >= model::never<double>();
+  lim.t_max = t_arrive >= kNever ? 10.0 : t_arrive;
+  bool danger = t_arrive >= kNever;
   for (int k = 0; k < sc.n_opps && !danger; ++k)
     danger = model::sbip(ball, sc.ball_params, interceptor(sc.their, sc.opps[k]), lim).found;
   if (danger) score -= w.pass_danger;

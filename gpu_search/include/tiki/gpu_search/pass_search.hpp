@@ -17,6 +17,7 @@
 
 #include "tiki/model/ball.hpp"
 #include "tiki/model/field.hpp"
+#include "tiki/model/hd.hpp"
 #include "tiki/model/robot.hpp"
 #include "tiki/model/vec2.hpp"
 
@@ -84,9 +85,9 @@ struct PassSearchInput {
 struct Cell {
   std::int16_t mate_id = -1;     // first teammate, -1: none
   bool feasible = false;         // the teammate is first by more than margin_threshold
-  float mate_t = 1e9f;           // s after the kick
+  float mate_t = model::never<float>();  // s after the kick
   float point_x = 0, point_y = 0;  // m, where the teammate receives
-  float opp_t = 1e9f;            // s, first opponent (1e9: none)
+  float opp_t = model::never<float>();   // s, first opponent (never, 1e9: none)
   float margin = 0;              // s, opp_t - mate_t (0 without a teammate)
 };
 
@@ -107,9 +108,10 @@ struct Candidate {
   int mate_id = -1;
   double t = 0;               // s
   Vec2 point;                 // m
-  double opp_t = 1e9;         // s, first opponent (1e9: none; without cells also for one later
-                              // than t + max(margin_cap, margin_threshold): the search need not
-                              // look that far, it changes neither the verdict nor the score)
+  // s, first opponent (never, 1e9: none; without cells also for one later than
+  // t + max(margin_cap, margin_threshold): the search need not look that far, it changes neither
+  // the verdict nor the score)
+  double opp_t = model::never<double>();
   Features features;
   double score = 0;
 };
