@@ -18,8 +18,10 @@ if(TIKI_HAVE_CUDA)
     $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Xcompiler=-Wall,-Wextra,-Wshadow>)
 endif()
 # The tables' loops vectorise at -O3 (sqrt without errno, selects without traps; AVX2 clones
-# chosen at load where the CPU has it).
-set_source_files_properties(src/cpu_backend.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
+# chosen at load where the CPU has it; their `omp simd` marks, without OpenMP's runtime, let GCC
+# if-convert model/'s closed forms).
+set_source_files_properties(src/cpu_backend.cpp PROPERTIES COMPILE_OPTIONS
+                            "-O3;-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 add_library(tiki::gpu_search ALIAS tiki_gpu_search)
 
 tiki_test(gpu_search_test SOURCES tests/pass_search_test.cpp LIBS tiki::gpu_search TIMEOUT 900)

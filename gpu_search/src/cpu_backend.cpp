@@ -11,7 +11,8 @@
 // regula falsi where f = reach time - ball time is smooth and changes sign, a chord test where
 // both ends are late, SBIP's branch and bound (at a 0.25 ms leaf) where f may dip and rise again
 // (within kNear of the robot, over a chip's landing) or nothing else settles the cell. Without
-// cells only what the feasible passes need is resolved (direction()).
+// cells only what the feasible passes need is resolved (firsts()). gpu_search/README.md names the
+// phases.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +21,7 @@
 #include <thread>
 
 #include "common.hpp"
+#include "dpps_constants.hpp"
 #include "gpu/shot_run_host.hpp"
 #include "pool.hpp"
 #include "tiki/model/sbip.hpp"
@@ -30,9 +32,15 @@ namespace {
 using model::ChipBall;
 using model::FlatBall;
 using model::Interceptor;
+using model::max_of;
 namespace sd = model::sbip_detail;
-
-constexpr float kNeverF = 1e9f;
+using dpps::kCell;
+using dpps::kCoarseEps;
+using dpps::kNear;
+using dpps::kNever;
+using dpps::kNeverF;
+using dpps::kSlack;
+using dpps::kTol;
 
 // The two table loops in AVX2 where the CPU has it (resolved once at load), SSE2 otherwise. The
 // clone is chosen by the processor's features (x86-64-v3: AVX2, FMA, ...); "arch=haswell" would
@@ -42,115 +50,51 @@ constexpr float kNeverF = 1e9f;
 #else
 #define TIKI_DPPS_CLONES
 #endif
-constexpr double kCell = 0.1;     // m, grid of s along a direction
-constexpr float kNear = 0.3f;     // m: cells this close to a robot are searched, not bracketed
-constexpr float kSlack = 2e-4f;   // s, float rounding of the tables (conservative side)
-constexpr double kTol = 5e-5;     // s, refinement tolerance (SBIP's resolution)
-constexpr double kCoarseEps = 2.5e-4;  // s, SBIP's search resolution in cells it must search
 
-// ---- the robot time table, branch-free in float so that the loops along a line vectorise ----
+// ---- the tables: model/'s float functions in loops along a line, vectorised ----
+// (omp simd, with -fopenmp-simd: model/'s closed forms have several cases, which GCC's
+// vectoriser if-converts only in loops marked so.)
 
-// One robot's limits and their reciprocals (model/'s, in float).
-using LimitsF = model::motion_detail::LimitsT<float>;
-
-inline float run_time_f(float d, float u, const LimitsF& l) {
-  const float d_acc = (l.vmax * l.vmax - u * u) * (0.5f * l.inv_a);
-  const float t1 = 2.0f * d / std::max(u + std::sqrt(u * u + 2.0f * l.a * d), 1e-20f);
-  const float t2 = (l.vmax - u) * l.inv_a + (d - d_acc) * l.inv_v;
-  return d <= d_acc ? t1 : t2;
-}
-
-// run_time_f(d, 0, l).
-inline float run_time_from_rest_f(float d, const LimitsF& l) {
-  const float d_acc = l.vmax * l.vmax * (0.5f * l.inv_a);
-  const float t1 = std::sqrt(2.0f * d * l.inv_a);
-  const float t2 = l.vmax * l.inv_a + (d - d_acc) * l.inv_v;
-  return d <= d_acc ? t1 : t2;
-}
-
-// Brake: whether u may exceed vmax (only for a robot moving faster than its limit).
-template <bool Brake>
-inline float pass_time_f(float dist, float u, const LimitsF& l) {
-  const bool neg = u < 0.0f;
-  const float uu = neg ? 0.0f : std::min(u, l.vmax);
-  const float dd = neg ? dist + u * u * (0.5f * l.inv_b) : dist;
-  const float rt = (neg ? -u * l.inv_b : 0.0f) + run_time_f(dd, uu, l);
-  if constexpr (!Brake) {
-    return rt;
-  } else {
-    const float d_brake = (u * u - l.vmax * l.vmax) * (0.5f * l.inv_b);
-    const float bt1 = 2.0f * dist / std::max(u + std::sqrt(std::max(u * u - 2.0f * l.b * dist, 0.0f)), 1e-20f);
-    const float bt2 = (u - l.vmax) * l.inv_b + (dist - d_brake) * l.inv_v;
-    const float bt = dist <= d_brake ? bt1 : bt2;
-    return u > l.vmax ? bt : rt;
-  }
-}
-
-struct RobotF {  // what the tables need of a robot, in float
-  float px, py, vx, vy, reach, react, vmax, acc, brk, speed0, kslope;
-};
-
-// robot_time (sbip_detail) of robot r to the points o + u s_k, s_k = k kCell, k < m.
-template <bool Brake>
-TIKI_DPPS_CLONES void robot_time_line(const RobotF& r, float ox, float oy, float ux, float uy, int m, float* out) {
-  const float px = r.px, py = r.py, vx = r.vx, vy = r.vy, reach = r.reach, react = r.react;
-  const LimitsF l(r.vmax, r.acc, r.brk);
-  const float qx = px + vx * react, qy = py + vy * react;
-#pragma GCC ivdep
+// robot_time (sbip_detail) of robot r to the points o + u s_k, s_k = k kCell, k < m. WithinLimit:
+// the robot is no faster than its limit (model/'s time_to_reach then skips the braking to it).
+template <bool WithinLimit>
+TIKI_DPPS_CLONES void robot_time_line(const sd::RobotTimeT<float>& rt, float ox, float oy, float ux, float uy,
+                                      int m, float* out) {
+  const sd::RobotTimeT<float> r = rt;  // (a local copy: nothing in the loop can change it)
+#pragma omp simd
   for (int k = 0; k < m; ++k) {
     const float s = static_cast<float>(k) * static_cast<float>(kCell);
-    const float tx = ox + ux * s, ty = oy + uy * s;
-    const float ex = tx - px, ey = ty - py;
-    const float e = std::sqrt(ex * ex + ey * ey);
-    const float kk = reach / std::max(e, 1e-12f);
-    const float gx = tx - ex * kk, gy = ty - ey * kk;  // nearest point of the reach circle
-    const float dx = gx - qx, dy = gy - qy;
-    const float dist = std::sqrt(dx * dx + dy * dy);
-    const float inv = 1.0f / std::max(dist, 1e-12f);
-    const float u = (vx * dx + vy * dy) * inv;
-    const float w = std::fabs(vx * dy - vy * dx) * inv;
-    const float along = pass_time_f<Brake>(dist, u, l);
-    const float across = w * l.inv_b + run_time_from_rest_f(w * w * (0.5f * l.inv_b), l);
-    const float t = react + std::max(along, across);
-    out[k] = e <= reach ? 0.0f : t;
+    out[k] = r.template at<WithinLimit>({ox + ux * s, oy + uy * s});
   }
 }
 
-// Lower bound of robot r's reach time over the cells [s_k, s_k + kCell], k < m, from its values
+// Lower bound of a robot's reach time over the cells [s_k, s_k + kCell], k < m, from its values
 // at their ends (g[k], g[k + 1]) and the robot's offsets along and off the line (aq, pq for its
 // drift point, ap, pp for itself): -1 where the bound does not hold (the cell passes within reach
 // of the robot or over its drift point), +inf where the robot may not touch the ball at all (a
 // non-keeper in a cell inside a defense area: blocked[k]); close = 1 where the cell passes within
-// kNear of either, which sends that cell to SBIP's search.
-TIKI_DPPS_CLONES void lower_bound_line(const RobotF& r, float aq, float pq, float ap, float pp, int m,
-                                       const float* g, const unsigned char* blocked, float* out, float* close,
-                                       float* slope_out) {
-  const float ds = static_cast<float>(kCell);
-  const float reach = r.reach, react = r.react, vm = r.vmax, a = r.acc, v0 = r.speed0, ks = r.kslope;
-  const float inv_vm = 1.0f / vm, inv_a = 1.0f / a, inv_v0 = 1.0f / std::max(v0, 1e-20f);
-  // Distance bound: reaction time, then straight to the segment at full acceleration.
-  const float d_acc = (vm * vm - v0 * v0) * (0.5f * inv_a);
-#pragma GCC ivdep
+// kNear of either, which sends that cell to SBIP's search. v0: the robot's speed, ks:
+// robot_time_slope_k's.
+TIKI_DPPS_CLONES void lower_bound_line(const model::RobotParamsF& params, float reach, float v0, float ks, float aq,
+                                       float pq, float ap, float pp, int m, const float* g,
+                                       const unsigned char* blocked, float* out, float* close, float* slope_out) {
+  const model::RobotParamsF p = params;
+  const float ds = static_cast<float>(kCell), clear_by = static_cast<float>(dpps::kClear);
+#pragma omp simd
   for (int k = 0; k < m; ++k) {
     const float s0 = static_cast<float>(k) * ds, s1 = s0 + ds;
-    const float eq = std::max(0.0f, std::max(s0 - aq, aq - s1));
-    const float ep = std::max(0.0f, std::max(s0 - ap, ap - s1));
+    const float eq = max_of(0.0f, max_of(s0 - aq, aq - s1));
+    const float ep = max_of(0.0f, max_of(s0 - ap, ap - s1));
     const float dq = std::sqrt(pq * pq + eq * eq) - reach;
     const float dp = std::sqrt(pp * pp + ep * ep);
-    const float d = std::max(dq, 0.0f);
-    const float m1 = 2.0f * d / std::max(v0 + std::sqrt(v0 * v0 + 2.0f * a * d), 1e-20f);
-    const float m2 = (vm - v0) * inv_a + (d - d_acc) * inv_vm;
-    const float m12 = d <= d_acc ? m1 : m2;
-    const float mt = v0 >= vm ? d * inv_v0 : m12;
-    const float b1 = react + mt;
-    // Slope bound between the ends.
-    const float inv_d = 1.0f / std::max(dq, 1e-6f);
-    const float slope = std::max(inv_vm, std::sqrt(inv_d * (0.5f * inv_a))) + ks * v0 * inv_d;
+    // SBIP's two bounds: the reaction time, then straight onto the segment at full acceleration;
+    // the slope bound between the ends.
+    const float b1 = p.reaction_time + sd::min_time_for_distance(p, v0, max_of(dq, 0.0f));
+    const float slope = sd::robot_time_slope(p, v0, max_of(dq, 1e-6f), ks);
     slope_out[k] = slope;
-    const float b2_any = 0.5f * (g[k] + g[k + 1] - slope * ds);
-    const float b2 = dq > 0.0f ? b2_any : -1.0f;
-    const float lb = std::max(b1, b2) - kSlack;
-    const bool clear = (dp > reach + 1e-3f) & (dq > 1e-3f);
+    const float b2 = dq > 0.0f ? 0.5f * (g[k] + g[k + 1] - slope * ds) : -1.0f;
+    const float lb = max_of(b1, b2) - kSlack;
+    const bool clear = (dp > reach + clear_by) & (dq > clear_by);
     out[k] = blocked[k] ? std::numeric_limits<float>::infinity() : clear ? lb : -1.0f;
     // Close to the robot the reach time can dip and rise again within a cell.
     const bool near = (dp <= reach + kNear) | (dq <= kNear);
@@ -179,6 +123,46 @@ struct ChipCells {
   const unsigned char* touch;    // [cell]: kTouch*
   const unsigned char* landing;  // [cell]: it lands in the cell
 };
+
+// One direction's line, shared by every ball kicked along it (step 1).
+struct Line {
+  Vec2 o, u;        // origin, unit direction
+  double s_exit;    // m, where it leaves the field
+  int kd;           // cells on it
+  Span defense[2];  // the defense areas it crosses, in s
+  int ndef;
+};
+
+// One (kind, speed) on a line: the ball and its tables (step 2).
+template <class Proto>
+struct Ray {
+  LineBall<Proto> ball;
+  const Proto* proto;  // the ball along +x
+  const float* tb;     // [grid point]: its time at s (float, for the bounds)
+  const double* tbd;   // the same, exact
+  double s_stop;       // m, where it stops
+  int k_end;           // cells up to the stop or the exit
+  bool is_chip;
+  ChipCells chip[2];   // per team (a chip only)
+  const ChipCells* chip_for(int team) const { return is_chip ? &chip[team] : nullptr; }
+};
+
+// The first robot of each team (0: ours, 1: theirs) for one ball: its time (or the cut the team
+// was searched up to), the robot (-1: none), where it receives.
+struct Firsts {
+  double t[2] = {kNever, kNever};
+  int r[2] = {-1, -1};
+  Vec2 p[2];
+};
+
+// A part of a cell being refined, in time: the robot is late at its start ta (f(ta) = fa > 0);
+// [a, b] brackets the first crossing (f(a) = ya > 0, f(b) = yb); sb is the distance at b.
+struct Bracket {
+  double s_a, ta, fa, a, ya, b, yb, sb;
+};
+
+// A part's outcome other than a time (times are >= 0): late all along; its bracket still open.
+constexpr double kLate = -1, kOpen = -2;
 
 // Whether f = reach time - ball time stays positive over a part [sa, sb] of a cell whose ends are
 // late (fa, fb > 0), from the reach time's slope bound L over the cell: the reach time is above
@@ -286,17 +270,18 @@ class CpuBackend final : public Backend {
 
   struct Robot {
     Robot(const model::RobotParams& p, const RobotState& s, double ball_radius)
-        : r{p, s.pos, s.vel, s.keeper, false}, reach(p.radius + ball_radius), id(s.id), time(r, reach) {
-      const double s0 = r.vel.norm();
-      const auto fl = [](double x) { return static_cast<float>(x); };
-      f = {fl(r.pos.x), fl(r.pos.y), fl(r.vel.x), fl(r.vel.y), fl(reach), fl(p.reaction_time), fl(p.max_speed),
-           fl(p.max_accel), fl(p.max_brake), fl(s0), fl(sd::robot_time_slope_k(p, s0))};
-    }
+        : r{p, s.pos, s.vel, s.keeper, false}, reach(p.radius + ball_radius), id(s.id), time(r, reach),
+          params_f(p.as<float>()),
+          time_f({params_f, {float(s.pos.x), float(s.pos.y)}, {float(s.vel.x), float(s.vel.y)}, s.keeper, false},
+                 float(reach)),
+          speed0_f(float(r.vel.norm())), kslope_f(float(sd::robot_time_slope_k(p, r.vel.norm()))) {}
     Interceptor r;
     double reach;
     int id;
-    sd::RobotTimeT<double> time;  // its exact reach time to a point
-    RobotF f;                     // what the tables need
+    sd::RobotTimeT<double> time;   // its exact reach time to a point
+    model::RobotParamsF params_f;  // in float, for the tables: its limits,
+    sd::RobotTimeT<float> time_f;  // its reach time,
+    float speed0_f, kslope_f;      // its speed and robot_time_slope_k
   };
   struct Scratch {
     std::vector<float> g, lb, close, slope;  // [robot][grid point or cell], rows of stride
@@ -341,7 +326,7 @@ class CpuBackend final : public Backend {
     chip_.resize(S);
     s_stop_.assign(2 * S, 0.0);
     tb_.assign(static_cast<std::size_t>(2) * S * (cells_ + 1), kNeverF);
-    tbd_.assign(tb_.size(), detail::kNever);
+    tbd_.assign(tb_.size(), kNever);
     low_[0].assign(S, {});
     low_[1].assign(S, {});
     touch_[0].assign(static_cast<std::size_t>(S) * (cells_ + 1), kTouchNone);
@@ -388,7 +373,7 @@ class CpuBackend final : public Backend {
         double wa[sd::kMaxIntervals], wb[sd::kMaxIntervals];
         const int n = chip_[j].touch_windows(h, wa, wb, sd::kMaxIntervals);
         for (int i = 0; i < n; ++i)
-          low_[team][j].push_back({chip_[j].distance(wa[i]), wb[i] >= model::never<double>() ? 1e9 : chip_[j].distance(wb[i])});
+          low_[team][j].push_back({chip_[j].distance(wa[i]), wb[i] >= kNever ? kNever : chip_[j].distance(wb[i])});
         unsigned char* touch = &touch_[team][static_cast<std::size_t>(j) * (cells_ + 1)];
         for (int k = 0; k <= cells_; ++k) {
           const double c0 = k * kCell, c1 = (k + 1) * kCell;
@@ -403,6 +388,82 @@ class CpuBackend final : public Backend {
     }
   }
 
+  // ---- step 1: the line and the robots' tables along it ----
+
+  Line make_line(const PassSearchInput& in, int d, Scratch& sc) const {
+    Line l;
+    const double angle = in.grid.direction(d);
+    l.o = in.origin;
+    l.u = {std::cos(angle), std::sin(angle)};
+    l.s_exit = in.field.exit_distance(l.o, l.u, dpps::kLineMax);
+    l.kd = std::min(cells_, static_cast<int>(std::ceil(l.s_exit / kCell)));
+    l.ndef = 0;
+    for (int a = 0; a < 2; ++a) {
+      const auto area = a == 0 ? in.field.our_defense_area() : in.field.their_defense_area();
+      double s0 = 0, s1 = 0;
+      if (area.clip(l.o, l.u, dpps::kLineMax, s0, s1)) l.defense[l.ndef++] = {s0, s1};
+    }
+    // For non-keepers: cells wholly inside a defense area, and cells it cuts.
+    sc.blocked.assign(l.kd + 1, 0);
+    sc.defense_edge.assign(l.kd + 1, 0);
+    for (int k = 0; k < l.kd; ++k) {
+      const double c0 = k * kCell, c1 = std::min((k + 1) * kCell, l.s_exit);
+      for (int a = 0; a < l.ndef; ++a) {
+        if (l.defense[a].a <= c0 && l.defense[a].b >= c1) {
+          sc.blocked[k] = 1;
+        } else if (l.defense[a].a < c1 && l.defense[a].b > c0) {
+          sc.defense_edge[k] = 1;
+        }
+      }
+    }
+    return l;
+  }
+
+  // One row per robot: reach time at every grid point, lower bound in every cell.
+  void robot_tables(const Line& l, Scratch& sc) const {
+    const int n = static_cast<int>(robots_.size());
+    sc.stride = (l.kd + 1 + 7) / 8 * 8;
+    const std::size_t size = static_cast<std::size_t>(sc.stride) * n;
+    for (auto* v : {&sc.g, &sc.lb, &sc.close, &sc.slope}) v->resize(size);
+    sc.unblocked.assign(l.kd + 1, 0);  // for the keeper
+    const float ox = static_cast<float>(l.o.x), oy = static_cast<float>(l.o.y);
+    const float ux = static_cast<float>(l.u.x), uy = static_cast<float>(l.u.y);
+    for (int i = 0; i < n; ++i) {
+      const Robot& R = robots_[i];
+      const sd::RobotTimeT<float>& tf = R.time_f;
+      const Vec2 p{tf.pos.x, tf.pos.y}, q = p + Vec2{tf.vel.x, tf.vel.y} * tf.reaction_time;
+      const std::size_t row = static_cast<std::size_t>(i) * sc.stride;
+      if (R.speed0_f > R.params_f.max_speed) {
+        robot_time_line<false>(tf, ox, oy, ux, uy, l.kd + 1, &sc.g[row]);
+      } else {
+        robot_time_line<true>(tf, ox, oy, ux, uy, l.kd + 1, &sc.g[row]);
+      }
+      lower_bound_line(R.params_f, tf.reach, R.speed0_f, R.kslope_f, static_cast<float>((q - l.o).dot(l.u)),
+                       static_cast<float>(std::fabs(l.u.cross(q - l.o))), static_cast<float>((p - l.o).dot(l.u)),
+                       static_cast<float>(std::fabs(l.u.cross(p - l.o))), l.kd, &sc.g[row],
+                       R.r.keeper ? sc.unblocked.data() : sc.blocked.data(), &sc.lb[row], &sc.close[row],
+                       &sc.slope[row]);
+    }
+  }
+
+  // ---- step 2: one ball on the line ----
+
+  template <class Proto>
+  Ray<Proto> make_ray(const Line& l, int kind, int j, const Proto& proto) const {
+    const int S = static_cast<int>(flat_.size());
+    const std::size_t at = static_cast<std::size_t>(kind * S + j) * (cells_ + 1);
+    Ray<Proto> r{{&proto, l.o, l.u}, &proto, &tb_[at], &tbd_[at], s_stop_[kind * S + j], 0, kind == 1, {}};
+    r.k_end = std::min(l.kd, static_cast<int>(std::ceil(std::min(r.s_stop, l.s_exit) / kCell)));
+    if (r.is_chip) {
+      const std::size_t at_j = static_cast<std::size_t>(j) * (cells_ + 1);
+      for (int team = 0; team < 2; ++team)
+        r.chip[team] = {&low_[team][j], &touch_[team][at_j], &landing_cells_[at_j]};
+    }
+    return r;
+  }
+
+  // ---- step 3: the sweep ----
+
   // Moves robot r's pointer past the cells its lower bound proves late for this ball; returns the
   // ball's time at the pointer (a lower bound of the interception), or never.
   float sweep(Scratch& sc, int r, const float* tb, int k_end) const {
@@ -411,6 +472,111 @@ class CpuBackend final : public Backend {
     while (p < k_end && lb[p] > tb[p + 1]) ++p;
     sc.ptr[r] = p;
     return p < k_end ? tb[p] : kNeverF;
+  }
+
+  // Without cells, before any refinement: the least of the teammates' bounds (swept until one is
+  // not never; the other pointers bound too, if less tightly). Never: no teammate can intercept.
+  float pre_sweep(Scratch& sc, const float* tb, int k_end) const {
+    float floor = kNeverF;
+    for (int r = 0; r < n_mates_; ++r) {
+      if (sc.ptr[r] >= k_end) continue;
+      floor = std::min(floor, floor < kNeverF ? tb[sc.ptr[r]] : sweep(sc, r, tb, k_end));
+    }
+    return floor;
+  }
+
+  // ---- steps 4 and 6: the first robot of each team ----
+
+  // The first teammate and opponent for one ball. With cells both are resolved exactly (the
+  // teammates first). Without (step 6): no teammate can intercept, no pass and no opponent to
+  // resolve; after a speed without a pass the opponents go first: a teammate must then beat them
+  // by the threshold, which cuts its search short. Opponents are resolved only up to the
+  // teammate's time plus the horizon (later ones change neither the verdict nor the score: the
+  // candidate says none), and only until one comes no later than the teammates' lower bound plus
+  // the threshold (the pass is lost: the opponents' cut).
+  template <class Proto>
+  Firsts firsts(const PassSearchInput& in, const Line& line, const Ray<Proto>& ray, const int* last_win,
+                bool last_lost, Scratch& sc) const {
+    Firsts f;
+    const bool lean = !in.want_cells;
+    float mate_floor = kNeverF;  // the first teammate's time is no earlier
+    if (lean) {
+      mate_floor = pre_sweep(sc, ray.tb, ray.k_end);
+      if (mate_floor >= kNeverF) return f;
+    }
+    const int first = lean && last_lost ? 1 : 0;
+    for (int pass = 0; pass < 2; ++pass) {
+      const int team = pass == 0 ? first : 1 - first;
+      double lost_at = -1;  // an opponent this early loses the pass (lean only)
+      if (lean && team == 1) {
+        if (pass == 0) {
+          lost_at = double(mate_floor) - kSlack + in.margin_threshold;
+        } else {
+          if (f.r[0] < 0) break;
+          f.t[1] = f.t[0] + detail::opp_horizon(in);
+          lost_at = f.t[0] + in.margin_threshold;
+        }
+      } else if (lean && pass == 1 && f.r[1] >= 0) {
+        f.t[0] = f.t[1] - in.margin_threshold;
+      }
+      team_sweep(in, line, ray, team, last_win[team], lost_at, sc, f);
+      if (f.t[team] <= lost_at) break;
+    }
+    return f;
+  }
+
+  // One team's first robot, searched only before f.t[team] (the best so far, or a cut): the slower
+  // ball's winner first (usually the winner again: its time cuts the others short), then the
+  // others swept and refined in the order of their bounds. Stops once the team's best is no
+  // later than lost_at (without cells: the pass is lost).
+  template <class Proto>
+  void team_sweep(const PassSearchInput& in, const Line& line, const Ray<Proto>& ray, int team, int lw,
+                  double lost_at, Scratch& sc, Firsts& f) const {
+    const auto try_robot = [&](int r) {
+      // An opponent surely early enough to lose the pass needs no refining.
+      if (lost_at >= 0) {
+        const ChipCells* cc = ray.chip_for(team);
+        const double early =
+            early_at(sc, r, ray.tbd, ray.k_end, cc ? cc->touch : nullptr, std::min(lost_at, in.t_max));
+        if (early <= lost_at) {
+          f.t[team] = early;
+          f.r[team] = r;
+          return;
+        }
+      }
+      Vec2 at;
+      const double t = refine(in, line, ray, ray.chip_for(team), r, sc, f.t[team], at);
+      if (t < f.t[team]) {
+        f.t[team] = t;
+        f.r[team] = r;
+        f.p[team] = at;
+      }
+    };
+    if (lw >= 0 && sweep(sc, lw, ray.tb, ray.k_end) < f.t[team]) try_robot(lw);
+    if (f.t[team] <= lost_at) return;
+    // The ball's time at a robot's pointer bounds its interception from below, so a robot whose
+    // bound at its pointer cannot beat the best is left as it is (its pointer waits, valid for
+    // faster balls); the rest are swept first.
+    int cand = 0;
+    for (int r = team == 0 ? 0 : n_mates_, r_end = team == 0 ? n_mates_ : static_cast<int>(robots_.size());
+         r < r_end; ++r) {
+      if (r == lw || sc.ptr[r] >= ray.k_end || ray.tb[sc.ptr[r]] >= f.t[team]) continue;
+      const float lbt = sweep(sc, r, ray.tb, ray.k_end);
+      if (lbt < f.t[team]) {
+        sc.lbt[r] = lbt;
+        sc.cand[cand++] = r;
+      }
+    }
+    // Then in the order of their bounds, each cutting the rest short.
+    while (cand > 0) {
+      int at = 0;
+      for (int q = 1; q < cand; ++q)
+        if (sc.lbt[sc.cand[q]] < sc.lbt[sc.cand[at]]) at = q;
+      const int r = sc.cand[at];
+      sc.cand[at] = sc.cand[--cand];
+      if (sc.lbt[r] < f.t[team]) try_robot(r);
+      if (f.t[team] <= lost_at) return;
+    }
   }
 
   // The ball's time at the first grid point from robot r's pointer on, up to the ball's time
@@ -426,7 +592,7 @@ class CpuBackend final : public Backend {
       if (double(sc.g[row + k]) + kSlack > tbd[k]) continue;
       if (clear(k) && clear(k - 1) && (!touch || touch[k] == kTouchAll)) return tbd[k];
     }
-    return detail::kNever;
+    return kNever;
   }
 
   static void set_late(Scratch& sc, int ri, double s, double g) {
@@ -434,329 +600,233 @@ class CpuBackend final : public Backend {
     sc.g_late[ri] = g;
   }
 
-  // The exact first interception of robot ri inside the cells from its pointer on, or never.
+  // ---- step 4: refinement inside the candidate cells ----
+
+  // The exact first interception of robot ri inside the cells from its pointer on, before cutoff,
+  // or never. Cells proven late from the pointer on stay late for every faster ball (it is earlier
+  // everywhere): the pointer moves past them. For a chip only cells it could be touched in all
+  // along (a faster chip is high there, or low and earlier).
   template <class Proto>
-  double refine(const PassSearchInput& in, const LineBall<Proto>& ball, const Proto& proto,
-                const float* tb, const double* tbd, int k_end, int ri, Scratch& sc, const Span* defense, int ndef,
-                const ChipCells* chip, double s_exit, double s_stop, double cutoff, Vec2& at) const {
-    const Robot& R = robots_[ri];
-    const auto f = [&](double t) { return R.time(ball.position(t)) - t; };
-    // Cells proven late from the pointer on stay late for every faster ball (it is earlier
-    // everywhere): the pointer moves past them. For a chip only cells it could be touched in
-    // all along (a faster chip is high there, or low and earlier).
+  double refine(const PassSearchInput& in, const Line& line, const Ray<Proto>& ray, const ChipCells* chip, int ri,
+                Scratch& sc, double cutoff, Vec2& at) const {
     bool advance = true;
     const std::size_t row = static_cast<std::size_t>(ri) * sc.stride;
     const float* lbr = &sc.lb[row];
-    for (int k = sc.ptr[ri]; k < k_end; ++k) {
+    for (int k = sc.ptr[ri]; k < ray.k_end; ++k) {
       if (advance) sc.ptr[ri] = k;
       const float lb = lbr[k];
-      if (lb > tb[k + 1]) continue;
+      if (lb > ray.tb[k + 1]) continue;
       bool near = lb < 0 || sc.close[row + k] > 0;
       if (chip) near = near || chip->landing[k];
-      if (tb[k] >= cutoff) return detail::kNever;
-      if ((k + 1) * kCell > s_stop) advance = false;
+      if (ray.tb[k] >= cutoff) return kNever;
+      if ((k + 1) * kCell > ray.s_stop) advance = false;
       // A chip high all over the cell: nothing to search, and nothing proven for faster chips.
       const unsigned char touch = chip ? chip->touch[k] : kTouchAll;
       if (touch == kTouchNone) {
         advance = false;
         continue;
       }
-      // The cell's allowed parts, in s: before the exit, out of the defense areas (non-keepers),
-      // where a chip is low.
       Span parts[8];
-      int n = 0;
-      parts[n++] = {k * kCell, std::min((k + 1) * kCell, s_exit)};
-      if (!R.r.keeper && sc.defense_edge[k]) {
-        for (int i = 0; i < ndef; ++i) {
-          Span next[8];
-          int m = 0;
-          for (int q = 0; q < n; ++q) {
-            if (defense[i].b <= parts[q].a || defense[i].a >= parts[q].b) {
-              next[m++] = parts[q];
-            } else {
-              if (defense[i].a > parts[q].a && m < 8) next[m++] = {parts[q].a, defense[i].a};
-              if (defense[i].b < parts[q].b && m < 8) next[m++] = {defense[i].b, parts[q].b};
-            }
-          }
-          std::copy(next, next + m, parts);
-          n = m;
-        }
+      const int n = allowed_parts(line, chip, touch, robots_[ri].r.keeper, k, sc, parts, advance);
+      for (int q = 0; q < n; ++q) {
+        const double t = refine_part(in, ray, ri, k, parts[q], near, lb >= 0, cutoff, sc, advance, at);
+        if (t != kLate) return t;
       }
-      if (touch == kTouchPart) {
+    }
+    return kNever;
+  }
+
+  // Cell k's allowed parts, in s: before the exit, out of the defense areas (non-keepers), where a
+  // chip is low (clears advance where the chip is high somewhere in the cell).
+  static int allowed_parts(const Line& line, const ChipCells* chip, unsigned char touch, bool keeper, int k,
+                           const Scratch& sc, Span* parts, bool& advance) {
+    int n = 0;
+    parts[n++] = {k * kCell, std::min((k + 1) * kCell, line.s_exit)};
+    if (!keeper && sc.defense_edge[k]) {
+      for (int i = 0; i < line.ndef; ++i) {
+        const Span& def = line.defense[i];
         Span next[8];
         int m = 0;
-        double cut = 0;
         for (int q = 0; q < n; ++q) {
-          cut += parts[q].b - parts[q].a;
-          for (const Span& w : *chip->low) {
-            const double a = std::max(parts[q].a, w.a), b = std::min(parts[q].b, w.b);
-            if (a < b && m < 8) {
-              next[m++] = {a, b};
-              cut -= b - a;
-            }
+          if (def.b <= parts[q].a || def.a >= parts[q].b) {
+            next[m++] = parts[q];
+          } else {
+            if (def.a > parts[q].a && m < 8) next[m++] = {parts[q].a, def.a};
+            if (def.b < parts[q].b && m < 8) next[m++] = {def.b, parts[q].b};
           }
         }
-        if (cut > 1e-12) advance = false;
         std::copy(next, next + m, parts);
         n = m;
       }
+    }
+    if (touch == kTouchPart) {
+      Span next[8];
+      int m = 0;
+      double cut = 0;
       for (int q = 0; q < n; ++q) {
-        // Before the robot's last crossing (at a slower speed) it is late for this ball too.
-        const double s_a = std::max(parts[q].a, sc.s_late[ri]);
-        if (s_a >= parts[q].b) continue;
-        const bool a_grid = s_a == k * kCell, b_grid = parts[q].b == (k + 1) * kCell;
-        const double ta = a_grid ? tbd[k] : proto.time_at_distance(s_a);
-        if (ta > in.t_max || ta >= cutoff) return detail::kNever;
-        const double t_end =
-            parts[q].b >= s_stop ? in.t_max : std::min(b_grid ? tbd[k + 1] : proto.time_at_distance(parts[q].b), in.t_max);
-        if (t_end >= in.t_max) advance = false;  // late up to the horizon is not late for good
-        // Ends on the grid take f from the tables (float, within kSlack), others exactly.
-        const float* gk = &sc.g[row + k];
-        const double fa = a_grid ? double(gk[0]) - ta : s_a == sc.s_late[ri] ? sc.g_late[ri] - ta : f(ta);
-        if (fa <= 0) {
-          at = ball.position(ta);
-          return ta;
-        }
-        double a = ta, b = t_end, ya = fa;
-        // Next to the robot, the ball entering its reach circle is a sure interception.
-        const Vec2 rel = R.r.pos - ball.o;
-        const double r_in = R.reach * (1 - 1e-9);  // just inside, so that rounding keeps it early
-        const double h = ball.u.cross(rel), half2 = r_in * r_in - h * h;
-        bool b_moved = false;
-        if (near && half2 > 0) {
-          const double s_in = ball.u.dot(rel) - std::sqrt(half2);
-          if (s_in > parts[q].a && s_in < parts[q].b) {
-            b = proto.time_at_distance(s_in);
-            b_moved = true;
+        cut += parts[q].b - parts[q].a;
+        for (const Span& w : *chip->low) {
+          const double a = std::max(parts[q].a, w.a), b = std::min(parts[q].b, w.b);
+          if (a < b && m < 8) {
+            next[m++] = {a, b};
+            cut -= b - a;
           }
         }
-        // Nothing after the cutoff can beat the team's best: search up to it only (and the
-        // robot's pointer stays, the rest of the cell unproven).
-        const bool capped = b > cutoff;
-        if (capped) {
-          b = cutoff;
-          advance = false;
-        }
-        const double sb = capped || b_moved ? proto.distance(b) : parts[q].b;
-        double yb = b_grid && !b_moved && !capped && t_end < in.t_max ? double(gk[1]) - b : f(b);
-        // Where the bounds could not rule the cell out and the far end is late, or the cell passes
-        // the robot (the reach time may dip): SBIP's branch and bound, which cannot skip a window
-        // longer than kCoarseEps (the reference's steps are 67 times coarser).
-        if (near || yb > 0) {
-          double hi = b, ca = a, cya = ya, c = b;
-          if (yb <= 0) {
-            // Next to the robot with a crossing in the bracket: find it, then search only before
-            // it for an earlier window (away from where the ball enters the reach circle the
-            // bounds prune well).
-            double cyb = yb;
-            falsi(f, ca, cya, c, cyb);
-            hi = std::max(ta, c - kCoarseEps);
-          } else if (lb >= 0 && b < in.t_max && sb < s_stop &&
-                     late_all_along(s_a, ta, fa, sb, b, yb, sc.slope[row + k])) {
-            continue;
-          }
-          const auto res = sd::first_in(ball, R.r, R.reach, ta, hi, kCoarseEps);
-          if (!res.found) {
-            if (yb > 0) continue;
-            if (advance) set_late(sc, ri, proto.distance(ca), cya + ca);
-            at = ball.position(c);
-            return c;
-          }
-          // The first crossing lies within kCoarseEps before what it found (its leaf started
-          // late): polish it below.
-          b = res.t;
-          yb = f(b);
-          a = std::max(ta, b - kCoarseEps);
-          ya = a == ta ? fa : f(a);
-          if (ya <= 0) {
-            at = ball.position(a);
-            return a;
-          }
-        }
-        falsi(f, a, ya, b, yb);
-        if (advance) set_late(sc, ri, proto.distance(a), ya + a);
-        at = ball.position(b);
-        return b;
+      }
+      if (cut > 1e-12) advance = false;
+      std::copy(next, next + m, parts);
+      n = m;
+    }
+    return n;
+  }
+
+  // One allowed part of cell k: its refinement bracket, then where needed the chord test and the
+  // branch and bound, then regula falsi. Returns the interception time (with `at`), never (nothing
+  // before the cutoff or the horizon) or kLate (the part is late all along: the next one).
+  template <class Proto>
+  double refine_part(const PassSearchInput& in, const Ray<Proto>& ray, int ri, int k, Span part, bool near,
+                     bool has_bound, double cutoff, Scratch& sc, bool& advance, Vec2& at) const {
+    const Robot& R = robots_[ri];
+    const auto f = [&](double t) { return R.time(ray.ball.position(t)) - t; };
+    Bracket br;
+    double t = bracket(in, ray, ri, k, part, near, cutoff, sc, advance, br, at);
+    if (t == kOpen && (near || br.yb > 0)) {
+      const double slope = sc.slope[static_cast<std::size_t>(ri) * sc.stride + k];
+      t = branch_and_bound(in, ray, ri, f, has_bound, slope, sc, advance, br, at);
+    }
+    if (t != kOpen) return t;
+    // Smooth, with a sign change: regula falsi.
+    falsi(f, br.a, br.ya, br.b, br.yb);
+    if (advance) set_late(sc, ri, ray.proto->distance(br.a), br.ya + br.a);
+    at = ray.ball.position(br.b);
+    return br.b;
+  }
+
+  // Where f may dip and rise again (next to the robot, over a chip's landing) or the far end is
+  // late: first the chord test (both ends late, the slope bound valid), then SBIP's branch and
+  // bound (first_in, leaf kCoarseEps: it cannot skip a longer window; the reference's steps are 67
+  // times coarser). Next to the robot with a crossing in the bracket, regula falsi finds it first
+  // and the search looks only before it for an earlier window. Returns kLate, a time, or kOpen with
+  // the bracket narrowed to kCoarseEps around the first crossing, for regula falsi to polish.
+  template <class Proto, class F>
+  double branch_and_bound(const PassSearchInput& in, const Ray<Proto>& ray, int ri, const F& f, bool has_bound,
+                          double slope, Scratch& sc, bool& advance, Bracket& br, Vec2& at) const {
+    const Robot& R = robots_[ri];
+    double hi = br.b, ca = br.a, cya = br.ya, c = br.b;
+    if (br.yb <= 0) {
+      double cyb = br.yb;
+      falsi(f, ca, cya, c, cyb);
+      hi = std::max(br.ta, c - kCoarseEps);
+    } else if (has_bound && br.b < in.t_max && br.sb < ray.s_stop &&
+               late_all_along(br.s_a, br.ta, br.fa, br.sb, br.b, br.yb, slope)) {
+      return kLate;
+    }
+    const auto res = sd::first_in(ray.ball, R.r, R.reach, br.ta, hi, kCoarseEps);
+    if (!res.found) {
+      if (br.yb > 0) return kLate;
+      if (advance) set_late(sc, ri, ray.proto->distance(ca), cya + ca);
+      at = ray.ball.position(c);
+      return c;
+    }
+    // The first crossing lies within kCoarseEps before what it found (its leaf started late).
+    br.b = res.t;
+    br.yb = f(br.b);
+    br.a = std::max(br.ta, br.b - kCoarseEps);
+    br.ya = br.a == br.ta ? br.fa : f(br.a);
+    if (br.ya <= 0) {
+      at = ray.ball.position(br.a);
+      return br.a;
+    }
+    return kOpen;
+  }
+
+  // The refinement bracket of a part: from the robot's last crossing at a slower speed on (it was
+  // late before it for the slower ball, so for this one too; its reach time there is kept), up to
+  // the part's end, where the ball enters the robot's reach circle (a sure interception) or the
+  // cutoff (nothing after it can beat the team's best: the pointer then stays, the rest of the
+  // cell unproven). Ends on the grid take f from the tables (float, within kSlack), others exactly.
+  template <class Proto>
+  double bracket(const PassSearchInput& in, const Ray<Proto>& ray, int ri, int k, Span part, bool near,
+                 double cutoff, Scratch& sc, bool& advance, Bracket& br, Vec2& at) const {
+    const Robot& R = robots_[ri];
+    const Proto& proto = *ray.proto;
+    const auto f = [&](double t) { return R.time(ray.ball.position(t)) - t; };
+    const double s_a = std::max(part.a, sc.s_late[ri]);
+    if (s_a >= part.b) return kLate;
+    const bool a_grid = s_a == k * kCell, b_grid = part.b == (k + 1) * kCell;
+    const double ta = a_grid ? ray.tbd[k] : proto.time_at_distance(s_a);
+    if (ta > in.t_max || ta >= cutoff) return kNever;
+    const double t_end =
+        part.b >= ray.s_stop ? in.t_max : std::min(b_grid ? ray.tbd[k + 1] : proto.time_at_distance(part.b), in.t_max);
+    if (t_end >= in.t_max) advance = false;  // late up to the horizon is not late for good
+    const float* gk = &sc.g[static_cast<std::size_t>(ri) * sc.stride + k];
+    const double fa = a_grid ? double(gk[0]) - ta : s_a == sc.s_late[ri] ? sc.g_late[ri] - ta : f(ta);
+    if (fa <= 0) {
+      at = ray.ball.position(ta);
+      return ta;
+    }
+    double b = t_end;
+    const Vec2 rel = R.r.pos - ray.ball.o;
+    const double r_in = R.reach * (1 - 1e-9);  // just inside, so that rounding keeps it early
+    const double h = ray.ball.u.cross(rel), half2 = r_in * r_in - h * h;
+    bool b_moved = false;
+    if (near && half2 > 0) {
+      const double s_in = ray.ball.u.dot(rel) - std::sqrt(half2);
+      if (s_in > part.a && s_in < part.b) {
+        b = proto.time_at_distance(s_in);
+        b_moved = true;
       }
     }
-    return detail::kNever;
+    const bool capped = b > cutoff;
+    if (capped) {
+      b = cutoff;
+      advance = false;
+    }
+    const double sb = capped || b_moved ? proto.distance(b) : part.b;
+    const double yb = b_grid && !b_moved && !capped && t_end < in.t_max ? double(gk[1]) - b : f(b);
+    br = {s_a, ta, fa, ta, fa, b, yb, sb};
+    return kOpen;
+  }
+
+  // ---- one direction (a task for the pool): steps 1 to 5 ----
+
+  static void restart(Scratch& sc) {
+    std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
+    std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
   }
 
   void direction(const PassSearchInput& in, int d, int w, PassSearchResult& out) {
     const Grid& g = in.grid;
     Scratch& sc = scratch_[w];
-    const int n = static_cast<int>(robots_.size());
-    const double angle = g.direction(d);
-    const Vec2 o = in.origin, u{std::cos(angle), std::sin(angle)};
-    const double s_exit = in.field.exit_distance(o, u, 1e3);
-    const int kd = std::min(cells_, static_cast<int>(std::ceil(s_exit / kCell)));
-    // Defense areas along the line (speed-independent).
-    Span defense[2];
-    int ndef = 0;
-    for (int a = 0; a < 2; ++a) {
-      const auto area = a == 0 ? in.field.our_defense_area() : in.field.their_defense_area();
-      double s0 = 0, s1 = 0;
-      if (area.clip(o, u, 1e3, s0, s1)) defense[ndef++] = {s0, s1};
-    }
-    // For non-keepers: cells wholly inside a defense area, and cells it cuts.
-    sc.blocked.assign(kd + 1, 0);
-    sc.defense_edge.assign(kd + 1, 0);
-    for (int k = 0; k < kd; ++k) {
-      const double c0 = k * kCell, c1 = std::min((k + 1) * kCell, s_exit);
-      for (int a = 0; a < ndef; ++a) {
-        if (defense[a].a <= c0 && defense[a].b >= c1) {
-          sc.blocked[k] = 1;
-        } else if (defense[a].a < c1 && defense[a].b > c0) {
-          sc.defense_edge[k] = 1;
-        }
-      }
-    }
-    // Tables, one row per robot: reach time at every grid point, lower bound in every cell.
-    sc.stride = (kd + 1 + 7) / 8 * 8;
-    const std::size_t size = static_cast<std::size_t>(sc.stride) * n;
-    for (auto* v : {&sc.g, &sc.lb, &sc.close, &sc.slope}) v->resize(size);
-    sc.unblocked.assign(kd + 1, 0);  // for the keeper
-    for (int i = 0; i < n; ++i) {
-      const RobotF& rf = robots_[i].f;
-      const Vec2 p{rf.px, rf.py}, q = p + Vec2{rf.vx, rf.vy} * rf.react;
-      const std::size_t row = static_cast<std::size_t>(i) * sc.stride;
-      const float ox = static_cast<float>(o.x), oy = static_cast<float>(o.y);
-      const float ux = static_cast<float>(u.x), uy = static_cast<float>(u.y);
-      if (rf.speed0 > rf.vmax) {
-        robot_time_line<true>(rf, ox, oy, ux, uy, kd + 1, &sc.g[row]);
-      } else {
-        robot_time_line<false>(rf, ox, oy, ux, uy, kd + 1, &sc.g[row]);
-      }
-      lower_bound_line(rf, static_cast<float>((q - o).dot(u)), static_cast<float>(std::fabs(u.cross(q - o))),
-                       static_cast<float>((p - o).dot(u)), static_cast<float>(std::fabs(u.cross(p - o))), kd,
-                       &sc.g[row], robots_[i].r.keeper ? sc.unblocked.data() : sc.blocked.data(), &sc.lb[row],
-                       &sc.close[row], &sc.slope[row]);
-    }
+    const Line line = make_line(in, d, sc);
+    robot_tables(line, sc);
+    const std::size_t n = robots_.size();
     sc.ptr.resize(n);
     sc.s_late.resize(n);
     sc.g_late.resize(n);
     sc.lbt.resize(n);
     sc.cand.resize(n);
-    // Without cells only feasible passes are wanted, and the search does less (see below).
-    const bool lean = !in.want_cells;
-    const double opp_horizon = detail::opp_horizon(in);
     for (int kind = 0; kind < kKinds; ++kind) {
       std::vector<Candidate>& found = found_[static_cast<std::size_t>(kind) * g.directions + d];
       found.clear();
       if ((kind == 0 && !g.flat) || (kind == 1 && !g.chip)) continue;
-      std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
-      std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
+      restart(sc);
       int last_win[2] = {-1, -1};
-      bool last_lost = false;  // the slower ball had no pass (lean only)
+      bool last_lost = false;  // the slower ball had no pass
+      // Speeds in increasing order: the pointers carry over unless this ball is later somewhere.
       for (int j = 0; j < g.speeds; ++j) {
-        const float* tb = &tb_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
-        const double* tbd = &tbd_[static_cast<std::size_t>(kind * g.speeds + j) * (cells_ + 1)];
-        const double s_stop = s_stop_[kind * g.speeds + j];
-        const int k_end = std::min(kd, static_cast<int>(std::ceil(std::min(s_stop, s_exit) / kCell)));
-        if (!carry_[kind * g.speeds + j]) {
-          std::fill(sc.ptr.begin(), sc.ptr.end(), 0);
-          std::fill(sc.s_late.begin(), sc.s_late.end(), 0.0);
-        }
-        double best[2] = {detail::kNever, detail::kNever};
-        int best_r[2] = {-1, -1};
-        Vec2 best_p[2];
-        // Without cells: no teammate can intercept (every pointer at the end), no pass and no
-        // opponent to resolve. After a speed without a pass the opponents go first: a teammate
-        // must then beat them by the threshold, which cuts its search short. Opponents are
-        // resolved only up to the teammate's time plus the horizon (later ones change neither the
-        // verdict nor the score: the candidate says none), and only until one comes no later than
-        // the teammates' lower bound plus the threshold (the pass is lost).
-        int first = 0;
-        float mate_floor = kNeverF;  // the first teammate's time is no earlier
-        if (lean) {
-          // (swept until one bound is not never; the other pointers bound too, if less tightly)
-          for (int r = 0; r < n_mates_; ++r) {
-            if (sc.ptr[r] >= k_end) continue;
-            mate_floor = std::min(mate_floor, mate_floor < kNeverF ? tb[sc.ptr[r]] : sweep(sc, r, tb, k_end));
-          }
-          first = last_lost ? 1 : 0;
-        }
-        const bool no_mate = lean && mate_floor >= kNeverF;
-        for (int pass = 0; pass < 2 && !no_mate; ++pass) {
-          const int team = pass == 0 ? first : 1 - first;
-          double lost_at = -1;  // an opponent this early loses the pass (lean only)
-          if (lean && team == 1) {
-            if (pass == 0) {
-              lost_at = double(mate_floor) - kSlack + in.margin_threshold;
-            } else {
-              if (best_r[0] < 0) break;
-              best[1] = best[0] + opp_horizon;
-              lost_at = best[0] + in.margin_threshold;
-            }
-          } else if (lean && pass == 1 && best_r[1] >= 0) {
-            best[0] = best[1] - in.margin_threshold;
-          }
-          const auto try_robot = [&](int r) {
-            // An opponent surely early enough to lose the pass needs no refining.
-            if (lost_at >= 0) {
-              const double early =
-                  early_at(sc, r, tbd, k_end,
-                           kind == 0 ? nullptr : &touch_[team][static_cast<std::size_t>(j) * (cells_ + 1)],
-                           std::min(lost_at, in.t_max));
-              if (early <= lost_at) {
-                best[team] = early;
-                best_r[team] = r;
-                return;
-              }
-            }
-            Vec2 at;
-            double t;
-            if (kind == 0) {
-              const LineBall<FlatBall> ball{&flat_[j], o, u};
-              t = refine(in, ball, flat_[j], tb, tbd, k_end, r, sc, defense, ndef, nullptr, s_exit, s_stop, best[team], at);
-            } else {
-              const LineBall<ChipBall> ball{&chip_[j], o, u};
-              const std::size_t at_j = static_cast<std::size_t>(j) * (cells_ + 1);
-              const ChipCells cc{&low_[team][j], &touch_[team][at_j], &landing_cells_[at_j]};
-              t = refine(in, ball, chip_[j], tb, tbd, k_end, r, sc, defense, ndef, &cc, s_exit, s_stop, best[team], at);
-            }
-            if (t < best[team]) {
-              best[team] = t;
-              best_r[team] = r;
-              best_p[team] = at;
-            }
-          };
-          // The slower ball's winner first (usually the winner again): its time cuts the others short.
-          const int lw = last_win[team];
-          if (lw >= 0 && sweep(sc, lw, tb, k_end) < best[team]) try_robot(lw);
-          if (best[team] <= lost_at) break;
-          // The others: the ball's time at a robot's pointer bounds its interception from below,
-          // so a robot whose bound at its pointer cannot beat the best is left as it is (its
-          // pointer waits, valid for faster balls); the rest are swept first.
-          int cand = 0;
-          for (int r = team == 0 ? 0 : n_mates_, r_end = team == 0 ? n_mates_ : n; r < r_end; ++r) {
-            if (r == lw || sc.ptr[r] >= k_end || tb[sc.ptr[r]] >= best[team]) continue;
-            const float lbt = sweep(sc, r, tb, k_end);
-            if (lbt < best[team]) {
-              sc.lbt[r] = lbt;
-              sc.cand[cand++] = r;
-            }
-          }
-          // Then in the order of their bounds, each cutting the rest short.
-          while (cand > 0) {
-            int at = 0;
-            for (int q = 1; q < cand; ++q)
-              if (sc.lbt[sc.cand[q]] < sc.lbt[sc.cand[at]]) at = q;
-            const int r = sc.cand[at];
-            sc.cand[at] = sc.cand[--cand];
-            if (sc.lbt[r] < best[team]) try_robot(r);
-            if (best[team] <= lost_at) break;
-          }
-          if (best[team] <= lost_at) break;
-        }
-        last_win[0] = best_r[0];
-        last_win[1] = best_r[1];
+        if (!carry_[kind * g.speeds + j]) restart(sc);
+        const Firsts f = kind == 0 ? firsts(in, line, make_ray(line, 0, j, flat_[j]), last_win, last_lost, sc)
+                                   : firsts(in, line, make_ray(line, 1, j, chip_[j]), last_win, last_lost, sc);
+        last_win[0] = f.r[0];
+        last_win[1] = f.r[1];
+        // Step 5: the verdict; a feasible cell's candidate, collected in order.
         Candidate c;
         Cell scratch_cell;
         const Kind kk = static_cast<Kind>(kind);
-        const int mate_id = best_r[0] >= 0 ? robots_[best_r[0]].id : -1;
-        const double opp_t = best_r[1] >= 0 ? best[1] : detail::kNever;  // (best[1] may be a cutoff)
-        last_lost = !detail::finish_cell(in, kk, d, j, mate_id, best[0], best_p[0], opp_t,
+        const int mate_id = f.r[0] >= 0 ? robots_[f.r[0]].id : -1;
+        const double opp_t = f.r[1] >= 0 ? f.t[1] : kNever;  // (f.t[1] may be a cut)
+        last_lost = !detail::finish_cell(in, kk, d, j, mate_id, f.t[0], f.p[0], opp_t,
                                          in.want_cells ? out.cells[out.cell_index(kk, d, j, g)] : scratch_cell, c);
         if (!last_lost) found.push_back(c);
       }
