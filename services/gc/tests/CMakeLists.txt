@@ -1,4 +1,6 @@
 tiki_test(gc_match_test SOURCES match_test.cpp LIBS tiki::gc)
+# The loop around the match (packets, teleports and answers, health, summary) with the test's clock.
+tiki_test(gc_game_controller_test SOURCES game_controller_test.cpp LIBS tiki::gc)
 
 # End to end: the real binary as a child; DDS and UDP inside the test's private network namespace.
 tiki_test(gc_e2e_test NETNS TIMEOUT 120 SOURCES gc_e2e_test.cpp LIBS tiki::gc tiki::common)

@@ -1,0 +1,102 @@
+// tiki-gc's loop around the Match: sim/truth in, Referee packets out at their rate and at once on a
+// change, the teleports the match asks for sent to the simulator and their answers watched, the
+// health of both inputs, and the summary at the end. No sockets, DDS or clock of its own: the caller
+// hands samples and datagrams in and sends the bytes that come out.
+#pragma once
+
+#include <netinet/in.h>
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "tiki/common/bad_input.hpp"
+#include "tiki/common/clock.hpp"
+#include "tiki/common/physics.hpp"
+#include "tiki/common/udp.hpp"
+#include "tiki/gc/match.hpp"
+#include "tiki/idl/topics.hpp"
+
+namespace tiki::gc {
+
+// Where the packets go (the defaults stay on loopback).
+struct NetworkSettings {
+  std::string group = "224.5.23.1";  // the Referee packets' multicast group
+  int port = 10003;
+  std::string interface = "lo";
+  std::string sim_address = "127.0.0.1";
+  int sim_control_port = 10300;
+  std::string bind_address = "127.0.0.1";  // of the socket that talks to the simulator
+  // Both throw ConfigError when the port is out of range.
+  Endpoint referee_to() const;
+  Endpoint sim_to() const;
+};
+
+struct ControllerSettings {
+  Settings match;  // its ball_radius comes from the physics file, first_kickoff from below
+  std::string first_kickoff = name_of(Settings{}.first_kickoff);  // blue or yellow
+  double rate_hz = 10.0;          // Referee packets per second
+  double truth_timeout_s = 1.0;   // no sim/truth for this long: degraded
+  double duration_s = 0.0;        // stop after this long; 0: run until stopped
+  std::string summary_path;       // the summary (JSON) is written here at the end; empty: not
+};
+
+// blue or yellow; throws ConfigError naming the parameter otherwise.
+Team team_named(const std::string& text, const char* parameter);
+
+// The two clocks: wall (the match and its packets) and steady (timeouts; never jumps).
+struct Clock {
+  std::function<double()> wall = now_s;
+  std::function<double()> steady = steady_s;
+};
+
+class GameController {
+ public:
+  struct Outputs {
+    std::function<void(std::span<const std::uint8_t>)> referee;    // one Referee packet
+    std::function<void(std::span<const std::uint8_t>)> simulator;  // one SimulatorCommand
+  };
+  // sim_name: the simulator's control address, for logs. Throws ConfigError (or
+  // std::invalid_argument from the Match) on settings it cannot run with.
+  GameController(const ControllerSettings& settings, const Physics& physics, std::string sim_name,
+                 Outputs outputs, Clock clock = {});
+
+  void on_truth(const tiki_msg_SimTruth& sample);
+  void on_sim_response(std::span<const std::uint8_t> bytes, const sockaddr_in& from);
+  // The match's timed steps (every 10 ms, whether truth comes or not).
+  void update();
+  // The Referee packet of now (every 1/rate_hz s, besides those sent at once on a change).
+  void send_referee();
+  // Once a second: what is wrong ("" when nothing is); warns once when the simulator stopped
+  // answering teleports.
+  std::string check_health();
+  // The end of the run: the summary, written to summary_path when one is set, and logged.
+  void finish();
+
+  const Match& match() const { return match_; }
+  std::uint64_t teleports_sent() const { return teleports_sent_; }
+  std::uint64_t answers() const { return answers_; }
+
+  static constexpr double kUpdatePeriodS = 0.01;
+  static constexpr double kHealthPeriodS = 1.0;
+  // A teleport unanswered this long: the simulator's control port is silent.
+  static constexpr double kAnswerTimeoutS = 1.0;
+
+ private:
+  void flush();
+
+  const ControllerSettings& settings_;
+  std::string sim_name_;
+  Outputs out_;
+  Clock clock_;
+  Match match_;
+  BadInput bad_truth_{"gc sim/truth"};
+  BadInput bad_control_;
+  std::uint64_t teleports_sent_ = 0, answers_ = 0;
+  double unanswered_since_ = -1;  // steady s of the oldest unanswered teleport
+  bool warned_silent_ = false;
+  double last_truth_ = -1;        // steady s
+};
+
+}  // namespace tiki::gc

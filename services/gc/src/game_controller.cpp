@@ -1,0 +1,142 @@
+#include "tiki/gc/game_controller.hpp"
+
+#include <fstream>
+
+#include <spdlog/spdlog.h>
+
+#include "ssl_simulation_control.pb.h"
+#include "tiki/common/config.hpp"
+#include "tiki/gc/truth.hpp"
+
+namespace tiki::gc {
+
+namespace {
+
+std::uint16_t port_of(int v, const char* name) {
+  if (v <= 0 || v > 65535) throw ConfigError(std::string(name) + " must be 1..65535");
+  return static_cast<std::uint16_t>(v);
+}
+
+template <class Message>
+std::vector<std::uint8_t> bytes_of(const Message& m) {
+  const std::string s = m.SerializeAsString();
+  return {s.begin(), s.end()};
+}
+
+Settings match_settings(const ControllerSettings& s, const Physics& physics) {
+  if (!(s.rate_hz > 0) || s.duration_s < 0 || !(s.truth_timeout_s > 0)) {
+    throw ConfigError("rate_hz and truth_timeout_s must be > 0, duration >= 0");
+  }
+  Settings m = s.match;
+  m.first_kickoff = team_named(s.first_kickoff, "first_kickoff");
+  m.ball_radius = physics.ball.radius;
+  return m;
+}
+
+}  // namespace
+
+Endpoint NetworkSettings::referee_to() const { return {group, port_of(port, "port")}; }
+Endpoint NetworkSettings::sim_to() const {
+  return {sim_address, port_of(sim_control_port, "sim_control_port")};
+}
+
+Team team_named(const std::string& text, const char* parameter) {
+  if (text == "blue") return Team::Blue;
+  if (text == "yellow") return Team::Yellow;
+  throw ConfigError(std::string(parameter) + " must be blue or yellow, not '" + text + "'");
+}
+
+GameController::GameController(const ControllerSettings& settings, const Physics& physics,
+                               std::string sim_name, Outputs outputs, Clock clock)
+    : settings_(settings),
+      sim_name_(std::move(sim_name)),
+      out_(std::move(outputs)),
+      clock_(std::move(clock)),
+      match_(match_settings(settings, physics), clock_.wall()),
+      bad_control_("gc simulator " + sim_name_) {}
+
+void GameController::on_truth(const tiki_msg_SimTruth& sample) {
+  std::string why;
+  auto t = truth_from(sample, &why);
+  if (!t) {
+    bad_truth_.drop("non-finite truth", why);
+    return;
+  }
+  match_.on_truth(*t, clock_.wall());
+  last_truth_ = clock_.steady();
+  flush();
+}
+
+void GameController::on_sim_response(std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
+  ssl::SimulatorResponse r;
+  if (!r.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    bad_control_.drop("unparsable response",
+                      std::to_string(bytes.size()) + " bytes from " + Endpoint::from(from).str());
+    return;
+  }
+  ++answers_;
+  unanswered_since_ = answers_ >= teleports_sent_ ? -1 : clock_.steady();
+  if (warned_silent_) spdlog::info("simulator control answers again");
+  warned_silent_ = false;
+  for (const auto& e : r.errors()) {
+    spdlog::warn("simulator refused a teleport: {} {}", e.code(), e.message());
+  }
+}
+
+void GameController::update() {
+  match_.update(clock_.wall());
+  flush();
+}
+
+void GameController::send_referee() {
+  if (out_.referee) out_.referee(bytes_of(match_.referee(clock_.wall())));
+}
+
+// After every input: the teleports the match asked for, and a packet at once on a change.
+void GameController::flush() {
+  for (const auto& tp : match_.take_teleports()) {
+    ssl::SimulatorCommand cmd;
+    auto* b = cmd.mutable_control()->mutable_teleport_ball();
+    b->set_x(static_cast<float>(tp.pos.x));
+    b->set_y(static_cast<float>(tp.pos.y));
+    b->set_z(0.0F);
+    b->set_vx(0.0F);
+    b->set_vy(0.0F);
+    b->set_vz(0.0F);
+    if (out_.simulator) out_.simulator(bytes_of(cmd));
+    ++teleports_sent_;
+    if (unanswered_since_ < 0) unanswered_since_ = clock_.steady();
+    spdlog::debug("teleport ball to ({:.2f}, {:.2f})", tp.pos.x, tp.pos.y);
+  }
+  if (match_.take_changed()) send_referee();
+}
+
+std::string GameController::check_health() {
+  const double now = clock_.steady();
+  if (!warned_silent_ && unanswered_since_ >= 0 && now - unanswered_since_ > kAnswerTimeoutS) {
+    spdlog::warn("simulator control at {}: no answer to {} of {} teleports", sim_name_,
+                 teleports_sent_ - answers_, teleports_sent_);
+    warned_silent_ = true;
+  }
+  if (last_truth_ < 0 || now - last_truth_ > settings_.truth_timeout_s) return "no sim/truth";
+  return "";
+}
+
+void GameController::finish() {
+  const auto summary = match_.summary(clock_.wall());
+  std::string written = "not written (no --summary)";
+  if (!settings_.summary_path.empty()) {
+    std::ofstream out(settings_.summary_path);
+    out << summary.dump(2) << "\n";
+    written = out ? "written to " + settings_.summary_path
+                  : "NOT written: cannot write " + settings_.summary_path;
+  }
+  spdlog::info("match summary: blue {} : {} yellow, {} kicks, {} passes, possession blue {:.0f}%, "
+               "{:.1f} s, {}; {}",
+               summary["score"]["blue"].get<int>(), summary["score"]["yellow"].get<int>(),
+               summary["kicks"].get<int>(), summary["passes"].get<int>(),
+               summary["possession"]["blue"].get<double>() * 100.0,
+               summary["run_time_s"].get<double>(), summary["stage"].get<std::string>(), written);
+}
+
+}  // namespace tiki::gc
