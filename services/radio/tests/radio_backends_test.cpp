@@ -106,14 +106,15 @@ TEST(SerialBackend, RobotFaultsComeBackAsErrorsAndBadFramesAreRefused) {
   EXPECT_TRUE(none.feedback.empty());
 }
 
-TEST(SerialBackend, SixteenRobotsGoThreeToAFrameWithRisingSequence) {
+TEST(SerialBackend, AFullTeamGoesThreeToAFrameWithRisingSequence) {
+  constexpr int kTeam = tiki::model::kMaxRobotsPerTeam;
   CommandTable table(test::kLimits);
-  for (std::uint8_t id = 0; id < 16; ++id) {
+  for (std::uint8_t id = 0; id < kTeam; ++id) {
     ASSERT_FALSE(table.accept(command(id, 0.1 * id, -0.05 * id, 0.2 * id), 1.0).rejected);
   }
   const SerialBackend serial;
   const auto frames = frames_of(serial.encode(table.tick(1.01).robots));
-  ASSERT_EQ(frames.size(), 6u);  // 16 robots: 5 full frames and one with one robot
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>((kTeam + 2) / 3));  // the last one may be short
   std::set<int> ids;
   for (std::size_t i = 0; i < frames.size(); ++i) {
     EXPECT_EQ(frames[i].sequence, i);
@@ -128,10 +129,10 @@ TEST(SerialBackend, SixteenRobotsGoThreeToAFrameWithRisingSequence) {
       EXPECT_FALSE(c.stop);
     }
   }
-  EXPECT_EQ(frames.back().count, 1);
-  EXPECT_EQ(ids.size(), 16u);
+  EXPECT_EQ(frames.back().count, kTeam % 3 == 0 ? 3 : kTeam % 3);
+  EXPECT_EQ(ids.size(), static_cast<std::size_t>(kTeam));
   // The next tick goes on counting.
-  EXPECT_EQ(frames_of(serial.encode(table.tick(1.02).robots)).front().sequence, 6);
+  EXPECT_EQ(frames_of(serial.encode(table.tick(1.02).robots)).front().sequence, frames.size());
 }
 
 TEST(SerialBackend, KickGoesOutOnceAndStaleRobotsGetAStop) {

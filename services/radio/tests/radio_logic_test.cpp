@@ -242,7 +242,7 @@ TEST(Validation, OutOfRangeValuesAreDroppedByKind) {
   std::memcpy(&odd.kick_kind, &seven, sizeof odd.kick_kind);
   auto drib = command(1);
   drib.dribbler = 1.2;
-  auto id = command(16);
+  auto id = command(kMaxRobotId + 1);
   for (const Case& k : {Case{fast, "speed_over_limit"}, Case{spin, "angular_over_limit"},
                         Case{hard, "kick_out_of_range"}, Case{backwards, "kick_out_of_range"},
                         Case{odd, "bad_kick_kind"}, Case{drib, "dribbler_out_of_range"},
@@ -257,7 +257,7 @@ TEST(Validation, OutOfRangeValuesAreDroppedByKind) {
 
 TEST(Validation, LimitsThemselvesAreAllowedAndConfigurable) {
   Limits limits = test::kLimits;
-  EXPECT_FALSE(validate(command(15, 4.0, 0.0, 10.0), limits));
+  EXPECT_FALSE(validate(command(kMaxRobotId, 4.0, 0.0, 10.0), limits));
   EXPECT_FALSE(validate(kick(0, tiki_msg_KICK_CHIP, 6.5), limits));
   limits.max_speed_mps = 2.0;
   EXPECT_TRUE(validate(command(1, 2.1, 0.0), limits));
@@ -363,7 +363,7 @@ TEST(SimBackend, FeedbackForTheOtherTeamOrABadIdIsDropped) {
   f->mutable_id()->set_id(3);
   f->mutable_id()->set_team(tiki::ssl::YELLOW);
   auto* g = response.add_feedback();
-  g->mutable_id()->set_id(16);
+  g->mutable_id()->set_id(kMaxRobotId + 1);
   auto* h = response.add_feedback();
   h->mutable_id()->set_team(tiki::ssl::BLUE);  // no number
   Reply reply;

@@ -508,12 +508,12 @@ TEST_F(GrSim, InvalidReplacementsAreCountedAndChangeNothing) {
   add(std::numeric_limits<double>::quiet_NaN(), 0, 1);
   add(0.0, std::numeric_limits<double>::infinity(), 1);
   add(-9.0, 0, 1);
-  add(0.0, 0, 16);
+  add(0.0, 0, kMaxRobotsPerTeam);
   protocol.grsim_packet(bytes_of(g));
   EXPECT_EQ(bad.count("invalid teleport"), 5u);
   EXPECT_EQ(world.ball().pos.x, ball_before.x);
   EXPECT_EQ(world.find(Team::Blue, 1)->pos.x, robot_before.x);
-  EXPECT_EQ(world.find(Team::Blue, 16), nullptr);
+  EXPECT_EQ(world.find(Team::Blue, kMaxRobotsPerTeam), nullptr);
 }
 
 TEST_F(GrSim, CommandLatencyAppliesToBothProtocols) {

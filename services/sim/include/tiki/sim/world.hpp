@@ -25,7 +25,7 @@ namespace tiki::sim {
 enum class Team : std::uint8_t { Blue, Yellow };
 inline const char* team_name(Team t) { return t == Team::Blue ? "blue" : "yellow"; }
 
-using model::kMaxRobotsPerTeam;  // robot ids per team are 0..15
+using model::kMaxRobotsPerTeam;  // robot ids per team are 0..kMaxRobotsPerTeam-1
 
 // The game's 2-D vector (model/), so the sim's physics share types with the searches.
 using Vec2 = model::Vec2;
