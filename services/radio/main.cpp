@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   cfg.bind("grsim_port", l.grsim_port, "UDP port", "grSim's legacy command port");
   cfg.bind("bind_address", l.bind_address, "IPv4", "local address the packets leave from (any free port)");
   cfg.bind("serial_device", l.serial_device, "path", "the radio dongle's serial device");
-  cfg.bind("serial_baud", l.serial_baud, "baud", "the serial line's speed (USB dongles ignore it)");
+  cfg.bind("serial_baud", l.serial_baud, "baud",
+           "the serial line's speed (USB dongles ignore it); a full team at 100 Hz needs about 205 kbaud");
   cfg.bind("serial_retry_s", l.serial_retry_s, "s",
            "a dongle that cannot be opened or went away is tried again after this long");
   cfg.bind("rate_hz", s.rate_hz, "Hz", "how often every robot's command is sent");
@@ -42,9 +43,10 @@ int main(int argc, char** argv) {
            "briefly ask more than a robot can do; the robot clips it)", true);
   cfg.bind("max_angular_radps", s.max_angular_radps, "rad/s",
            "commands turning faster than this are dropped", true);
-  cfg.bind("chip_angle_deg", s.chip_angle_deg, "deg", "kick angle sent for a chip kick", true);
+  cfg.bind("chip_angle_deg", s.chip_angle_deg, "deg",
+           "kick angle sent for a chip kick (flat kicks send 0; sim and grsim)", true);
   cfg.bind("max_dribbler_rpm", s.max_dribbler_rpm, "rpm",
-           "dribbler speed sent for dribbler 1.0 (scaled linearly)", true);
+           "dribbler speed sent for dribbler 1.0 (scaled linearly; sim only)", true);
   cfg.bind("charge_kickers", s.charge_kickers, "-",
            "robots with a fresh command may charge their kickers (serial)", true);
   cfg.bind("charge_in_halt", s.charge_in_halt, "-", "and may go on charging during HALT (serial)", true);

@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
 
   cfg.bind("division", s.division, "-", "field size: A (12 x 9 m) or B (9 x 6 m)");
   cfg.bind("robots_per_team", w.robots_per_team, "-",
-           "robots of each team at the start (0.." + std::to_string(model::kMaxRobotsPerTeam) + ")");
+           "robots of each team at the start (0.." + std::to_string(model::kMaxRobotsPerTeam) +
+               "), ids 0..N-1");
   cfg.bind("blue_on_positive_half", w.blue_on_positive_half, "-",
            "blue starts on (and defends) the +x half; false: the -x half");
   cfg.bind("step_hz", w.step_hz, "Hz", "physics steps per simulated second");
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
   cfg.bind("yellow_port", net.yellow_port, "-", "yellow robot control (RobotControl)");
   cfg.bind("grsim_port", net.grsim_port, "-", "grSim's legacy commands and replacement (grSim_Packet)");
   cfg.bind("vision_address", net.vision_address, "IPv4", "vision multicast group");
-  cfg.bind("vision_port", net.vision_port, "-", "vision multicast port");
+  cfg.bind("vision_port", net.vision_port, "-", "vision multicast port (simulators use 10020)");
   cfg.bind("vision_interface", net.vision_interface, "-", "interface vision is sent on");
 
   return run_service(cfg, argc, argv, [&](Service& svc) {
