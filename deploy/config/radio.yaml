@@ -14,10 +14,9 @@ serial_baud: 460800  # baud: the serial line's speed (USB dongles ignore it); a 
 serial_retry_s: 1  # s: a dongle that cannot be opened or went away is tried again after this long
 rate_hz: 100  # Hz: how often every robot's command is sent
 command_timeout_s: 0.1  # s: a robot whose newest command is older than this is sent a stop (live)
-# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters: commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped
+# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters: commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped; a chip is sent at ours.chip_elevation
 speed_margin_mps: 1  # m/s: commands up to this much faster than the robots' top speed still pass (a controller may briefly ask more than a robot can do; the robot clips it) (live)
 max_angular_radps: 10  # rad/s: commands turning faster than this are dropped (live)
-chip_angle_deg: 45  # deg: kick angle sent for a chip kick (flat kicks send 0; sim and grsim) (live)
 max_dribbler_rpm: 10000  # rpm: dribbler speed sent for dribbler 1.0 (scaled linearly; sim only) (live)
 charge_kickers: true  # -: robots with a fresh command may charge their kickers (serial) (live)
 charge_in_halt: false  # -: and may go on charging during HALT (serial) (live)

@@ -37,14 +37,13 @@ int main(int argc, char** argv) {
            "a robot whose newest command is older than this is sent a stop", true);
   cfg.bind("physics", physics, "path",
            "the shared physics parameters: commands faster than the robots' top speed "
-           "(ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped");
+           "(ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped; "
+           "a chip is sent at ours.chip_elevation");
   cfg.bind("speed_margin_mps", s.speed_margin_mps, "m/s",
            "commands up to this much faster than the robots' top speed still pass (a controller may "
            "briefly ask more than a robot can do; the robot clips it)", true);
   cfg.bind("max_angular_radps", s.max_angular_radps, "rad/s",
            "commands turning faster than this are dropped", true);
-  cfg.bind("chip_angle_deg", s.chip_angle_deg, "deg",
-           "kick angle sent for a chip kick (flat kicks send 0; sim and grsim)", true);
   cfg.bind("max_dribbler_rpm", s.max_dribbler_rpm, "rpm",
            "dribbler speed sent for dribbler 1.0 (scaled linearly; sim only)", true);
   cfg.bind("charge_kickers", s.charge_kickers, "-",

@@ -11,6 +11,9 @@
 
 namespace tiki {
 
+static_assert(tiki_msg_MAX_ROBOTS_PER_TEAM == model::kMaxRobotsPerTeam,
+              "the DDS types (common.idl) and model/ must bound a team alike");
+
 namespace {
 
 // Every parameter of the file, declared once: name, where it lives, unit, meaning. The shipped

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -33,6 +34,7 @@ Radio::Radio(const Settings& settings, const Physics& physics, Link& link, Outpu
     : settings_(settings),
       robot_max_speed_mps_(physics.ours.max_speed),
       ball_max_speed_mps_(physics.ball.max_speed),
+      chip_angle_deg_(physics.ours.chip_elevation * 180.0 / std::numbers::pi),
       link_(link),
       out_(std::move(outputs)),
       clock_(std::move(clock)),
@@ -59,9 +61,9 @@ void Radio::apply_settings() {
   table_.set_limits(limits());
   table_.set_charging(settings_.charge_kickers, settings_.charge_in_halt);
   if (auto* sim = dynamic_cast<SimBackend*>(backend_.get())) {
-    sim->set_options({team_, settings_.chip_angle_deg, settings_.max_dribbler_rpm});
+    sim->set_options({team_, chip_angle_deg_, settings_.max_dribbler_rpm});
   } else if (auto* grsim = dynamic_cast<GrSimBackend*>(backend_.get())) {
-    grsim->set_options({team_, settings_.chip_angle_deg, 0.0});
+    grsim->set_options({team_, chip_angle_deg_, 0.0});
   }
 }
 

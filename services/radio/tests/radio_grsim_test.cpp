@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grSim_Packet.pb.h"
+#include "files.hpp"
 #include "proc.hpp"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/dds.hpp"
@@ -75,7 +76,9 @@ TEST(RadioGrSim, CommandsInGrSimUnitsAtTheRateAndStopsOnSilence) {
     c.kick_speed = 0;
     t_last = steady_s();
   });
-  test::Proc radio({TIKI_RADIO_BIN, "--backend=grsim", "--our_color=yellow", "--chip_angle_deg=30"});
+  // Our robots chip at 30 degrees (the physics file's ours.chip_elevation).
+  const std::string physics = test::write_temp_file("ours:\n  chip_elevation: 0.5235987755982988\n");
+  test::Proc radio({TIKI_RADIO_BIN, "--backend=grsim", "--our_color=yellow", "--physics=" + physics});
 
   ASSERT_TRUE(loop.run_until([&] { return !packets.empty(); }, 15)) << "nothing on 20011";
   const auto* r = packets.front().robot(4);

@@ -171,7 +171,6 @@ TEST(Radio, LiveSettingsApplyAtTheirNextUse) {
   rig.radio->on_command(command(1, 2.8));  // within the default bound, 2.0 + 1.0
   rig.settings.speed_margin_mps = 0.5;     // as a live update writes it
   rig.radio->on_command(command(2, 2.8));  // over 2.0 + 0.5
-  rig.settings.chip_angle_deg = 30.0;
   auto chip = command(1, 1.0);
   chip.kick_kind = tiki_msg_KICK_CHIP;
   chip.kick_speed = 3.0;
@@ -179,7 +178,7 @@ TEST(Radio, LiveSettingsApplyAtTheirNextUse) {
   rig.radio->tick();
   ASSERT_NE(rig.last(1), nullptr);
   EXPECT_EQ(rig.last(2), nullptr);
-  EXPECT_FLOAT_EQ(rig.last(1)->kick_angle(), 30.0F);
+  EXPECT_FLOAT_EQ(rig.last(1)->kick_angle(), 45.0F);  // the physics file's ours.chip_elevation
 }
 
 TEST(Radio, RepliesFromThePeerBecomeFeedbackOthersAreBadInput) {

@@ -28,7 +28,7 @@ void fill_team(const ssl::Referee::TeamInfo& t, tiki_msg_TeamInfo& out) {
   out.red_cards = t.red_cards();
   out.yellow_cards = t.yellow_cards();
   for (auto us : t.yellow_card_times()) {
-    if (view(out.yellow_card_times_left).size() < 16) push(out.yellow_card_times_left, us * kUs);
+    if (view(out.yellow_card_times_left).size() < tiki_msg_MAX_ROBOTS_PER_TEAM) push(out.yellow_card_times_left, us * kUs);
   }
   out.timeouts_left = t.timeouts();
   out.timeout_time_left = t.timeout_time() * kUs;
@@ -152,7 +152,7 @@ std::optional<RefereeSample> Decoder::decode(std::span<const std::uint8_t> bytes
     }
   }
   for (const auto& e : r.game_events()) {
-    if (view(s->game_events).size() >= 16) break;
+    if (view(s->game_events).size() >= tiki_msg_MAX_GAME_EVENTS) break;
     push(s->game_events, event_info(e));
   }
   set_str(s->source, source);

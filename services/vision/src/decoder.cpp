@@ -62,7 +62,7 @@ GeometrySample convert_geometry(const ssl::SSL_GeometryData& g, double t_receive
     line.p1 = {l.p1().x() * kMm, l.p1().y() * kMm};
     line.p2 = {l.p2().x() * kMm, l.p2().y() * kMm};
     line.thickness = l.thickness() * kMm;
-    if (view(out->lines).size() < 64) push(out->lines, line);
+    if (view(out->lines).size() < tiki_msg_MAX_FIELD_LINES) push(out->lines, line);
   }
   for (const auto& a : f.field_arcs()) {
     tiki_msg_FieldArc arc{};
@@ -72,7 +72,7 @@ GeometrySample convert_geometry(const ssl::SSL_GeometryData& g, double t_receive
     arc.a1 = a.a1();
     arc.a2 = a.a2();
     arc.thickness = a.thickness() * kMm;
-    if (view(out->arcs).size() < 16) push(out->arcs, arc);
+    if (view(out->arcs).size() < tiki_msg_MAX_FIELD_ARCS) push(out->arcs, arc);
     if (!f.has_center_circle_radius() && a.name() == "CenterCircle") {
       out->center_circle_radius = arc.radius;
     }
@@ -116,7 +116,7 @@ GeometrySample convert_geometry(const ssl::SSL_GeometryData& g, double t_receive
     cam.derived_z = c.derived_camera_world_tz() * kMm;
     cam.pixel_width = c.pixel_image_width();
     cam.pixel_height = c.pixel_image_height();
-    if (view(out->cameras).size() < 16) push(out->cameras, cam);
+    if (view(out->cameras).size() < tiki_msg_MAX_CAMERAS) push(out->cameras, cam);
   }
   if (g.has_models()) {
     auto& bm = out->ball_models;
@@ -193,7 +193,7 @@ Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
       bad_.drop("ball", "NaN or out of range from " + source);
       continue;
     }
-    if (view(f->balls).size() >= 32) {
+    if (view(f->balls).size() >= tiki_msg_MAX_DETECTIONS) {
       bad_.drop("ball", "more than 32 balls in one frame from " + source);
       break;
     }
@@ -230,7 +230,7 @@ Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
         }
         replaced = true;
       }
-      if (replaced || view(seq).size() >= 32) continue;
+      if (replaced || view(seq).size() >= tiki_msg_MAX_DETECTIONS) continue;
       tiki_msg_VisionRobot vr{};
       vr.id = static_cast<std::uint8_t>(r.robot_id());
       vr.confidence = r.confidence();

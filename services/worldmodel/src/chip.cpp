@@ -68,7 +68,8 @@ KickFit fit_kick(const std::vector<Observation>& obs, double t0, Vec2 p0, const 
   fit.speed_xy = v;
   fit.direction = d;
   // Chip: the first flight, seen through each detection's camera (a ball in the air seems further
-  // from the camera, so the seen direction may be off by a lot).
+  // from the camera, so the seen direction may be off by a lot). Its horizontal speed is searched
+  // up to the ball's speed limit, its vertical speed from 0.3 to 5 m/s (a chip up to about 1.3 m).
   double best_c = 0, cd = 0, cv = 0, cz = 0;
   search(
       [&](double dir, double speed, double vz) {
@@ -81,7 +82,7 @@ KickFit fit_kick(const std::vector<Observation>& obs, double t0, Vec2 p0, const 
         }
         return r;
       },
-      dir0, 0.5, 0.3, 6.5, 0.3, 5.0, best_c, cd, cv, cz);
+      dir0, 0.5, 0.3, ball.max_speed, 0.3, 5.0, best_c, cd, cv, cz);
   fit.rms_chip = std::sqrt(best_c / n);
   // Only the flight explains it: the ground fit is off by more than the noise allows.
   if (fit.rms_ground > 3 * sigma && fit.rms_chip < 0.5 * fit.rms_ground) {

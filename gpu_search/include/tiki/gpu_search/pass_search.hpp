@@ -41,10 +41,10 @@ struct Grid {
   double dir_span = 2.0 * std::numbers::pi;      // rad
   int speeds = 64;                               // from speed_min to speed_max, both included
   double speed_min = 1.0;                        // m/s
-  double speed_max = 6.5;                        // m/s
+  double speed_max = model::BallParams{}.max_speed;  // m/s, the rule's limit
   bool flat = true;                              // search flat kicks
   bool chip = true;                              // search chip kicks
-  double chip_elevation = std::numbers::pi / 4;  // rad above the ground
+  double chip_elevation = model::RobotParams{}.chip_elevation;  // rad above the ground
 
   double direction(int d) const { return dir_from + dir_span * d / directions; }
   double speed(int s) const {

@@ -15,8 +15,8 @@ namespace tiki {
 
 class PassMapMerger {
  public:
-  // As many feasible passes as one shard's map holds (pass.idl: sequence<PassCandidate, 256>).
-  static constexpr std::size_t kMaxFeasible = 256;
+  // As many feasible passes as one shard's map holds (pass.idl's MAX_FEASIBLE).
+  static constexpr std::size_t kMaxFeasible = tiki_msg_MAX_FEASIBLE;
 
   // Takes one shard's map; shards of older frames than the newest seen are dropped.
   void add(const tiki_msg_PassMap& m);

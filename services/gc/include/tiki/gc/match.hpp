@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ssl_gc_referee_message.pb.h"
+#include "tiki/model/ball.hpp"
 #include "tiki/model/field.hpp"
 #include "tiki/model/vec2.hpp"
 
@@ -63,7 +64,7 @@ struct Settings {
   int placement_attempts = 5;          // re-sends before the restart goes ahead anyway
   double stop_speed_max = 1.5;         // m/s, robot speed limit in STOP
   double stop_grace_s = 2.0;           // s after STOP before the limit is checked
-  double kick_speed_max = 6.5;         // m/s, ball speed limit
+  double kick_speed_max = model::BallParams{}.max_speed;  // m/s, the rule's ball speed limit
   std::string blue_name = "tiki blue", yellow_name = "tiki yellow";
   int blue_goalkeeper = 0, yellow_goalkeeper = 0;
   int max_allowed_bots = 11;

@@ -31,6 +31,6 @@ bool make_input(const tiki_msg_WorldState& world, int our_goalie, int their_goal
 
 // The pass/map of one shard: the bests and the max_feasible best feasible candidates.
 PassMapSample to_pass_map(const gpu_search::PassSearchResult& r, const tiki_msg_WorldState& world,
-                          Shard shard, const std::string& backend, std::size_t max_feasible = 256);
+                          Shard shard, const std::string& backend, std::size_t max_feasible = tiki_msg_MAX_FEASIBLE);
 
 }  // namespace tiki::passsearch

@@ -4,6 +4,9 @@
 // message that idl/proto does not carry, so this backend reads no replies.
 #pragma once
 
+#include <numbers>
+
+#include "tiki/model/robot.hpp"
 #include "tiki/radio/backend.hpp"
 #include "tiki/radio/sim_backend.hpp"
 
@@ -11,7 +14,7 @@ namespace tiki::radio {
 
 struct GrSimOptions {
   Team team = Team::Blue;
-  double chip_angle_deg = 45.0;
+  double chip_angle_deg = model::RobotParams{}.chip_elevation * 180.0 / std::numbers::pi;  // a chip's kick angle
   double dribbler_on_above = 0.0;  // dribbler (0..1) above this turns grSim's spinner on
 };
 

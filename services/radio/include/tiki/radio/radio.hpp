@@ -30,7 +30,6 @@ struct Settings {
   // controller may briefly ask more than a robot can do, and the robot clips it itself.
   double speed_margin_mps = 1.0;
   double max_angular_radps = 10.0;
-  double chip_angle_deg = 45.0;      // kick angle sent for a chip (sim, grsim)
   double max_dribbler_rpm = 10000.0; // dribbler speed sent for dribbler 1.0 (sim)
   bool charge_kickers = true;        // robots with a fresh command may charge (serial)
   bool charge_in_halt = false;       // and may go on charging during HALT (serial)
@@ -56,7 +55,7 @@ class Radio {
  public:
   // settings is read at every use (live parameters write it) and must outlive the Radio, as must
   // link. The command bounds come from physics: ours.max_speed (plus speed_margin_mps) and
-  // ball.max_speed. Throws ConfigError on settings it cannot run with.
+  // ball.max_speed; so does a chip's angle (ours.chip_elevation, for simulators). Throws ConfigError on settings it cannot run with.
   Radio(const Settings& settings, const Physics& physics, Link& link, Outputs outputs,
         Clock clock = {});
   ~Radio();
@@ -88,6 +87,7 @@ class Radio {
   const Settings& settings_;
   double robot_max_speed_mps_;
   double ball_max_speed_mps_;
+  double chip_angle_deg_;
   Link& link_;
   Outputs out_;
   Clock clock_;

@@ -3,6 +3,9 @@
 // kick speed m/s, kick angle in degrees, dribbler in rpm.
 #pragma once
 
+#include <numbers>
+
+#include "tiki/model/robot.hpp"
 #include "tiki/radio/backend.hpp"
 
 namespace tiki::radio {
@@ -11,7 +14,7 @@ enum class Team : std::uint8_t { Blue, Yellow };
 
 struct SimOptions {
   Team team = Team::Blue;
-  double chip_angle_deg = 45.0;     // kick angle of a chip kick
+  double chip_angle_deg = model::RobotParams{}.chip_elevation * 180.0 / std::numbers::pi;  // a chip's kick angle
   double max_dribbler_rpm = 10000;  // dribbler 1.0
 };
 
