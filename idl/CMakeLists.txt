@@ -12,7 +12,8 @@ add_library(tiki::idl ALIAS tiki_idl)
 
 # --- League wire protocols -------------------------------------------------------------------------
 file(GLOB TIKI_PROTO_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/proto/*.proto)
-add_library(tiki_proto STATIC ${TIKI_PROTO_FILES})
+# src/sim_replies.cpp: reading a simulator's replies in the deployed and the league's form.
+add_library(tiki_proto STATIC ${TIKI_PROTO_FILES} src/sim_replies.cpp)
 # APPEND_PATH: protoc's root is proto/ itself, so the files are named as they import each other
 # ("ssl_gc_common.proto", not "proto/ssl_gc_common.proto") and the headers land in proto/ directly.
 # protoc writes into this folder but does not make it (Ninja makes it; Make does not).
@@ -20,7 +21,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/proto)
 protobuf_generate(TARGET tiki_proto LANGUAGE cpp APPEND_PATH
   IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/proto
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/proto)
-target_include_directories(tiki_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/proto)
+target_include_directories(tiki_proto PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/proto
+                           ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tiki_proto PUBLIC protobuf::libprotobuf)
 add_library(tiki::proto ALIAS tiki_proto)
 

@@ -23,10 +23,12 @@
 #include "grSim_Packet.pb.h"
 #include "ssl_gc_referee_message.pb.h"
 #include "ssl_simulation_control.pb.h"
+#include "ssl_simulation_deployed.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
 #include "ssl_simulation_synchronous.pb.h"
 #include "ssl_vision_wrapper.pb.h"
+#include "tiki/proto/sim_replies.hpp"
 
 namespace {
 
@@ -806,6 +808,111 @@ TEST(Malformed, DetectionMissingRequiredFieldsIsRejected) {
   referee.set_command(tiki::ssl::Referee::HALT);
   tiki::ssl::Referee decoded_referee;
   EXPECT_FALSE(parse(decoded_referee, referee.SerializePartialAsString()));
+}
+
+// ----------------------------------------------------------------------------------------------
+// Simulator replies in both forms: the deployed simulators' real bytes and the league's form
+
+std::vector<std::uint8_t> peer_bytes(const std::string& name) {
+  const std::string s = read_fixture("peers/" + name);
+  return {s.begin(), s.end()};
+}
+
+TEST(SimReplies, GrSimsAndErForcesRobotFeedbackHasItsId) {
+  for (const char* name :
+       {"grsim_robot_control_response.bin", "erforce_robot_control_response.bin"}) {
+    const auto r = tiki::proto::read_robot_control_response(peer_bytes(name));
+    ASSERT_TRUE(r) << name;
+    ASSERT_EQ(r->feedback.size(), 1u) << name;
+    EXPECT_EQ(r->feedback[0].id, 2u);
+    EXPECT_EQ(r->feedback[0].team, tiki::ssl::UNKNOWN);
+    EXPECT_FALSE(r->feedback[0].dribbler_ball_contact);
+    EXPECT_EQ(r->without_id, 0u);
+    EXPECT_TRUE(r->errors.empty());
+  }
+  const auto empty = tiki::proto::read_robot_control_response(
+      peer_bytes("grsim_robot_control_response_unknown_id.bin"));
+  ASSERT_TRUE(empty);
+  EXPECT_TRUE(empty->feedback.empty());
+}
+
+TEST(SimReplies, ErrorMessagesArriveWhole) {
+  const auto g = tiki::proto::read_robot_control_response(
+      peer_bytes("grsim_robot_control_response_error.bin"));
+  ASSERT_TRUE(g);
+  ASSERT_EQ(g->errors.size(), 1u);
+  EXPECT_EQ(g->errors[0].text(), "GRSIM_UNSUPPORTED_MOVE_COMMAND: Unsupported move command");
+  ASSERT_EQ(g->feedback.size(), 1u);
+  EXPECT_EQ(g->feedback[0].id, 2u);
+
+  const auto e = tiki::proto::read_robot_control_response(
+      peer_bytes("erforce_robot_control_response_error.bin"));
+  ASSERT_TRUE(e);
+  ASSERT_EQ(e->errors.size(), 1u);
+  EXPECT_EQ(e->errors[0].code, "VELOCITY_TYPE");
+  EXPECT_EQ(e->errors[0].message,
+            "The received message had a velocity type unsupported by this simulator (Robot :2)");
+  EXPECT_TRUE(e->feedback.empty());
+
+  const auto p =
+      tiki::proto::read_simulator_response(peer_bytes("erforce_simulator_response_error.bin"));
+  ASSERT_TRUE(p);
+  ASSERT_EQ(p->size(), 1u);
+  EXPECT_EQ((*p)[0].text(),
+            "PARTIAL_COORD: Partial coordinates are not implemented yet: position ball");
+  const auto t =
+      tiki::proto::read_simulator_response(peer_bytes("grsim_simulator_response_error.bin"));
+  ASSERT_TRUE(t);
+  ASSERT_EQ(t->size(), 1u);
+  EXPECT_EQ((*t)[0].text(), "GRSIM_UNSUPPORTED_TELEPORT_SAFELY: no message");
+  const auto ok = tiki::proto::read_simulator_response(peer_bytes("grsim_simulator_response.bin"));
+  ASSERT_TRUE(ok);
+  EXPECT_TRUE(ok->empty());
+}
+
+TEST(SimReplies, TheLeaguesCurrentFormIsReadToo) {
+  tiki::ssl::RobotControlResponse league;
+  auto* f = league.add_feedback();
+  f->mutable_id()->set_id(4);
+  f->mutable_id()->set_team(tiki::ssl::YELLOW);
+  f->set_dribbler_ball_contact(true);
+  league.add_feedback()->set_dribbler_ball_contact(true);  // no id at all
+  auto* e = league.add_errors();
+  e->set_code("UNSUPPORTED");
+  e->set_unsupported_capability(tiki::ssl::SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY);
+  e->set_message("wheel velocities");
+  league.add_errors()->set_unsupported_capability(
+      tiki::ssl::SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY);
+  const std::string bytes = league.SerializePartialAsString();
+  const auto r = tiki::proto::read_robot_control_response(
+      {reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()});
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->feedback.size(), 1u);
+  EXPECT_EQ(r->feedback[0].id, 4u);
+  EXPECT_EQ(r->feedback[0].team, tiki::ssl::YELLOW);
+  EXPECT_TRUE(r->feedback[0].dribbler_ball_contact);
+  EXPECT_EQ(r->without_id, 1u);
+  ASSERT_EQ(r->errors.size(), 2u);
+  EXPECT_EQ(r->errors[0].text(), "UNSUPPORTED: wheel velocities");
+  EXPECT_EQ(r->errors[1].text(), "no code: unsupported SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY");
+}
+
+TEST(SimReplies, WhatTikiSendsIsTheDeployedForm) {
+  tiki::ssl::deployed::RobotControlResponse sent;
+  sent.add_feedback()->set_id(2);
+  sent.mutable_feedback(0)->set_dribbler_ball_contact(false);
+  std::string bytes;
+  ASSERT_TRUE(sent.SerializeToString(&bytes));
+  EXPECT_EQ(bytes, read_fixture("peers/grsim_robot_control_response.bin"))
+      << "the same bytes as grSim's and ER-Force's reply";
+  EXPECT_EQ(tiki::ssl::deployed::SimulatorError::kMessageFieldNumber, 2);
+  EXPECT_EQ(tiki::ssl::SimulatorError::kMessageFieldNumber, 3);  // the league's current form
+}
+
+TEST(SimReplies, GarbageIsNeitherForm) {
+  const std::vector<std::uint8_t> garbage(16, 0xff);
+  EXPECT_FALSE(tiki::proto::read_robot_control_response(garbage));
+  EXPECT_FALSE(tiki::proto::read_simulator_response(garbage));
 }
 
 }  // namespace

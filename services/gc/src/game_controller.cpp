@@ -7,6 +7,7 @@
 #include "ssl_simulation_control.pb.h"
 #include "tiki/common/config.hpp"
 #include "tiki/gc/truth.hpp"
+#include "tiki/proto/sim_replies.hpp"
 
 namespace tiki::gc {
 
@@ -68,8 +69,9 @@ void GameController::on_truth(const tiki_msg_SimTruth& sample) {
 }
 
 void GameController::on_sim_response(std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
-  ssl::SimulatorResponse r;
-  if (!r.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+  // Both forms of SimulatorError: the message at 2 (grSim, ER-Force, tiki-sim) or at 3 (league).
+  const auto errors = proto::read_simulator_response(bytes);
+  if (!errors) {
     bad_control_.drop("unparsable response",
                       std::to_string(bytes.size()) + " bytes from " + Endpoint::from(from).str());
     return;
@@ -78,8 +80,11 @@ void GameController::on_sim_response(std::span<const std::uint8_t> bytes, const 
   unanswered_since_ = answers_ >= teleports_sent_ ? -1 : clock_.steady();
   if (warned_silent_) spdlog::info("simulator control answers again");
   warned_silent_ = false;
-  for (const auto& e : r.errors()) {
-    spdlog::warn("simulator refused a teleport: {} {}", e.code(), e.message());
+  for (const auto& e : *errors) {
+    // Once per kind: ER-Force repeats an error every tick until its cause goes away.
+    if (refusals_logged_.size() < 64 && refusals_logged_.insert(e.code).second) {
+      spdlog::warn("simulator refused a teleport: {}", e.text());
+    }
   }
 }
 

@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "ssl_simulation_robot_control.pb.h"
-#include "ssl_simulation_robot_feedback.pb.h"
+#include "tiki/proto/sim_replies.hpp"
 
 namespace tiki::radio {
 
@@ -28,34 +28,29 @@ std::vector<std::uint8_t> SimBackend::encode(std::span<const RobotOutput> robots
 
 bool SimBackend::decode(std::span<const std::uint8_t> bytes, double t_received, Reply& out,
                         std::string& why) const {
-  ssl::RobotControlResponse response;
-  // Partial parse plus our own check: protobuf would log every packet missing a required field.
-  if (!response.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+  // Both forms: the id a plain number (grSim, ER-Force) or the league's RobotId.
+  const auto reply = proto::read_robot_control_response(bytes);
+  if (!reply) {
     why = fmt::format("{} bytes that are no RobotControlResponse", bytes.size());
     return false;
   }
-  if (!response.IsInitialized()) {
-    why = "RobotControlResponse without " + response.InitializationErrorString();
-    return false;
-  }
   const ssl::Team ours = options_.team == Team::Blue ? ssl::BLUE : ssl::YELLOW;
-  for (const auto& fb : response.feedback()) {
-    // A simulator may leave the team out; one that names the other team answers someone else.
-    if (!fb.id().has_id() || fb.id().id() > static_cast<unsigned>(kMaxRobotId) ||
-        (fb.id().has_team() && fb.id().team() != ours && fb.id().team() != ssl::UNKNOWN)) {
+  out.dropped += reply->without_id;
+  for (const auto& fb : reply->feedback) {
+    // The port says whose robots these are; a simulator that names the other team answers
+    // someone else.
+    const bool theirs = fb.team != ours && fb.team != ssl::UNKNOWN;
+    if (fb.id > static_cast<unsigned>(kMaxRobotId) || theirs) {
       out.dropped++;
       continue;
     }
     Feedback f;
-    f.id = static_cast<std::uint8_t>(fb.id().id());
-    f.ball_in_dribbler = fb.dribbler_ball_contact();
+    f.id = static_cast<std::uint8_t>(fb.id);
+    f.ball_in_dribbler = fb.dribbler_ball_contact;
     f.t_received = t_received;
     out.feedback.push_back(f);
   }
-  for (const auto& e : response.errors()) {
-    out.errors.push_back(fmt::format("{}: {}", e.has_code() ? e.code() : "no code",
-                                     e.has_message() ? e.message() : "no message"));
-  }
+  for (const auto& e : reply->errors) out.errors.push_back(e.text());
   return true;
 }
 

@@ -1,4 +1,6 @@
 tiki_test(radio_logic_test SOURCES radio_logic_test.cpp LIBS tiki::radio)
+target_compile_definitions(radio_logic_test PRIVATE
+                           TIKI_PEERS_DIR="${CMAKE_SOURCE_DIR}/idl/tests/fixtures/peers")
 
 # The real tiki-radio as a child process, with the test as the simulator (sockets and DDS: netns).
 tiki_test(radio_e2e_test NETNS SOURCES radio_e2e_test.cpp LIBS tiki::radio tiki::common)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -385,15 +387,67 @@ TEST(SimBackend, MalformedRepliesAreRefused) {
   const std::vector<std::uint8_t> garbage(16, 0xff);
   EXPECT_FALSE(sim.decode(garbage, 1.0, reply, why));
   EXPECT_FALSE(why.empty());
-  // A feedback entry without its required id.
+  // A feedback entry without its required id is dropped (and counted), the rest is used.
   tiki::ssl::RobotControlResponse response;
   response.add_feedback()->set_dribbler_ball_contact(true);
+  response.add_feedback()->mutable_id()->set_id(1);
   std::vector<std::uint8_t> partial(response.ByteSizeLong());
   response.SerializePartialToArray(partial.data(), static_cast<int>(partial.size()));
-  why.clear();
-  EXPECT_FALSE(sim.decode(partial, 1.0, reply, why));
-  EXPECT_NE(why.find("id"), std::string::npos) << why;
-  EXPECT_TRUE(reply.feedback.empty());
+  EXPECT_TRUE(sim.decode(partial, 1.0, reply, why));
+  EXPECT_EQ(reply.dropped, 1u);
+  ASSERT_EQ(reply.feedback.size(), 1u);
+  EXPECT_EQ(reply.feedback[0].id, 1);
+  reply = {};
   // An empty reply is a valid, empty answer.
   EXPECT_TRUE(sim.decode({}, 1.0, reply, why));
+}
+
+namespace {
+
+// The peers' real replies (robot id a plain number, error message at field 2).
+std::vector<std::uint8_t> peer_reply(const std::string& name) {
+  std::ifstream in(std::string(TIKI_PEERS_DIR) + "/" + name, std::ios::binary);
+  EXPECT_TRUE(in.good()) << name;
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST(SimBackend, DecodesGrSimsAndErForcesFeedback) {
+  for (const char* name :
+       {"grsim_robot_control_response.bin", "erforce_robot_control_response.bin"}) {
+    Reply reply;
+    std::string why;
+    ASSERT_TRUE(SimBackend({Team::Blue}).decode(peer_reply(name), 7.0, reply, why)) << why;
+    ASSERT_EQ(reply.feedback.size(), 1u) << name;
+    EXPECT_EQ(reply.feedback[0].id, 2);
+    EXPECT_FALSE(reply.feedback[0].ball_in_dribbler);
+    EXPECT_EQ(reply.dropped, 0u);
+    // The port says the team: the same bytes on the yellow port are yellow robot 2.
+    Reply yellow;
+    ASSERT_TRUE(SimBackend({Team::Yellow}).decode(peer_reply(name), 7.0, yellow, why));
+    EXPECT_EQ(yellow.feedback.size(), 1u);
+  }
+  Reply none;
+  std::string why;
+  EXPECT_TRUE(SimBackend({}).decode(peer_reply("grsim_robot_control_response_unknown_id.bin"), 7.0,
+                                    none, why));
+  EXPECT_TRUE(none.feedback.empty());
+}
+
+TEST(SimBackend, PeerErrorsArriveWhole) {
+  Reply g;
+  std::string why;
+  ASSERT_TRUE(SimBackend({}).decode(peer_reply("grsim_robot_control_response_error.bin"), 7.0, g,
+                                    why));
+  ASSERT_EQ(g.errors.size(), 1u);
+  EXPECT_EQ(g.errors[0], "GRSIM_UNSUPPORTED_MOVE_COMMAND: Unsupported move command");
+  ASSERT_EQ(g.feedback.size(), 1u);
+  Reply e;
+  ASSERT_TRUE(SimBackend({}).decode(peer_reply("erforce_robot_control_response_error.bin"), 7.0, e,
+                                    why));
+  ASSERT_EQ(e.errors.size(), 1u);
+  EXPECT_EQ(e.errors[0], "VELOCITY_TYPE: The received message had a velocity type unsupported by "
+                         "this simulator (Robot :2)");
+  EXPECT_TRUE(e.feedback.empty());
 }

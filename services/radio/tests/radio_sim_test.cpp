@@ -13,12 +13,12 @@
 
 #include "proc.hpp"
 #include "ssl_simulation_robot_control.pb.h"
-#include "ssl_simulation_robot_feedback.pb.h"
 #include "ssl_vision_wrapper.pb.h"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/dds.hpp"
 #include "tiki/common/loop.hpp"
 #include "tiki/common/udp.hpp"
+#include "tiki/proto/sim_replies.hpp"
 
 using namespace tiki;
 
@@ -74,10 +74,9 @@ TEST(RadioSim, CommandsReachTiKiSimAndSilenceStopsTheRobot) {
     to_sim.send_to(b, sim_port);
   });
   loop.on_datagram(to_sim.fd(), [&](std::span<const std::uint8_t> b, const sockaddr_in&) {
-    ssl::RobotControlResponse r;
-    if (r.ParseFromArray(b.data(), static_cast<int>(b.size()))) {
+    if (const auto r = proto::read_robot_control_response(b)) {
       responses++;
-      sim_errors += r.errors_size();
+      sim_errors += static_cast<int>(r->errors.size());
     }
     if (radio_at) from_radio.send_to(b, *radio_at);
   });

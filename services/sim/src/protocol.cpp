@@ -34,12 +34,11 @@ bool finite(std::initializer_list<float> values) {
   return true;
 }
 
-ssl::Team to_ssl(Team t) { return t == Team::Blue ? ssl::BLUE : ssl::YELLOW; }
-
 }  // namespace
 
-ssl::RobotControlResponse Protocol::robot_control(Team team, std::span<const std::uint8_t> bytes) {
-  ssl::RobotControlResponse out;
+ssl::deployed::RobotControlResponse Protocol::robot_control(Team team,
+                                                            std::span<const std::uint8_t> bytes) {
+  ssl::deployed::RobotControlResponse out;
   ssl::RobotControl msg;
   if (!decode(msg, bytes)) {
     const std::string what =
@@ -52,14 +51,14 @@ ssl::RobotControlResponse Protocol::robot_control(Team team, std::span<const std
   for (const Robot& r : world_.robots()) {
     if (r.team != team) continue;
     auto* f = out.add_feedback();
-    f->mutable_id()->set_id(static_cast<std::uint32_t>(r.id));
-    f->mutable_id()->set_team(to_ssl(team));
+    f->set_id(static_cast<std::uint32_t>(r.id));  // the port says the team
     f->set_dribbler_ball_contact(r.ball_contact);
   }
   return out;
 }
 
-bool Protocol::apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlResponse& out) {
+bool Protocol::apply(Team team, const ssl::RobotCommand& in,
+                     ssl::deployed::RobotControlResponse& out) {
   const std::string who = fmt::format("{} robot {}", team_name(team), in.id());
   auto refuse = [&](const char* kind, const char* code, const std::string& why) {
     bad_.drop(kind, who + ": " + why);
@@ -99,12 +98,8 @@ bool Protocol::apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlRe
         break;
       }
       case ssl::RobotMoveCommand::kWheelVelocity: {
-        bad_.drop("unsupported command", who + ": wheel velocities");
-        auto* e = out.add_errors();
-        e->set_code(error_code::kUnsupported);
-        e->set_unsupported_capability(ssl::SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY);
-        e->set_message(who + ": wheel velocities are not simulated; send local or global velocity");
-        return false;
+        return refuse("unsupported command", error_code::kUnsupported,
+                      "wheel velocities are not simulated; send local or global velocity");
       }
       case ssl::RobotMoveCommand::COMMAND_NOT_SET:
         break;  // no new motion: keeps moving as before
@@ -129,8 +124,8 @@ bool Protocol::apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlRe
   return true;
 }
 
-ssl::SimulatorResponse Protocol::simulator_command(std::span<const std::uint8_t> bytes) {
-  ssl::SimulatorResponse out;
+ssl::deployed::SimulatorResponse Protocol::simulator_command(std::span<const std::uint8_t> bytes) {
+  ssl::deployed::SimulatorResponse out;
   ssl::SimulatorCommand msg;
   if (!decode(msg, bytes)) {
     const std::string what =
@@ -163,7 +158,7 @@ ssl::SimulatorResponse Protocol::simulator_command(std::span<const std::uint8_t>
   return out;
 }
 
-void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::SimulatorResponse& out) {
+void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::deployed::SimulatorResponse& out) {
   auto refuse = [&](const char* code, const std::string& why) {
     bad_.drop("invalid teleport", "ball: " + why);
     add_error(out, code, "ball: " + why);
@@ -194,7 +189,7 @@ void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::SimulatorResponse&
   spdlog::debug("ball teleported to ({:.3f}, {:.3f}) m", b.pos.x, b.pos.y);
 }
 
-void Protocol::teleport_robot(const ssl::TeleportRobot& t, ssl::SimulatorResponse& out) {
+void Protocol::teleport_robot(const ssl::TeleportRobot& t, ssl::deployed::SimulatorResponse& out) {
   const auto team_in = t.id().team();
   const std::string who = fmt::format("robot {} {}",
                                       team_in == ssl::BLUE     ? "blue"

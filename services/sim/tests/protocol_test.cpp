@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -37,7 +38,7 @@ ssl::RobotCommand* move(ssl::RobotControl& c, std::uint32_t id, float forward, f
   return cmd;
 }
 
-bool has_error(const google::protobuf::RepeatedPtrField<ssl::SimulatorError>& errors,
+bool has_error(const google::protobuf::RepeatedPtrField<ssl::deployed::SimulatorError>& errors,
                const char* code) {
   for (const auto& e : errors) {
     if (e.code() == code) return true;
@@ -63,8 +64,7 @@ TEST_F(RobotControl, SetsTheCommandAndAnswersWithFeedbackForTheTeam) {
   EXPECT_EQ(resp.errors_size(), 0);
   ASSERT_EQ(resp.feedback_size(), 6);
   for (int i = 0; i < 6; ++i) {
-    EXPECT_EQ(resp.feedback(i).id().id(), static_cast<std::uint32_t>(i));
-    EXPECT_EQ(resp.feedback(i).id().team(), ssl::BLUE);
+    EXPECT_EQ(resp.feedback(i).id(), static_cast<std::uint32_t>(i));
     EXPECT_TRUE(resp.feedback(i).has_dribbler_ball_contact());
   }
   const RobotCommand& cmd = world.find(Team::Blue, 2)->command;
@@ -157,7 +157,7 @@ TEST_F(RobotControl, WheelVelocitiesAreRefusedAsUnsupported) {
   const auto resp = protocol.robot_control(Team::Blue, bytes_of(c));
   ASSERT_EQ(resp.errors_size(), 1);
   EXPECT_EQ(resp.errors(0).code(), error_code::kUnsupported);
-  EXPECT_EQ(resp.errors(0).unsupported_capability(), ssl::SIMULATOR_CAPABILITY_MOVE_WHEEL_VELOCITY);
+  EXPECT_NE(resp.errors(0).message().find("wheel velocities"), std::string::npos);
   EXPECT_EQ(world.find(Team::Blue, 0)->command.v1, 0.0);
 }
 
@@ -535,4 +535,68 @@ TEST_F(GrSim, CommandLatencyAppliesToBothProtocols) {
   late.step();  // begins at 0.05 s: in effect from this step on
   EXPECT_EQ(late.find(Team::Blue, 0)->command.v1, 1.0);
   EXPECT_EQ(late.find(Team::Blue, 1)->command.v1, 1.0);
+}
+
+// ----------------------------------------------------------------------------------------------
+// The replies as grSim's and ER-Force's own .proto files read them (protoc --decode)
+
+namespace {
+
+// protoc's text decode of `bytes` as `type` of the peer's layout; empty when it cannot decode.
+std::string peer_decode(const std::string& peer, const std::string& type,
+                        const std::string& bytes) {
+  const std::string in = ::testing::TempDir() + "tiki_sim_reply.bin";
+  FILE* f = std::fopen(in.c_str(), "wb");
+  std::fwrite(bytes.data(), 1, bytes.size(), f);
+  std::fclose(f);
+  const std::string dir = std::string(TIKI_PEERS_DIR) + "/" + peer;
+  const std::string cmd = std::string(TIKI_PROTOC) + " --decode=" + type + " -I " + dir + " " +
+                          dir + "/replies.proto < " + in + " 2>&1";
+  std::string out;
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) out += buf;
+  return pclose(p) == 0 ? out : "";
+}
+
+}  // namespace
+
+TEST_F(RobotControl, RepliesDecodeWithThePeersOwnFiles) {
+  ssl::RobotControl c;
+  move(c, 2, 1.0F, 0.0F, 0.0F);
+  auto* w = c.add_robot_commands();
+  w->set_id(3);
+  auto* wheels = w->mutable_move_command()->mutable_wheel_velocity();
+  wheels->set_front_right(0);
+  wheels->set_back_right(0);
+  wheels->set_back_left(0);
+  wheels->set_front_left(0);
+  const std::string reply = protocol.robot_control(Team::Blue, bytes_of(c)).SerializeAsString();
+  for (const auto& [peer, type] : {std::pair{"grsim", "RobotControlResponse"},
+                                   std::pair{"erforce", "sslsim.RobotControlResponse"}}) {
+    const std::string text = peer_decode(peer, type, reply);
+    EXPECT_NE(text.find("feedback {\n  id: 2\n  dribbler_ball_contact: false\n}"),
+              std::string::npos)
+        << peer << ":\n" << text;
+    EXPECT_NE(text.find("code: \"UNSUPPORTED\"\n  message: \"blue robot 3: wheel velocities are "
+                        "not simulated"),
+              std::string::npos)
+        << peer << ":\n" << text;
+  }
+}
+
+TEST_F(SimulatorControl, RepliesDecodeWithThePeersOwnFiles) {
+  ssl::SimulatorCommand c;
+  c.mutable_config()->set_vision_port(10020);
+  c.mutable_control()->mutable_teleport_ball()->set_by_force(true);
+  const std::string reply = protocol.simulator_command(bytes_of(c)).SerializeAsString();
+  for (const auto& [peer, type] : {std::pair{"grsim", "SimulatorResponse"},
+                                   std::pair{"erforce", "sslsim.SimulatorResponse"}}) {
+    const std::string text = peer_decode(peer, type, reply);
+    EXPECT_NE(text.find("message: \"simulator configuration is not supported"), std::string::npos)
+        << peer << ":\n" << text;
+    EXPECT_NE(text.find("message: \"ball: teleport by force is not simulated\""),
+              std::string::npos)
+        << peer << ":\n" << text;
+  }
 }

@@ -16,7 +16,7 @@
 #include "proc.hpp"
 #include "ssl_simulation_control.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
-#include "ssl_simulation_robot_feedback.pb.h"
+#include "ssl_simulation_deployed.pb.h"
 #include "ssl_vision_wrapper.pb.h"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/dds.hpp"
@@ -97,16 +97,16 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
 
   // Blue robot control: whatever the sim answers.
   UdpSocket team = UdpSocket::bound("127.0.0.1", 0);
-  std::optional<ssl::RobotControlResponse> team_reply;
+  std::optional<ssl::deployed::RobotControlResponse> team_reply;
   loop.on_datagram(team.fd(), [&](std::span<const std::uint8_t> b, const sockaddr_in& from) {
     EXPECT_EQ(Endpoint::from(from).port, 10301);
-    ssl::RobotControlResponse r;
+    ssl::deployed::RobotControlResponse r;
     if (r.ParseFromArray(b.data(), static_cast<int>(b.size()))) team_reply = r;
   });
   UdpSocket control = UdpSocket::bound("127.0.0.1", 0);
-  std::optional<ssl::SimulatorResponse> control_reply;
+  std::optional<ssl::deployed::SimulatorResponse> control_reply;
   loop.on_datagram(control.fd(), [&](std::span<const std::uint8_t> b, const sockaddr_in&) {
-    ssl::SimulatorResponse r;
+    ssl::deployed::SimulatorResponse r;
     if (r.ParseFromArray(b.data(), static_cast<int>(b.size()))) control_reply = r;
   });
 
@@ -135,7 +135,7 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
       << "no RobotControlResponse";
   EXPECT_EQ(team_reply->errors_size(), 0);
   ASSERT_EQ(team_reply->feedback_size(), 6);
-  EXPECT_EQ(team_reply->feedback(0).id().team(), ssl::BLUE);
+  EXPECT_EQ(team_reply->feedback(0).id(), 0u);
 
   // Seen moving: one metre per second along +x once at speed.
   std::optional<double> t_moving;

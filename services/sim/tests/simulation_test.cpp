@@ -10,7 +10,7 @@
 
 #include "ssl_simulation_control.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
-#include "ssl_simulation_robot_feedback.pb.h"
+#include "ssl_simulation_deployed.pb.h"
 #include "tiki/common/udp.hpp"
 #include "tiki/sim/simulation.hpp"
 
@@ -76,7 +76,7 @@ TEST(Simulation, SpeedFromTheControlPortScalesTheStepsAndZeroPauses) {
   ssl::SimulatorCommand cmd;
   cmd.mutable_control()->set_simulation_speed(2.0F);
   const auto bytes = rig.sim->on_control(bytes_of(cmd), kPeer);
-  ssl::SimulatorResponse answer;
+  ssl::deployed::SimulatorResponse answer;
   ASSERT_TRUE(answer.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())));
   EXPECT_EQ(answer.errors_size(), 0);
   rig.run(0.25);
@@ -120,7 +120,7 @@ TEST(Simulation, RobotControlIsAnsweredAndMovesTheTeamsRobot) {
   c->mutable_move_command()->mutable_local_velocity()->set_left(0.0F);
   c->mutable_move_command()->mutable_local_velocity()->set_angular(0.0F);
   const auto bytes = rig.sim->on_robot_control(Team::Yellow, bytes_of(control), kPeer);
-  ssl::RobotControlResponse answer;
+  ssl::deployed::RobotControlResponse answer;
   ASSERT_TRUE(answer.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())));
   EXPECT_EQ(answer.errors_size(), 0);
   const Vec2 before = rig.sim->world().robots()[7].pos;  // blue 0..5, then yellow 0..5

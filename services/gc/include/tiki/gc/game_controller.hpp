@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <span>
 #include <string>
 
@@ -96,6 +97,7 @@ class GameController {
   std::uint64_t teleports_sent_ = 0, answers_ = 0;
   double unanswered_since_ = -1;  // steady s of the oldest unanswered teleport
   bool warned_silent_ = false;
+  std::set<std::string> refusals_logged_;  // error codes from the simulator, each logged once
   double last_truth_ = -1;        // steady s
 };
 

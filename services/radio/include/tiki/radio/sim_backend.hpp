@@ -1,6 +1,8 @@
 // The SSL simulation protocol backend: RobotControl to the simulator's blue (10301) or yellow
-// (10302) port, RobotControlResponse back on the same socket. The protocol's units: m/s, rad/s,
-// kick speed m/s, kick angle in degrees, dribbler in rpm.
+// (10302) port, RobotControlResponse back on the same socket, read in both forms (the id as a
+// plain number, as grSim and ER-Force send it, or as the league's RobotId; an error's message at
+// field 2 or 3). The protocol's units: m/s, rad/s, kick speed m/s, kick angle in degrees,
+// dribbler in rpm.
 #pragma once
 
 #include <numbers>

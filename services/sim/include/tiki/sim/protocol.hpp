@@ -2,8 +2,10 @@
 // that team's robot commands and is answered with a RobotControlResponse (feedback for every robot
 // of the team, errors for what was refused); SimulatorCommand (the control port) teleports the ball
 // and robots and sets the simulation speed, answered with a SimulatorResponse. Bytes in, messages
-// out, no sockets. The protocol's units are SI except kick angle (degrees) and dribbler (rpm):
-// converted here, once. grSim's legacy packet (its port 20011) carries robot commands (m/s, rad/s;
+// out, no sockets. Replies go out in the deployed simulators' form (ssl_simulation_deployed.proto:
+// the id a plain number, an error's message at field 2), which grSim's and ER-Force's own files
+// read. The protocol's units are SI except kick angle (degrees) and dribbler (rpm): converted
+// here, once. grSim's legacy packet (its port 20011) carries robot commands (m/s, rad/s;
 // kick speeds split into flat and upward m/s) and replacements (m, m/s, robot direction in
 // degrees); it has no answer.
 #pragma once
@@ -14,7 +16,7 @@
 #include "grSim_Packet.pb.h"
 #include "ssl_simulation_control.pb.h"
 #include "ssl_simulation_robot_control.pb.h"
-#include "ssl_simulation_robot_feedback.pb.h"
+#include "ssl_simulation_deployed.pb.h"
 #include "tiki/common/bad_input.hpp"
 #include "tiki/sim/world.hpp"
 
@@ -39,9 +41,9 @@ class Protocol {
   Protocol(World& world, BadInput& bad) : world_(world), bad_(bad) {}
 
   // One RobotControl datagram received on `team`'s port.
-  ssl::RobotControlResponse robot_control(Team team, std::span<const std::uint8_t> bytes);
+  ssl::deployed::RobotControlResponse robot_control(Team team, std::span<const std::uint8_t> bytes);
   // One SimulatorCommand datagram received on the control port.
-  ssl::SimulatorResponse simulator_command(std::span<const std::uint8_t> bytes);
+  ssl::deployed::SimulatorResponse simulator_command(std::span<const std::uint8_t> bytes);
   // One grSim_Packet datagram (grSim's legacy port); what is refused is counted in BadInput.
   void grsim_packet(std::span<const std::uint8_t> bytes);
 
@@ -51,9 +53,9 @@ class Protocol {
 
  private:
   // Applies one robot command; false (with an error in `out`, counted) when refused.
-  bool apply(Team team, const ssl::RobotCommand& in, ssl::RobotControlResponse& out);
-  void teleport_ball(const ssl::TeleportBall& t, ssl::SimulatorResponse& out);
-  void teleport_robot(const ssl::TeleportRobot& t, ssl::SimulatorResponse& out);
+  bool apply(Team team, const ssl::RobotCommand& in, ssl::deployed::RobotControlResponse& out);
+  void teleport_ball(const ssl::TeleportBall& t, ssl::deployed::SimulatorResponse& out);
+  void teleport_robot(const ssl::TeleportRobot& t, ssl::deployed::SimulatorResponse& out);
   void grsim_command(Team team, const ssl::grSim_Robot_Command& in);
   void grsim_ball(const ssl::grSim_BallReplacement& in);
   void grsim_robot(const ssl::grSim_RobotReplacement& in);
