@@ -24,20 +24,22 @@ int main(int argc, char** argv) {
                                                       interface());
     spdlog::info("listening on {}:{} via {}", group(), port(), interface());
     bool clock_logged = false;
+    std::uint64_t resyncs = 0;
     svc.loop().on_datagram(socket.fd(), [&](std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
       const double t = tiki::now_s();
       auto d = decoder.decode(bytes, t, tiki::Endpoint::from(from).str());
       if (d.geometry) {
         geometry.write(**d.geometry);
-        spdlog::info("geometry: field {:.2f} x {:.2f} m, {} cameras calibrated", (*d.geometry)->field_length,
-                     (*d.geometry)->field_width, tiki::view((*d.geometry)->cameras).size());
+        spdlog::info("geometry: {} ({} cameras calibrated)", d.geometry_change,
+                     tiki::view((*d.geometry)->cameras).size());
       }
       if (d.frame) {
-        if (!clock_logged) {
+        const auto& clock = decoder.clock();
+        if (!clock_logged || clock.resyncs() != resyncs) {
+          spdlog::info("vision clock{}: {} (offset {:.3f} s)", clock_logged ? " jumped" : "",
+                       clock.synced_to_unix() ? "Unix time" : "sender's own clock", clock.offset());
           clock_logged = true;
-          spdlog::info("vision clock: {} (offset {:.3f} s)",
-                       decoder.clock().synced_to_unix() ? "Unix time" : "sender's own clock",
-                       decoder.clock().offset());
+          resyncs = clock.resyncs();
         }
         frames.write(**d.frame);
         svc.cycle_done(t - (*d.frame)->t_capture);

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <set>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "ssl_vision_wrapper.pb.h"
 #include "tiki/common/seq.hpp"
 
@@ -139,6 +142,42 @@ GeometrySample convert_geometry(const ssl::SSL_GeometryData& g, double t_receive
   return out;
 }
 
+// Merges one packet's geometry into what is known; returns what changed ("" for nothing). A
+// packet with one calibration adds or updates that camera; with several, it is the whole set.
+std::string Decoder::merge_geometry(const ssl::SSL_GeometryData& g, const std::string& source) {
+  std::string change;
+  ssl::SSL_GeometryData field = g;
+  field.clear_calib();
+  std::string field_bytes = field.SerializeAsString();
+  if (field_bytes != field_bytes_) {
+    field_bytes_ = std::move(field_bytes);
+    change = fmt::format("field {:.2f} x {:.2f} m", g.field().field_length() * kMm,
+                         g.field().field_width() * kMm);
+  }
+  std::map<std::uint32_t, std::string> calib = g.calib_size() > 1 ? decltype(calib_){} : calib_;
+  for (const auto& c : g.calib()) {
+    if (c.camera_id() > kMaxCameraId) {
+      bad_.drop("geometry", fmt::format("camera id {} from {}", c.camera_id(), source));
+      continue;
+    }
+    calib[c.camera_id()] = c.SerializeAsString();
+  }
+  std::vector<std::string> cams;
+  for (const auto& [id, bytes] : calib) {
+    const auto old = calib_.find(id);
+    if (old == calib_.end()) cams.push_back(fmt::format("{} calibrated", id));
+    else if (old->second != bytes) cams.push_back(fmt::format("{} recalibrated", id));
+  }
+  for (const auto& [id, _] : calib_) {
+    if (!calib.contains(id)) cams.push_back(fmt::format("{} gone", id));
+  }
+  calib_ = std::move(calib);
+  if (!cams.empty()) {
+    change += fmt::format("{}camera {}", change.empty() ? "" : "; ", fmt::join(cams, ", "));
+  }
+  return change;
+}
+
 Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
                         const std::string& sender) {
   Decoded out;
@@ -159,10 +198,12 @@ Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
         f.field_width() > 40000) {
       bad_.drop("geometry", "field size out of range from " + source);
     } else {
-      std::string serialized = w.geometry().SerializeAsString();
-      if (serialized != last_geometry_bytes_) {
-        last_geometry_bytes_ = std::move(serialized);
-        out.geometry = convert_geometry(w.geometry(), t_received);
+      out.geometry_change = merge_geometry(w.geometry(), source);
+      if (!out.geometry_change.empty()) {
+        ssl::SSL_GeometryData merged = w.geometry();
+        merged.clear_calib();
+        for (const auto& [id, c] : calib_) merged.add_calib()->ParseFromString(c);
+        out.geometry = convert_geometry(merged, t_received);
       }
     }
   }
@@ -174,12 +215,13 @@ Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
                                      source);
     return out;
   }
-  const double offset = clock_.update(d.t_sent(), t_received);
+  clock_.update(d.t_sent(), t_received);
+  const auto t = clock_.map(d.t_capture(), d.t_sent(), t_received);
   FrameSample f(&tiki_msg_VisionFrame_desc);
   f->camera_id = d.camera_id();
   f->frame_number = d.frame_number();
-  f->t_capture = d.t_capture() + offset;
-  f->t_sent = d.t_sent() + offset;
+  f->t_capture = t.t_capture;
+  f->t_sent = t.t_sent;
   f->t_received = t_received;
   set_str(f->source, source);
 

@@ -1,5 +1,9 @@
 tiki_test(vision_test SOURCES decoder_test.cpp LIBS tiki::vision tiki::proto)
 target_compile_definitions(vision_test PRIVATE TIKI_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/idl/tests/fixtures")
+# The clock model on the peers' clock captures.
+tiki_test(vision_clock_test SOURCES clock_sync_test.cpp LIBS tiki::vision)
+target_compile_definitions(vision_clock_test PRIVATE
+                           TIKI_PEERS_DIR="${CMAKE_SOURCE_DIR}/idl/tests/fixtures/peers")
 
 # The decoder under AddressSanitizer and UndefinedBehaviorSanitizer, fed a million mutants.
 add_executable(vision_fuzz_test fuzz_test.cpp ../src/decoder.cpp ../src/clock_sync.cpp)

@@ -89,16 +89,63 @@ TEST(VisionDecoder, UnixTimeSenderIsTrusted) {
   EXPECT_DOUBLE_EQ((*out.frame)->t_capture, 1000.0);
 }
 
-TEST(VisionDecoder, OffsetStaysStableAndResyncsOnJumps) {
-  vision::ClockSync c;
-  c.update(10.0, 500.010);             // 490.010
-  c.update(10.016, 500.0265);          // slower: offset kept
-  EXPECT_NEAR(c.offset(), 490.010, 1e-9);
-  c.update(10.032, 500.040);           // faster: offset moves down
-  EXPECT_NEAR(c.offset(), 490.008, 1e-9);
-  c.update(0.0, 600.0);                // simulator restarted
-  EXPECT_NEAR(c.offset(), 600.0, 1e-9);
-  EXPECT_EQ(c.resyncs(), 1u);
+TEST(VisionDecoder, GrsimsCamerasInSeparatePacketsAreMergedAndSentOnChangeOnly) {
+  BadInput bad("test");
+  vision::Decoder d(bad);
+  std::vector<std::string> changes;
+  for (int round = 0; round < 3; ++round) {
+    for (int cam = 0; cam < 4; ++cam) {
+      const std::string name = "peers/grsim_geometry_cam" + std::to_string(cam) + ".bin";
+      auto out = d.decode(fixture(name.c_str()), 100.0 + round * 0.1 + cam * 0.017, "sim");
+      ASSERT_TRUE(out.frame) << name;
+      if (!out.geometry) continue;
+      changes.push_back(out.geometry_change);
+      EXPECT_EQ(view((*out.geometry)->cameras).size(), static_cast<std::size_t>(cam + 1));
+      EXPECT_DOUBLE_EQ((*out.geometry)->field_length, 12.0);
+    }
+  }
+  // One sample (and log line) per camera learnt, none as grSim cycles through them again.
+  ASSERT_EQ(changes.size(), 4u);
+  EXPECT_EQ(changes[0], "field 12.00 x 9.00 m; camera 0 calibrated");
+  EXPECT_EQ(changes[3], "camera 3 calibrated");
+  EXPECT_EQ(bad.total(), 0u);
+}
+
+TEST(VisionDecoder, APacketWithSeveralCalibrationsIsTheWholeSet) {
+  BadInput bad("test");
+  vision::Decoder d(bad);
+  ssl::SSL_WrapperPacket w;
+  auto* f = w.mutable_geometry()->mutable_field();
+  f->set_field_length(9000);
+  f->set_field_width(6000);
+  f->set_goal_width(1000);
+  f->set_goal_depth(180);
+  f->set_boundary_width(300);
+  for (std::uint32_t id : {0u, 1u, 2u}) {
+    auto* c = w.mutable_geometry()->add_calib();
+    c->set_camera_id(id);
+    c->set_focal_length(500);
+    c->set_principal_point_x(300);
+    c->set_principal_point_y(200);
+    c->set_distortion(0);
+    c->set_q0(0);
+    c->set_q1(0);
+    c->set_q2(0);
+    c->set_q3(1);
+    c->set_tx(0);
+    c->set_ty(0);
+    c->set_tz(3500);
+  }
+  auto first = d.decode(bytes_of(w), 1.0, "vision");
+  ASSERT_TRUE(first.geometry);
+  EXPECT_EQ(view((*first.geometry)->cameras).size(), 3u);
+  EXPECT_FALSE(d.decode(bytes_of(w), 1.1, "vision").geometry) << "nothing changed";
+  w.mutable_geometry()->mutable_calib()->RemoveLast();
+  w.mutable_geometry()->mutable_calib(1)->set_tz(3600);
+  auto second = d.decode(bytes_of(w), 1.2, "vision");
+  ASSERT_TRUE(second.geometry);
+  EXPECT_EQ(second.geometry_change, "camera 1 recalibrated, 2 gone");
+  EXPECT_EQ(view((*second.geometry)->cameras).size(), 2u);
 }
 
 TEST(VisionDecoder, BadRobotsAndBallsAreCountedAndDropped) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -13,7 +14,7 @@
 
 namespace tiki::ssl {
 class SSL_GeometryData;
-}
+}  // namespace tiki::ssl
 
 namespace tiki::vision {
 
@@ -22,7 +23,10 @@ using GeometrySample = dds::Sample<tiki_msg_FieldGeometry>;
 
 struct Decoded {
   std::optional<FrameSample> frame;
-  std::optional<GeometrySample> geometry;  // set only when it differs from the last one sent
+  // Set only when the merged geometry differs from the last one sent, with what changed (a line
+  // for the log: the field, or which cameras' calibrations).
+  std::optional<GeometrySample> geometry;
+  std::string geometry_change;
 };
 
 class Decoder {
@@ -37,9 +41,13 @@ class Decoder {
   static constexpr std::uint32_t kMaxCameraId = 31;
 
  private:
+  // The merged geometry: grSim sends one camera's calibration per packet, SSL-Vision all at once.
+  std::string merge_geometry(const ssl::SSL_GeometryData& g, const std::string& source);
+
   BadInput& bad_;
   ClockSync clock_;
-  std::string last_geometry_bytes_;
+  std::string field_bytes_;                    // field and models of the last geometry
+  std::map<std::uint32_t, std::string> calib_;  // camera id -> its calibration's bytes
 };
 
 // The geometry in SI units. Simulators leave out the penalty-area fields: they are derived from the
