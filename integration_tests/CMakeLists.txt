@@ -18,3 +18,12 @@ add_test(NAME config_files_match_declarations
 # The plain CMake way (the default generator, Make) configures and builds the protocol library.
 add_test(NAME plain_cmake_build COMMAND ${TIKI_DEPLOY_DIR}/plain-build-check.sh)
 set_tests_properties(plain_cmake_build PROPERTIES TIMEOUT 900)
+
+# From camera to radio packet through the whole stack: a program, not a test (README: benchmarks).
+add_executable(pipeline_bench bench/pipeline_bench.cpp)
+target_link_libraries(pipeline_bench PRIVATE tiki::common tiki::proto)
+target_compile_definitions(pipeline_bench PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           TIKI_NETNS_RUN="${TIKI_NETNS_RUN}")
+tiki_warnings(pipeline_bench)
+add_dependencies(pipeline_bench tiki-vision tiki-worldmodel tiki-passsearch tiki-decision tiki-skills
+                 tiki-radio)

@@ -1,4 +1,4 @@
-# tiki-radio: sends every robot's newest control/command at a fixed rate; publishes radio/feedback.
+# tiki-radio: sends every robot's newest control/command as soon as a world state's commands are in; publishes radio/feedback.
 # Every parameter: value  # unit: meaning. Flags (--name=value) override this file.
 # Made from the declarations (tiki-radio --print_defaults); a test checks they agree.
 backend: sim  # -: sim: SSL simulation protocol over UDP; serial: the radio dongle on a serial line; grsim: grSim's legacy command port
@@ -12,7 +12,10 @@ bind_address: 127.0.0.1  # IPv4: local address the packets leave from (any free 
 serial_device: /dev/ttyACM0  # path: the radio dongle's serial device
 serial_baud: 460800  # baud: the serial line's speed (USB dongles ignore it); a full team at 100 Hz needs about 205 kbaud
 serial_retry_s: 1  # s: a dongle that cannot be opened or went away is tried again after this long
-rate_hz: 100  # Hz: how often every robot's command is sent
+send_on: set  # -: set: a packet as soon as one world state's commands are all in (the timer only resends after resend_s); tick: a packet every 1/rate_hz (fixed rate)
+set_wait_s: 0.002  # s: send_on set: a set still incomplete this long after its first command goes out anyway (live)
+resend_s: 0.05  # s: send_on set: nothing sent for this long, the timer sends (stale robots get stops) (live)
+rate_hz: 100  # Hz: the send timer's rate: every packet with send_on tick, the watchdog with send_on set
 command_timeout_s: 0.1  # s: a robot whose newest command is older than this is sent a stop (live)
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters: commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped; a chip is sent at ours.chip_elevation
 speed_margin_mps: 1  # m/s: commands up to this much faster than the robots' top speed still pass (a controller may briefly ask more than a robot can do; the robot clips it) (live)

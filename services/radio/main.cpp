@@ -1,5 +1,6 @@
-// tiki-radio: sends the newest control/command of every robot, at a fixed rate, to the robots and
-// publishes their replies as radio/feedback. Backends: the serial radio dongle (firmware/protocol
+// tiki-radio: sends the newest control/command of every robot to the robots as soon as a world
+// state's commands are all in (a timer resends on silence), and publishes their replies as
+// radio/feedback. Backends: the serial radio dongle (firmware/protocol
 // over a serial line), a simulator over the SSL simulation protocol, grSim's legacy command port.
 // Safety: a stale command becomes a stop, HALT (game/referee) stops every robot at once, and a
 // command with NaN or out-of-range values is counted and dropped. The logic is tiki::radio::Radio;
@@ -12,8 +13,8 @@
 
 int main(int argc, char** argv) {
   using namespace tiki;
-  Config cfg("radio", "sends every robot's newest control/command at a fixed rate; publishes "
-                      "radio/feedback");
+  Config cfg("radio", "sends every robot's newest control/command as soon as a world state's "
+                      "commands are in; publishes radio/feedback");
   radio::Settings s;
   radio::LinkSettings& l = s.link;
   std::string physics = default_physics_path();
@@ -32,7 +33,15 @@ int main(int argc, char** argv) {
            "the serial line's speed (USB dongles ignore it); a full team at 100 Hz needs about 205 kbaud");
   cfg.bind("serial_retry_s", l.serial_retry_s, "s",
            "a dongle that cannot be opened or went away is tried again after this long");
-  cfg.bind("rate_hz", s.rate_hz, "Hz", "how often every robot's command is sent");
+  cfg.bind("send_on", s.send_on, "-",
+           "set: a packet as soon as one world state's commands are all in (the timer only resends "
+           "after resend_s); tick: a packet every 1/rate_hz (fixed rate)");
+  cfg.bind("set_wait_s", s.set_wait_s, "s",
+           "send_on set: a set still incomplete this long after its first command goes out anyway", true);
+  cfg.bind("resend_s", s.resend_s, "s",
+           "send_on set: nothing sent for this long, the timer sends (stale robots get stops)", true);
+  cfg.bind("rate_hz", s.rate_hz, "Hz",
+           "the send timer's rate: every packet with send_on tick, the watchdog with send_on set");
   cfg.bind("command_timeout_s", s.command_timeout_s, "s",
            "a robot whose newest command is older than this is sent a stop", true);
   cfg.bind("physics", physics, "path",
@@ -60,7 +69,10 @@ int main(int argc, char** argv) {
     radio::Radio radio(s, phys, *link,
                        {.feedback = [&](const radio::Feedback& f) { feedback.write(radio::to_msg(f)); },
                         .sent = [&](double latency_s) { svc.cycle_done(latency_s); },
-                        .health = [&](const std::string& problem) { svc.set_degraded(problem); }});
+                        .health = [&](const std::string& problem) { svc.set_degraded(problem); },
+                        .wake_after = [&](double delay_s) {
+                          svc.loop().after(delay_s, [&] { radio.on_wake(); });
+                        }});
 
     dds::Reader<tiki_msg_RobotCommand> commands(svc.participant(), topics::control_command);
     dds::Reader<tiki_msg_RefereeState> referee(svc.participant(), topics::game_referee);

@@ -1,2 +1,2 @@
 # tiki-skills: decision/intent, world/state -> control/command.
-tiki_service(skills SOURCES src/motion.cpp LIBS tiki::common tiki::model)
+tiki_service(skills SOURCES src/frame_commands.cpp src/motion.cpp LIBS tiki::common tiki::model)

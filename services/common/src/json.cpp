@@ -211,6 +211,7 @@ json to_json(const tiki_msg_PassMap& m) {
           {"shard_count", m.shard_count},
           {"frame_id", m.frame_id},
           {"t_state", m.t_state},
+          {"t_capture", m.t_capture},
           {"compute_time", m.compute_time},
           {"backend", str(m.backend)},
           {"kick_origin", vec(m.kick_origin)},
@@ -231,6 +232,7 @@ json to_json(const tiki_msg_RobotIntent& m) {
           {"dribbler", m.dribbler},
           {"avoid_ball", m.avoid_ball},
           {"frame_id", m.frame_id},
+          {"t_capture", m.t_capture},
           {"t_issued", m.t_issued},
           {"decider", str(m.decider)}};
 }
@@ -244,6 +246,8 @@ json to_json(const tiki_msg_RobotCommand& m) {
           {"kick_speed", m.kick_speed},
           {"dribbler", m.dribbler},
           {"frame_id", m.frame_id},
+          {"t_capture", m.t_capture},
+          {"set_size", m.set_size},
           {"t_issued", m.t_issued}};
 }
 

@@ -53,6 +53,7 @@ std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& w,
     tiki_msg_RobotIntent in{};
     in.robot_id = r.id;
     in.frame_id = w.frame_id;
+    in.t_capture = w.t_capture;
     in.t_issued = now;
     set_str(in.decider, s.name);
     in.avoid_ball = stop;

@@ -79,6 +79,7 @@ PassMapSample to_pass_map(const gpu_search::PassSearchResult& r, const tiki_msg_
   m->shard_count = shard.count;
   m->frame_id = w.frame_id;
   m->t_state = w.t_state;
+  m->t_capture = w.t_capture;
   m->compute_time = r.elapsed_ms * 1e-3;
   set_str(m->backend, backend);
   m->kick_origin = w.ball.pos;

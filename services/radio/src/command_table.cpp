@@ -97,6 +97,7 @@ CommandTable::Tick CommandTable::tick(double now_s) {
     out.angular_radps = e.cmd.vel_angular;
     out.dribbler = e.cmd.dribbler;
     out.t_issued = e.cmd.t_issued;
+    out.t_capture = e.cmd.t_capture;
     if (e.pending_kick != Kick::None) {
       out.kick = e.pending_kick;
       out.kick_speed_mps = e.pending_kick_speed;

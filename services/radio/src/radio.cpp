@@ -46,6 +46,12 @@ Radio::Radio(const Settings& settings, const Physics& physics, Link& link, Outpu
   if (!(settings_.rate_hz > 0 && settings_.rate_hz <= 1000)) {
     throw ConfigError("rate_hz must be in (0, 1000]");
   }
+  if (settings_.send_on != "set" && settings_.send_on != "tick") {
+    throw ConfigError("send_on must be set or tick, not '" + settings_.send_on + "'");
+  }
+  if (!(settings_.set_wait_s >= 0 && settings_.set_wait_s <= 0.1 && settings_.resend_s > 0)) {
+    throw ConfigError("set_wait_s must be in [0, 0.1] and resend_s > 0");
+  }
   apply_settings();
 }
 
@@ -76,6 +82,25 @@ void Radio::on_command(const tiki_msg_RobotCommand& cmd) {
   } else if (a.resumed) {
     spdlog::info("robot {}: commanded again", cmd.robot_id);
   }
+  if (!reactive()) return;
+  const double now = clock_.steady();
+  if (!set_open_ || cmd.frame_id != set_frame_) {  // the first command of a frame's set
+    set_open_ = true;
+    set_frame_ = cmd.frame_id;
+    set_in_ = 0;
+    set_first_ = now;
+    if (cmd.set_size > 1 && out_.wake_after) out_.wake_after(settings_.set_wait_s);
+  }
+  if (++set_in_ >= cmd.set_size) {
+    set_open_ = false;
+    send();
+  }
+}
+
+void Radio::on_wake() {
+  if (!set_open_ || clock_.steady() - set_first_ < settings_.set_wait_s * (1 - 1e-9)) return;
+  set_open_ = false;  // some of the set never came (dropped, or a robot left the state)
+  send();
 }
 
 void Radio::on_referee(const tiki_msg_RefereeState& referee) {
@@ -84,7 +109,7 @@ void Radio::on_referee(const tiki_msg_RefereeState& referee) {
   table_.set_halt(halt);
   if (halt) {
     spdlog::warn("HALT: stopping every robot");
-    tick();
+    send();
   } else {
     spdlog::info("HALT is over: robots follow their commands again");
   }
@@ -111,8 +136,10 @@ void Radio::on_reply(std::span<const std::uint8_t> bytes) {
                                           " entries with a bad id or the other team's robot");
   }
   for (const auto& e : reply.errors) {
-    // Once per distinct error; the set is bounded so a chatty peer cannot grow it.
-    if (reported_.size() < 64 && reported_.insert(e).second) {
+    // Once per kind: a simulator's error code (it repeats one error for every robot and tick), a
+    // robot's own fault; the set is bounded so a chatty peer cannot grow it.
+    const std::string kind = kind_ == LinkKind::Serial ? e : e.substr(0, e.find(':'));
+    if (reported_.size() < 64 && reported_.insert(kind).second) {
       spdlog::warn("{} reports: {}", kind_ == LinkKind::Serial ? "robot link" : "simulator", e);
     }
   }
@@ -122,8 +149,18 @@ void Radio::on_reply(std::span<const std::uint8_t> bytes) {
 }
 
 void Radio::tick() {
+  if (reactive() && last_send_ >= 0 && clock_.steady() - last_send_ < settings_.resend_s) {
+    link_.receive(clock_.steady(), [this](std::span<const std::uint8_t> bytes) { on_reply(bytes); });
+    update_health(clock_.steady());
+    return;
+  }
+  send();
+}
+
+void Radio::send() {
   apply_settings();
   const double now = clock_.steady();
+  last_send_ = now;
   const auto tick = table_.tick(now);
   for (auto id : tick.went_stale) {
     spdlog::warn("robot {}: no command for {} s, sending stops", id, settings_.command_timeout_s);
@@ -139,9 +176,11 @@ void Radio::tick() {
     if (send_failing_) spdlog::info("sending to {} works again", link_.name());
     send_failing_ = false;
     if (first_send_ < 0) first_send_ = now;
+    ++packets_;
     double oldest = std::numeric_limits<double>::infinity();
     for (const auto& r : tick.robots) {
-      if (!r.stop && r.t_issued > 0) oldest = std::min(oldest, r.t_issued);
+      const double t = r.t_capture > 0 ? r.t_capture : r.t_issued;
+      if (!r.stop && t > 0) oldest = std::min(oldest, t);
     }
     if (out_.sent) out_.sent(std::isfinite(oldest) ? clock_.wall() - oldest : -1.0);
   }

@@ -3,6 +3,7 @@
 // radio/feedback out, stops once a robot's command is stale.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -89,10 +90,16 @@ class Rig {
     // The commanding side: the current command at 100 Hz while `writing`.
     loop_.every(0.01, [this] {
       if (!writing) return;
+      ++frame;
       for (auto& c : current) {
         c.t_issued = now_s();
+        if (as_sets) {  // as tiki-skills writes them: one set per world frame
+          c.frame_id = frame;
+          c.set_size = static_cast<std::uint8_t>(current.size());
+        }
         commands_.write(c);
       }
+      if (as_sets) set_written.push_back(steady_s());
       t_last_write = steady_s();
       for (auto& c : current) {
         c.kick_kind = tiki_msg_KICK_NONE;  // a kick goes into one sample only
@@ -112,6 +119,9 @@ class Rig {
 
   std::vector<tiki_msg_RobotCommand> current;
   bool writing = false;
+  bool as_sets = false;              // stamp `current` as one frame's command set
+  std::uint64_t frame = 0;
+  std::vector<double> set_written;   // steady s, when each set was written
   double t_last_write = 0;
   bool answer = false;
   bool contact = true;
@@ -151,7 +161,7 @@ int kicks_since(const Rig& rig, std::size_t from, std::uint32_t id, float* angle
 
 TEST(RadioEndToEnd, CommandsFeedbackKicksAndStops) {
   Rig rig(10301);
-  Proc radio({TIKI_RADIO_BIN, "--our_color=blue"});
+  Proc radio({TIKI_RADIO_BIN, "--our_color=blue", "--send_on=tick"});  // the fixed-rate way
   rig.current = {command(3)};
   rig.writing = true;
 
@@ -283,4 +293,37 @@ TEST(RadioEndToEnd, YellowPortAndBadInputNeverReachesTheSimulator) {
   std::uint8_t buf[2048];
   while (recv(blue.fd(), buf, sizeof buf, MSG_DONTWAIT) > 0) blue_packets++;
   EXPECT_EQ(blue_packets, 0) << "a yellow radio sent to the blue port";
+}
+
+// send_on set (the default): one packet per command set, as soon as the set is in; a packet
+// between sets only from the watchdog, after resend_s.
+TEST(RadioEndToEnd, SendsEachCommandSetAtOnce) {
+  Rig rig(10301);
+  Proc radio({TIKI_RADIO_BIN, "--our_color=blue"});
+  rig.current = {command(1), command(2), command(3)};
+  rig.as_sets = true;
+  rig.writing = true;
+  ASSERT_TRUE(rig.run_until([&] { return rig.packets.size() >= 10; }, 15)) << "no packets from tiki-radio";
+  const std::size_t p0 = rig.packets.size(), s0 = rig.set_written.size();
+  rig.run_for(1.0);
+  rig.writing = false;
+  const std::size_t packets = rig.packets.size() - p0, sets = rig.set_written.size() - s0;
+  std::printf("measured: %zu packets for %zu command sets in 1 s\n", packets, sets);
+  EXPECT_GE(packets + 2, sets);
+  EXPECT_LE(packets, sets + 2) << "more packets than sets: something else sends";
+  for (std::size_t i = p0; i < rig.packets.size(); ++i) {
+    EXPECT_EQ(rig.packets[i].control.robot_commands_size(), 3) << "a packet carries the whole set";
+  }
+  // Each packet follows its set closely: the time from a set's write to the next packet.
+  std::vector<double> delay;
+  std::size_t k = p0;
+  for (std::size_t i = s0; i < rig.set_written.size(); ++i) {
+    while (k < rig.packets.size() && rig.packets[k].t < rig.set_written[i]) ++k;
+    if (k < rig.packets.size()) delay.push_back(rig.packets[k].t - rig.set_written[i]);
+  }
+  ASSERT_FALSE(delay.empty());
+  std::sort(delay.begin(), delay.end());
+  const double median = delay[delay.size() / 2];
+  std::printf("measured: a set's packet %.2f ms after the set (median)\n", median * 1e3);
+  EXPECT_LT(median, 0.005) << "the radio waited for something (a timer) instead of sending at once";
 }

@@ -5,6 +5,7 @@
 
 #include <arpa/inet.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -43,15 +44,23 @@ class FakeLink final : public Link {
   std::string name_ = "fake peer";
 };
 
+// The fixed-rate way unless a test asks for the reactive one.
+Settings ticking() {
+  Settings s;
+  s.send_on = "tick";
+  return s;
+}
+
 struct Rig {
-  explicit Rig(Settings s = {}) : settings(s) {
+  explicit Rig(Settings s = ticking()) : settings(s) {
     physics.ours.max_speed = 2.0;
     physics.ball.max_speed = 5.0;
     radio = std::make_unique<Radio>(
         settings, physics, link,
         Outputs{.feedback = [this](const Feedback& f) { feedback.push_back(f); },
                 .sent = [this](double latency_s) { latencies.push_back(latency_s); },
-                .health = [this](const std::string& p) { health = p; }},
+                .health = [this](const std::string& p) { health = p; },
+                .wake_after = [this](double d) { wakes.push_back(d); }},
         Clock{.steady = [this] { return t; }, .wall = [this] { return 1000.0 + t; }});
   }
   const ssl::RobotCommand* last(int id) const {
@@ -72,6 +81,7 @@ struct Rig {
   double t = 10.0;
   std::vector<Feedback> feedback;
   std::vector<double> latencies;
+  std::vector<double> wakes;  // what wake_after asked
   std::string health = "not reported";
   std::unique_ptr<Radio> radio;
 };
@@ -249,4 +259,73 @@ TEST(Radio, SettingsItCannotRunWithAreConfigErrors) {
   s = {};
   s.link.our_color = "green";
   EXPECT_THROW(Radio(s, physics, link, {}), ConfigError);
+}
+
+// send_on "set": one packet as soon as a world state's commands are all in, stamped latency from
+// its capture; the timer only resends after resend_s of silence.
+tiki_msg_RobotCommand in_set(std::uint8_t id, std::uint64_t frame, std::uint8_t size, double t_capture) {
+  auto c = command(id, 1.0);
+  c.frame_id = frame;
+  c.set_size = size;
+  c.t_capture = t_capture;
+  return c;
+}
+
+TEST(Radio, SendsAFramesSetAsSoonAsItIsComplete) {
+  Rig rig(Settings{});
+  rig.radio->on_command(in_set(1, 7, 3, 1009.995));
+  rig.radio->on_command(in_set(2, 7, 3, 1009.995));
+  EXPECT_TRUE(rig.link.sent.empty()) << "the set is not complete";
+  ASSERT_EQ(rig.wakes.size(), 1u);
+  EXPECT_DOUBLE_EQ(rig.wakes[0], Settings{}.set_wait_s);
+  rig.radio->on_command(in_set(3, 7, 3, 1009.995));
+  ASSERT_EQ(rig.link.sent.size(), 1u);
+  EXPECT_EQ(rig.link.sent[0].control.robot_commands_size(), 3);
+  ASSERT_EQ(rig.latencies.size(), 1u);
+  EXPECT_NEAR(rig.latencies[0], 0.005, 1e-9);  // wall 1010 against the capture at 1009.995
+  rig.radio->on_wake();  // the set's deadline: it went out already
+  EXPECT_EQ(rig.link.sent.size(), 1u);
+  rig.t += 0.01;
+  rig.radio->tick();  // the timer is a watchdog: a packet went out 10 ms ago
+  EXPECT_EQ(rig.link.sent.size(), 1u);
+  rig.t += Settings{}.resend_s;
+  rig.radio->tick();  // silence for resend_s: the timer sends
+  EXPECT_EQ(rig.link.sent.size(), 2u);
+}
+
+TEST(Radio, AnIncompleteSetGoesOutAtItsDeadline) {
+  Rig rig(Settings{});
+  rig.radio->on_command(in_set(1, 7, 2, 1009.99));
+  rig.t += 0.001;
+  rig.radio->on_wake();  // too early (a wake of an older set)
+  EXPECT_TRUE(rig.link.sent.empty());
+  rig.t += 0.001;
+  rig.radio->on_wake();
+  ASSERT_EQ(rig.link.sent.size(), 1u);
+  // A newer frame's command starts a new set, even when the old one was not complete.
+  rig.radio->on_command(in_set(1, 8, 2, 1009.99));
+  rig.radio->on_command(in_set(2, 8, 2, 1009.99));
+  EXPECT_EQ(rig.link.sent.size(), 2u);
+  EXPECT_EQ(rig.radio->packets(), 2u);
+}
+
+TEST(Radio, BadSendModesAreRefused) {
+  Settings s;
+  s.send_on = "sometimes";
+  EXPECT_THROW(Rig{s}, ConfigError);
+}
+
+// A simulator repeats one error for every robot and tick: logged once per kind (its code).
+TEST(Radio, PeerErrorsAreLoggedOncePerKind) {
+  Rig rig;
+  for (int robot : {2, 3, 2}) {
+    ssl::RobotControlResponse r;
+    auto* e = r.add_errors();
+    e->set_code("VELOCITY_TYPE");
+    e->set_message("unsupported velocity type (Robot :" + std::to_string(robot) + ")");
+    std::vector<std::uint8_t> b(r.ByteSizeLong());
+    r.SerializeToArray(b.data(), static_cast<int>(b.size()));
+    rig.radio->on_datagram(b, from_port(10301));
+  }
+  EXPECT_EQ(rig.radio->reported_errors(), std::set<std::string>{"VELOCITY_TYPE"});
 }

@@ -21,7 +21,6 @@ tiki_msg_RobotCommand Motion::command(const tiki_msg_RobotState& robot,
                                       const tiki_msg_RobotIntent& intent,
                                       const tiki_msg_BallState& ball, double now, double dt) {
   tiki_msg_RobotCommand c = stop(robot.id, now);
-  c.frame_id = intent.frame_id;
   Vec2& last = last_vel_[robot.id % model::kMaxRobotsPerTeam];
   const bool moving = intent.kind == tiki_msg_INTENT_GO_TO || intent.kind == tiki_msg_INTENT_GET_BALL ||
                       intent.kind == tiki_msg_INTENT_RECEIVE || intent.kind == tiki_msg_INTENT_KEEP_GOAL ||

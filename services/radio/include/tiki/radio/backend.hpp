@@ -36,6 +36,7 @@ struct RobotOutput {
   double t_issued = 0;        // s (now_s clock), the command's t_issued; 0 for a stop
   bool charge = false;        // the kicker may charge (fresh command, not halted, charging on)
   bool halt = false;          // stopped because the game is halted (a robot radio says so too)
+  double t_capture = 0;       // s, capture time of the world state it was computed for; 0: unknown
 };
 
 // What one robot reported, as radio/feedback carries it.

@@ -1,0 +1,62 @@
+// FrameCommands: one command per robot of ours for each world state, stamped with the state's
+// frame, capture time and the set's size; the newest intent per robot; a stop without one.
+#include <gtest/gtest.h>
+
+#include "tiki/common/dds.hpp"
+#include "tiki/common/seq.hpp"
+#include "tiki/skills/frame_commands.hpp"
+
+using namespace tiki;
+
+namespace {
+
+dds::Sample<tiki_msg_WorldState> world(std::uint64_t frame, double t_capture,
+                                       std::initializer_list<int> ids) {
+  dds::Sample<tiki_msg_WorldState> w{&tiki_msg_WorldState_desc};
+  w->frame_id = frame;
+  w->t_capture = t_capture;
+  for (int id : ids) {
+    tiki_msg_RobotState r{};
+    r.id = static_cast<std::uint8_t>(id);
+    r.pos = {-1.0 * id, 0.0};
+    push(w->ours, r);
+  }
+  return w;
+}
+
+tiki_msg_RobotIntent go_to(int id, double x, double t, std::uint64_t frame) {
+  tiki_msg_RobotIntent i{};
+  i.robot_id = static_cast<std::uint8_t>(id);
+  i.kind = tiki_msg_INTENT_GO_TO;
+  i.target = {x, 0.0};
+  i.t_issued = t;
+  i.frame_id = frame;
+  set_str(i.decider, "primary");
+  return i;
+}
+
+}  // namespace
+
+TEST(FrameCommands, EveryRobotOfTheStateStampedWithItsFrame) {
+  skills::Motion motion;
+  skills::FrameCommands f(motion);
+  ASSERT_TRUE(f.set_intent(go_to(2, 3.0, 10.0, 6)));
+  EXPECT_EQ(f.decider(), "primary");
+  const auto w = world(7, 9.99, {0, 2, 5, 16});  // 16: no team has it
+  const auto cmds = f.on_world(*w, 10.01);
+  ASSERT_EQ(cmds.size(), 3u);
+  for (const auto& c : cmds) {
+    EXPECT_EQ(c.frame_id, 7u) << "the world frame answered, not the intent's";
+    EXPECT_DOUBLE_EQ(c.t_capture, 9.99);
+    EXPECT_EQ(c.set_size, 3);
+    EXPECT_DOUBLE_EQ(c.t_issued, 10.01);
+  }
+  EXPECT_EQ(cmds[0].robot_id, 0);
+  EXPECT_EQ(cmds[0].vel_forward, 0.0) << "no intent: a stop";
+  EXPECT_EQ(cmds[1].robot_id, 2);
+  const auto next = f.on_world(*world(8, 10.006, {0, 2, 5}), 10.02);
+  ASSERT_EQ(next.size(), 3u);
+  EXPECT_EQ(next[1].frame_id, 8u);
+  EXPECT_GT(next[1].vel_forward, 0.0) << "robot 2 drives towards x = 3";
+  EXPECT_FALSE(f.set_intent(go_to(16, 1.0, 10.0, 6)));
+}
