@@ -31,6 +31,7 @@
 #include "tiki/common/loop.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/common/udp.hpp"
+#include "tiki/proto/bytes.hpp"
 
 using namespace tiki;
 
@@ -235,12 +236,9 @@ std::map<std::string, Stats> run(const Run& r, double seconds, int domain, const
       frames.clear();
       by_world_frame.clear();
     }
-    const auto p = vision_packet(number++, t);
-    std::vector<std::uint8_t> b(p.ByteSizeLong());
-    p.SerializeToArray(b.data(), static_cast<int>(b.size()));
     frames.push_back({});
     frames.back().t_capture = t;
-    vision_out.send_to(b, vision_group);
+    vision_out.send_to(proto::to_bytes(vision_packet(number++, t)), vision_group);
   });
   loop.run();
 

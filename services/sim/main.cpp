@@ -9,19 +9,9 @@
 #include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/common/udp.hpp"
+#include "tiki/proto/bytes.hpp"
 #include "tiki/sim/simulation.hpp"
 #include "tiki/sim/truth.hpp"
-
-namespace {
-
-template <class Message>
-std::vector<std::uint8_t> encode(const Message& m) {
-  std::vector<std::uint8_t> bytes(m.ByteSizeLong());
-  m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-  return bytes;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace tiki;
@@ -112,7 +102,7 @@ int main(int argc, char** argv) {
 
     sim::Simulation simulation(
         s, load_physics(physics),
-        {.vision = [&](const auto& packet) { return vision_out.send_to(encode(packet), vision_addr); },
+        {.vision = [&](const auto& packet) { return vision_out.send_to(proto::to_bytes(packet), vision_addr); },
          .vision_target = vision_target,
          .truth = [&](const sim::World& world) { truth.write(*sim::ground_truth(world, now_s())); }});
     for (const char* key : {"vision_position_noise_m", "vision_orientation_noise_rad",

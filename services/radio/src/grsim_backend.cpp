@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "grSim_Packet.pb.h"
+#include "tiki/proto/bytes.hpp"
 
 namespace tiki::radio {
 
@@ -28,9 +29,7 @@ std::vector<std::uint8_t> GrSimBackend::encode(std::span<const RobotOutput> robo
     newest = std::max(newest, r.t_issued);
   }
   commands->set_timestamp(newest);
-  std::vector<std::uint8_t> bytes(packet.ByteSizeLong());
-  packet.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-  return bytes;
+  return proto::to_bytes(packet);
 }
 
 bool GrSimBackend::decode(std::span<const std::uint8_t> bytes, double, Reply&,

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "ssl_simulation_robot_control.pb.h"
+#include "tiki/proto/bytes.hpp"
 #include "tiki/proto/sim_replies.hpp"
 
 namespace tiki::radio {
@@ -21,9 +22,7 @@ std::vector<std::uint8_t> SimBackend::encode(std::span<const RobotOutput> robots
     c->set_kick_angle(static_cast<float>(r.kick == Kick::Chip ? options_.chip_angle_deg : 0.0));
     c->set_dribbler_speed(static_cast<float>(r.dribbler * options_.max_dribbler_rpm));
   }
-  std::vector<std::uint8_t> bytes(control.ByteSizeLong());
-  control.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-  return bytes;
+  return proto::to_bytes(control);
 }
 
 bool SimBackend::decode(std::span<const std::uint8_t> bytes, double t_received, Reply& out,

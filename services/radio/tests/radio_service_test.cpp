@@ -12,6 +12,7 @@
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_simulation_robot_feedback.pb.h"
 #include "tiki/common/udp.hpp"
+#include "tiki/proto/bytes.hpp"
 #include "tiki/radio/radio.hpp"
 #include "commands.hpp"
 
@@ -97,9 +98,7 @@ std::vector<std::uint8_t> response_for(int id) {
   auto* f = r.add_feedback();
   f->mutable_id()->set_id(static_cast<unsigned>(id));
   f->set_dribbler_ball_contact(true);
-  std::vector<std::uint8_t> b(r.ByteSizeLong());
-  r.SerializeToArray(b.data(), static_cast<int>(b.size()));
-  return b;
+  return proto::to_bytes(r);
 }
 
 }  // namespace
@@ -323,9 +322,7 @@ TEST(Radio, PeerErrorsAreLoggedOncePerKind) {
     auto* e = r.add_errors();
     e->set_code("VELOCITY_TYPE");
     e->set_message("unsupported velocity type (Robot :" + std::to_string(robot) + ")");
-    std::vector<std::uint8_t> b(r.ByteSizeLong());
-    r.SerializeToArray(b.data(), static_cast<int>(b.size()));
-    rig.radio->on_datagram(b, from_port(10301));
+    rig.radio->on_datagram(proto::to_bytes(r), from_port(10301));
   }
   EXPECT_EQ(rig.radio->reported_errors(), std::set<std::string>{"VELOCITY_TYPE"});
 }

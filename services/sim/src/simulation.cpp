@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tiki/common/udp.hpp"
+#include "tiki/proto/bytes.hpp"
 
 namespace tiki::sim {
 
@@ -35,12 +36,6 @@ VisionConfig vision_config(const Settings& s) {
   return vc;
 }
 
-template <class Message>
-std::vector<std::uint8_t> encode(const Message& m) {
-  std::vector<std::uint8_t> bytes(m.ByteSizeLong());
-  m.SerializeToArray(bytes.data(), static_cast<int>(bytes.size()));
-  return bytes;
-}
 
 }  // namespace
 
@@ -118,13 +113,13 @@ void Simulation::note_peer(const char* port, const sockaddr_in& from) {
 std::vector<std::uint8_t> Simulation::on_control(std::span<const std::uint8_t> bytes,
                                                  const sockaddr_in& from) {
   note_peer("simulator control", from);
-  return encode(protocol_.simulator_command(bytes));
+  return proto::to_bytes(protocol_.simulator_command(bytes));
 }
 
 std::vector<std::uint8_t> Simulation::on_robot_control(Team team, std::span<const std::uint8_t> bytes,
                                                        const sockaddr_in& from) {
   note_peer(team == Team::Blue ? "blue robot control" : "yellow robot control", from);
-  return encode(protocol_.robot_control(team, bytes));
+  return proto::to_bytes(protocol_.robot_control(team, bytes));
 }
 
 void Simulation::on_grsim(std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
