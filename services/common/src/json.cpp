@@ -1,12 +1,19 @@
 #include "tiki/common/json.hpp"
 
 #include "tiki/common/seq.hpp"
+#include "tiki/common/utf8.hpp"
 
 namespace tiki {
 
 using nlohmann::json;
 
 namespace {
+
+// A bounded string as valid UTF-8: a sample from any writer prints (json::dump refuses bad bytes).
+template <std::size_t N>
+std::string text(const char (&s)[N]) {
+  return valid_utf8(str(s));
+}
 
 json vec(const tiki_msg_Vec2& v) { return json::array({v.x, v.y}); }
 
@@ -29,7 +36,7 @@ json vision_robot(const tiki_msg_VisionRobot& r) {
 }
 
 json team_info(const tiki_msg_TeamInfo& t) {
-  return {{"name", str(t.name)},
+  return {{"name", text(t.name)},
           {"score", t.score},
           {"red_cards", t.red_cards},
           {"yellow_cards", t.yellow_cards},
@@ -108,7 +115,7 @@ json to_json(const tiki_msg_VisionFrame& m) {
           {"t_capture", m.t_capture},
           {"t_sent", m.t_sent},
           {"t_received", m.t_received},
-          {"source", str(m.source)},
+          {"source", text(m.source)},
           {"balls", list(m.balls, [](const tiki_msg_VisionBall& b) -> json {
              return {{"confidence", b.confidence}, {"pos", vec(b.pos)}, {"z", b.z},
                      {"pixel", json::array({b.pixel_x, b.pixel_y})}};
@@ -134,11 +141,11 @@ json to_json(const tiki_msg_FieldGeometry& m) {
           {"ball_radius", m.ball_radius},
           {"max_robot_radius", m.max_robot_radius},
           {"lines", list(m.lines, [](const tiki_msg_FieldLine& l) -> json {
-             return {{"name", str(l.name)}, {"p1", vec(l.p1)}, {"p2", vec(l.p2)},
+             return {{"name", text(l.name)}, {"p1", vec(l.p1)}, {"p2", vec(l.p2)},
                      {"thickness", l.thickness}};
            })},
           {"arcs", list(m.arcs, [](const tiki_msg_FieldArc& a) -> json {
-             return {{"name", str(a.name)}, {"center", vec(a.center)}, {"radius", a.radius},
+             return {{"name", text(a.name)}, {"center", vec(a.center)}, {"radius", a.radius},
                      {"a1", a.a1}, {"a2", a.a2}, {"thickness", a.thickness}};
            })},
           {"cameras", list(m.cameras, [](const tiki_msg_CameraCalibration& c) -> json {
@@ -185,9 +192,9 @@ json to_json(const tiki_msg_RefereeState& m) {
             {"designated_position",
              m.has_designated_position ? vec(m.designated_position) : json(nullptr)},
             {"game_events", list(m.game_events, [](const tiki_msg_GameEventInfo& e) -> json {
-               return {{"type", e.type}, {"by_team", name_of(e.by_team)}, {"text", str(e.text)}};
+               return {{"type", e.type}, {"by_team", name_of(e.by_team)}, {"text", text(e.text)}};
              })},
-            {"source", str(m.source)}};
+            {"source", text(m.source)}};
   return j;
 }
 
@@ -213,7 +220,7 @@ json to_json(const tiki_msg_PassMap& m) {
           {"t_state", m.t_state},
           {"t_capture", m.t_capture},
           {"compute_time", m.compute_time},
-          {"backend", str(m.backend)},
+          {"backend", text(m.backend)},
           {"kick_origin", vec(m.kick_origin)},
           {"best_flat", m.has_best_flat ? pass(m.best_flat) : json(nullptr)},
           {"best_chip", m.has_best_chip ? pass(m.best_chip) : json(nullptr)},
@@ -234,7 +241,7 @@ json to_json(const tiki_msg_RobotIntent& m) {
           {"frame_id", m.frame_id},
           {"t_capture", m.t_capture},
           {"t_issued", m.t_issued},
-          {"decider", str(m.decider)}};
+          {"decider", text(m.decider)}};
 }
 
 json to_json(const tiki_msg_RobotCommand& m) {
@@ -259,17 +266,17 @@ json to_json(const tiki_msg_RobotFeedback& m) {
 }
 
 json to_json(const tiki_msg_ServiceStatus& m) {
-  return {{"name", str(m.name)},       {"instance", str(m.instance)},
+  return {{"name", text(m.name)},       {"instance", text(m.instance)},
           {"state", name_of(m.state)}, {"pid", m.pid},
-          {"host", str(m.host)},       {"t", m.t},
+          {"host", text(m.host)},       {"t", m.t},
           {"uptime", m.uptime},        {"loop_period", m.loop_period},
           {"latency", m.latency},      {"cycles", m.cycles},
-          {"errors", m.errors},        {"message", str(m.message)}};
+          {"errors", m.errors},        {"message", text(m.message)}};
 }
 
 json to_json(const tiki_msg_ParameterUpdate& m) {
-  return {{"service", str(m.service)}, {"name", str(m.name)}, {"value", str(m.value)},
-          {"t", m.t},                  {"sender", str(m.sender)}};
+  return {{"service", text(m.service)}, {"name", text(m.name)}, {"value", text(m.value)},
+          {"t", m.t},                  {"sender", text(m.sender)}};
 }
 
 json to_json(const tiki_msg_SimTruth& m) {

@@ -24,6 +24,7 @@ struct Service::Impl {
   double latency_sum = 0;
   std::uint64_t latency_n = 0;
   std::string degraded;
+  std::string note;
   bool running = false;  // the loop has started
   bool stopping = false;
   std::string host;
@@ -80,6 +81,8 @@ void Service::set_degraded(const std::string& message) {
   impl_->degraded = message;
 }
 
+void Service::set_note(const std::string& message) { impl_->note = message; }
+
 void Service::publish_status() {
   tiki_msg_ServiceStatus st{};
   set_str(st.name, name());
@@ -98,7 +101,7 @@ void Service::publish_status() {
   st.latency = impl_->latency_n > 0 ? impl_->latency_sum / static_cast<double>(impl_->latency_n) : 0;
   st.cycles = impl_->cycles;
   st.errors = bad_input_total() + dds::dds_events().problems();
-  set_str(st.message, impl_->degraded);
+  set_str(st.message, impl_->degraded.empty() ? impl_->note : impl_->degraded);
   impl_->status->write(st);
   impl_->window_cycles = 0;
   impl_->window_start = now;

@@ -12,3 +12,4 @@ tiki_test(pass_merge_test SOURCES pass_merge_test.cpp LIBS tiki::common)
 
 # The loop's checks of what it is handed (readers, sockets): DDS and UDP, so in a namespace.
 tiki_test(loop_test NETNS SOURCES loop_test.cpp LIBS tiki::common TIMEOUT 60)
+tiki_test(utf8_test SOURCES utf8_test.cpp LIBS tiki::common tiki::protobuf_log tiki::proto)

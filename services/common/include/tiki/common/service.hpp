@@ -39,6 +39,8 @@ class Service {
   void cycle_done(double latency_s = -1.0);
   // Reports a degraded state with a reason in system/status (empty message: running again).
   void set_degraded(const std::string& message);
+  // What system/status's message says while not degraded (e.g. the input source followed).
+  void set_note(const std::string& message);
 
   // Runs the loop until shutdown; publishes the final status.
   void run();
