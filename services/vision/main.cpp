@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tiki/common/clock.hpp"
+#include "tiki/common/protobuf_log.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/common/udp.hpp"
@@ -14,9 +15,13 @@ int main(int argc, char** argv) {
   auto& port = cfg.add("port", 10020, "UDP port",
                        "vision port: 10006 for SSL-Vision, 10020 for the simulators");
   auto& interface = cfg.add("interface", "lo", "-", "network interface to join the group on");
+  tiki::vision::Settings settings;
+  cfg.bind("source_timeout_s", settings.source_timeout_s, "s",
+           "the vision source followed silent this long: another sender may take over");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
+    tiki::route_protobuf_log("vision");
     tiki::BadInput bad("vision " + group() + ":" + std::to_string(port()));
-    tiki::vision::Decoder decoder(bad);
+    tiki::vision::Decoder decoder(settings, bad);
     tiki::dds::Writer<tiki_msg_VisionFrame> frames(svc.participant(), tiki::topics::vision_frame);
     tiki::dds::Writer<tiki_msg_FieldGeometry> geometry(svc.participant(),
                                                        tiki::topics::vision_geometry);
@@ -28,6 +33,10 @@ int main(int argc, char** argv) {
     svc.loop().on_datagram(socket.fd(), [&](std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
       const double t = tiki::now_s();
       auto d = decoder.decode(bytes, t, tiki::Endpoint::from(from).str());
+      if (!d.source_change.empty()) {
+        spdlog::info("vision source: {}", d.source_change);
+        svc.set_note("vision source " + decoder.source());
+      }
       if (d.geometry) {
         geometry.write(**d.geometry);
         spdlog::info("geometry: {} ({} cameras calibrated)", d.geometry_change,

@@ -1,5 +1,6 @@
 #include "tiki/vision/decoder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -8,6 +9,7 @@
 
 #include "ssl_vision_wrapper.pb.h"
 #include "tiki/common/seq.hpp"
+#include "tiki/common/utf8.hpp"
 
 namespace tiki::vision {
 
@@ -61,7 +63,7 @@ GeometrySample convert_geometry(const ssl::SSL_GeometryData& g, double t_receive
   out->max_robot_radius = f.has_max_robot_radius() ? f.max_robot_radius() * kMm : 0.09;
   for (const auto& l : f.field_lines()) {
     tiki_msg_FieldLine line{};
-    set_str(line.name, l.name());
+    set_wire_str(line.name, l.name());
     line.p1 = {l.p1().x() * kMm, l.p1().y() * kMm};
     line.p2 = {l.p2().x() * kMm, l.p2().y() * kMm};
     line.thickness = l.thickness() * kMm;
@@ -69,7 +71,7 @@ GeometrySample convert_geometry(const ssl::SSL_GeometryData& g, double t_receive
   }
   for (const auto& a : f.field_arcs()) {
     tiki_msg_FieldArc arc{};
-    set_str(arc.name, a.name());
+    set_wire_str(arc.name, a.name());
     arc.center = {a.center().x() * kMm, a.center().y() * kMm};
     arc.radius = a.radius() * kMm;
     arc.a1 = a.a1();
@@ -178,6 +180,74 @@ std::string Decoder::merge_geometry(const ssl::SSL_GeometryData& g, const std::s
   return change;
 }
 
+std::string implausible(const tiki_msg_FieldGeometry& g) {
+  // The rules: A 12 x 9 m, B 9 x 6 m; real fields differ by centimetres, tests use smaller ones.
+  auto out_of = [](double v, double lo, double hi) { return !std::isfinite(v) || v < lo || v > hi; };
+  const double half_l = g.field_length / 2, half_w = g.field_width / 2;
+  if (out_of(g.field_length, 4.0, 14.0) || out_of(g.field_width, 3.0, 11.0) ||
+      g.field_width >= g.field_length) {
+    return fmt::format("field {:.2f} x {:.2f} m", g.field_length, g.field_width);
+  }
+  if (out_of(g.goal_width, 0.3, std::min(2.5, g.field_width / 2)) || out_of(g.goal_depth, 0.05, 0.5)) {
+    return fmt::format("goal {:.2f} x {:.2f} m", g.goal_width, g.goal_depth);
+  }
+  if (out_of(g.boundary_width, 0.0, 2.0)) return fmt::format("boundary {:.2f} m", g.boundary_width);
+  if (out_of(g.penalty_area_width, g.goal_width, g.field_width) ||
+      out_of(g.penalty_area_depth, 0.1, half_l / 2)) {
+    return fmt::format("defense area {:.2f} x {:.2f} m", g.penalty_area_width, g.penalty_area_depth);
+  }
+  if (out_of(g.center_circle_radius, 0.05, half_w)) return "centre circle";
+  const double reach = std::max(half_l, half_w) + g.boundary_width + 0.5;
+  auto off_field = [&](const tiki_msg_Vec2& p) { return out_of(p.x, -reach, reach) || out_of(p.y, -reach, reach); };
+  for (const auto& l : view(g.lines)) {
+    if (off_field(l.p1) || off_field(l.p2)) return "line " + str(l.name) + " off the field";
+  }
+  for (const auto& a : view(g.arcs)) {
+    if (off_field(a.center) || out_of(a.radius, 0, half_w) || !finite_all({a.a1, a.a2})) {
+      return "arc " + str(a.name) + " off the field";
+    }
+  }
+  for (const auto& c : view(g.cameras)) {
+    const double q = std::sqrt(c.q0 * c.q0 + c.q1 * c.q1 + c.q2 * c.q2 + c.q3 * c.q3);
+    const bool sane = c.camera_id <= Decoder::kMaxCameraId && !out_of(c.focal_length, 1, 1e5) &&
+                      !out_of(q, 0.1, 10) && // grSim's is (0.7, 0.7, 0.7, 0.7): not normalised
+                      finite_all({c.principal_point_x, c.principal_point_y, c.distortion}) &&
+                      !out_of(c.tx, -50, 50) && !out_of(c.ty, -50, 50) && !out_of(c.tz, -50, 50) &&
+                      (!c.has_derived_position || (!out_of(c.derived_x, -30, 30) &&
+                                                   !out_of(c.derived_y, -30, 30) &&
+                                                   !out_of(c.derived_z, 0.1, 30)));
+    if (!sane) return fmt::format("camera {} calibration", c.camera_id);
+  }
+  return "";
+}
+
+bool Decoder::follow(const std::string& key, const std::string& sender, bool usable, double t,
+                     Decoded& out) {
+  if (key == source_) {
+    source_last_seen_ = t;
+    return true;
+  }
+  const double silent = t - source_last_seen_;
+  if (!source_.empty() && silent < settings_.source_timeout_s) {
+    bad_.drop("other vision source", key + " while following " + source_);
+    return false;
+  }
+  if (!usable) {  // only a packet with a frame or a field takes a source over
+    bad_.drop("unusable packet", "neither a valid frame nor a plausible field from " + key);
+    return false;
+  }
+  out.source_change = source_.empty()
+                          ? "following " + key
+                          : fmt::format("following {} ({} silent for {:.1f} s)", key, source_, silent);
+  source_ = key;
+  source_sender_ = sender;
+  source_last_seen_ = t;
+  clock_ = ClockSync{};  // another sender, another clock
+  field_bytes_.clear();
+  calib_.clear();
+  return true;
+}
+
 Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
                         const std::string& sender) {
   Decoded out;
@@ -185,32 +255,46 @@ Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
     bad_.drop("packet size", std::to_string(bytes.size()) + " bytes from " + sender);
     return out;
   }
+  // Another sender while ours is alive: dropped before it costs a parse.
+  if (!source_.empty() && sender != source_sender_ &&
+      t_received - source_last_seen_ < settings_.source_timeout_s) {
+    bad_.drop("other vision source", sender + " while following " + source_);
+    return out;
+  }
   ssl::SSL_WrapperPacket w;
-  if (!w.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+  // Parsed partially so that protobuf does not log the missing fields itself.
+  if (!w.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size())) || !w.IsInitialized()) {
     bad_.drop("unparsable packet", std::to_string(bytes.size()) + " bytes from " + sender);
     return out;
   }
+  const std::string key = w.has_source() ? sender + " (" + source_name(w.source()) + ")" : sender;
   const std::string source = w.has_source() ? source_name(w.source()) : sender;
 
+  std::optional<GeometrySample> geometry;
+  std::string why;
   if (w.has_geometry()) {
-    const auto& f = w.geometry().field();
-    if (f.field_length() <= 0 || f.field_width() <= 0 || f.field_length() > 40000 ||
-        f.field_width() > 40000) {
-      bad_.drop("geometry", "field size out of range from " + source);
-    } else {
-      out.geometry_change = merge_geometry(w.geometry(), source);
-      if (!out.geometry_change.empty()) {
-        ssl::SSL_GeometryData merged = w.geometry();
-        merged.clear_calib();
-        for (const auto& [id, c] : calib_) merged.add_calib()->ParseFromString(c);
-        out.geometry = convert_geometry(merged, t_received);
-      }
+    geometry = convert_geometry(w.geometry(), t_received);
+    why = implausible(**geometry);
+  }
+  const auto& d = w.detection();
+  const bool frame_ok =
+      w.has_detection() && d.camera_id() <= kMaxCameraId && finite_all({d.t_capture(), d.t_sent()});
+  if (!follow(key, sender, frame_ok || (geometry && why.empty()), t_received, out)) return out;
+  if (!w.has_detection() && !w.has_geometry()) bad_.drop("empty packet", "from " + key);
+  if (geometry && !why.empty()) {
+    bad_.drop("implausible geometry", why + " from " + key);
+  } else if (geometry) {
+    out.geometry_change = merge_geometry(w.geometry(), source);
+    if (!out.geometry_change.empty()) {
+      ssl::SSL_GeometryData merged = w.geometry();
+      merged.clear_calib();
+      for (const auto& [id, c] : calib_) merged.add_calib()->ParseFromString(c);
+      out.geometry = convert_geometry(merged, t_received);
     }
   }
 
   if (!w.has_detection()) return out;
-  const auto& d = w.detection();
-  if (d.camera_id() > kMaxCameraId || !finite_all({d.t_capture(), d.t_sent()})) {
+  if (!frame_ok) {
     bad_.drop("detection frame", "camera " + std::to_string(d.camera_id()) + " or times invalid from " +
                                      source);
     return out;
@@ -223,7 +307,7 @@ Decoded Decoder::decode(std::span<const std::uint8_t> bytes, double t_received,
   f->t_capture = t.t_capture;
   f->t_sent = t.t_sent;
   f->t_received = t_received;
-  set_str(f->source, source);
+  set_wire_str(f->source, source);
 
   auto in_range = [&](double x, double y) {
     return std::abs(x) <= kMaxAbsCoordinate && std::abs(y) <= kMaxAbsCoordinate;

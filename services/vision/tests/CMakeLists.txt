@@ -1,4 +1,4 @@
-tiki_test(vision_test SOURCES decoder_test.cpp LIBS tiki::vision tiki::proto)
+tiki_test(vision_test SOURCES decoder_test.cpp source_test.cpp LIBS tiki::vision tiki::proto)
 target_compile_definitions(vision_test PRIVATE TIKI_FIXTURES_DIR="${CMAKE_SOURCE_DIR}/idl/tests/fixtures")
 # The clock model on the peers' clock captures.
 tiki_test(vision_clock_test SOURCES clock_sync_test.cpp LIBS tiki::vision)
