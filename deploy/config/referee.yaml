@@ -6,6 +6,7 @@ port: 10003  # UDP port: referee port
 interface: lo  # -: network interface to join the group on
 our_color: blue  # -: our team's colour: blue or yellow
 defend_positive_x: false  # -: our half until the game controller says (blue_team_on_positive_half)
+source_timeout_s: 5  # s: the game controller followed silent this long: another may take over
 domain: 0  # -: DDS domain id of our team's stack
 # instance: referee  # -: instance name, unique per process (a standby needs its own)
 # dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)

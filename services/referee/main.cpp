@@ -3,9 +3,11 @@
 
 #include "tiki/common/clock.hpp"
 #include "tiki/common/json.hpp"
+#include "tiki/common/protobuf_log.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/common/team.hpp"
 #include "tiki/common/udp.hpp"
+#include "tiki/common/utf8.hpp"
 #include "tiki/referee/decoder.hpp"
 
 int main(int argc, char** argv) {
@@ -17,8 +19,11 @@ int main(int argc, char** argv) {
   tiki::referee::Settings settings;
   cfg.bind("defend_positive_x", settings.default_we_defend_positive_x, "-",
            "our half until the game controller says (blue_team_on_positive_half)");
+  cfg.bind("source_timeout_s", settings.source_timeout_s, "s",
+           "the game controller followed silent this long: another may take over");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     settings.our_color = tiki::team_color(color());
+    tiki::route_protobuf_log("referee");
     tiki::BadInput bad("referee " + group() + ":" + std::to_string(port()));
     tiki::referee::Decoder decoder(settings, bad);
     tiki::dds::Writer<tiki_msg_RefereeState> out(svc.participant(), tiki::topics::game_referee);
@@ -32,7 +37,8 @@ int main(int argc, char** argv) {
       if (!s) return;
       if (decoder.source() != source) {
         source = decoder.source();
-        spdlog::info("game controller: {}", source);
+        spdlog::info("game controller: {}", tiki::valid_utf8(source));
+        svc.set_note("game controller " + tiki::valid_utf8(source));
       }
       if (decoder.command_changed()) {
         spdlog::info("command {} (stage {}, score {}:{})", tiki::name_of((*s)->command),

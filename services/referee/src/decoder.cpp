@@ -7,6 +7,7 @@
 
 #include "ssl_gc_referee_message.pb.h"
 #include "tiki/common/seq.hpp"
+#include "tiki/common/utf8.hpp"
 
 namespace tiki::referee {
 
@@ -23,7 +24,7 @@ tiki_msg_TeamColor team_color(int league_team) {
 }
 
 void fill_team(const ssl::Referee::TeamInfo& t, tiki_msg_TeamInfo& out) {
-  set_str(out.name, t.name());
+  set_wire_str(out.name, t.name());
   out.score = t.score();
   out.red_cards = t.red_cards();
   out.yellow_cards = t.yellow_cards();
@@ -55,7 +56,7 @@ tiki_msg_GameEventInfo event_info(const ssl::GameEvent& e) {
       info.by_team = team_color(m.GetReflection()->GetEnumValue(m, bt));
     }
   }
-  set_str(info.text, text.empty() ? "UNKNOWN_GAME_EVENT" : text);
+  set_wire_str(info.text, text.empty() ? "UNKNOWN_GAME_EVENT" : text);
   return info;
 }
 
@@ -107,15 +108,16 @@ std::optional<RefereeSample> Decoder::decode(std::span<const std::uint8_t> bytes
                                              const std::string& sender) {
   command_changed_ = false;
   ssl::Referee r;
+  // Parsed partially so that protobuf does not log the missing fields itself.
   if (bytes.empty() || bytes.size() > 65000 ||
-      !r.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+      !r.ParsePartialFromArray(bytes.data(), static_cast<int>(bytes.size())) || !r.IsInitialized()) {
     bad_.drop("unparsable packet", std::to_string(bytes.size()) + " bytes from " + sender);
     return std::nullopt;
   }
   const std::string source = r.has_source_identifier() ? r.source_identifier() : sender;
   if (source != source_) {
     if (!source_.empty() && t_received - source_last_seen_ < settings_.source_timeout_s) {
-      bad_.drop("second game controller", source + " while listening to " + source_);
+      bad_.drop("second game controller", valid_utf8(source) + " while listening to " + valid_utf8(source_));
       return std::nullopt;
     }
     source_ = source;
@@ -155,7 +157,7 @@ std::optional<RefereeSample> Decoder::decode(std::span<const std::uint8_t> bytes
     if (view(s->game_events).size() >= tiki_msg_MAX_GAME_EVENTS) break;
     push(s->game_events, event_info(e));
   }
-  set_str(s->source, source);
+  set_wire_str(s->source, source);
   command_changed_ = !last_counter_ || *last_counter_ != r.command_counter();
   last_counter_ = r.command_counter();
   return s;

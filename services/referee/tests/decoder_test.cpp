@@ -143,3 +143,23 @@ TEST(RefereeDecoder, BothColoursOnBothSides) {
   referee::Decoder d({tiki_msg_TEAM_BLUE, true, 5.0}, bad);
   EXPECT_TRUE((*d.decode(bytes(packet(ssl::Referee::STOP, 1)), 1.0, "gc"))->we_defend_positive_x);
 }
+
+TEST(RefereeDecoder, WireStringsAreValidUtf8AndMissingFieldsQuiet) {
+  BadInput bad("test");
+  referee::Decoder d({}, bad);
+  auto r = packet(ssl::Referee::HALT, 1);
+  r.mutable_blue()->set_name("Bl\xFFues");
+  r.set_source_identifier("gc\xC3");
+  auto s = d.decode(bytes(r), 1.0, "127.0.0.1:1");
+  ASSERT_TRUE(s);
+  EXPECT_EQ(str((*s)->ours.name), "Bl\\xFFues");
+  EXPECT_EQ(str((*s)->source), "gc\\xC3");
+  // A packet missing required fields: counted here, not printed by protobuf.
+  ssl::Referee partial;
+  partial.set_command(ssl::Referee::STOP);
+  const std::string p = partial.SerializePartialAsString();
+  testing::internal::CaptureStderr();
+  EXPECT_FALSE(d.decode(std::vector<std::uint8_t>(p.begin(), p.end()), 1.1, "127.0.0.1:1"));
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(bad.count("unparsable packet"), 1u);
+}
