@@ -172,7 +172,9 @@ int run_echo(const topics::Topic<T>& t, const Options& o) {
   loop.on_data(reader, [&](std::vector<dds::Sample<T>>& samples) {
     for (auto& s : samples) {
       if (!s.valid() || (want > 0 && printed >= want)) continue;
-      const std::string text = compact ? to_json(*s).dump() : to_json(*s).dump(2);
+      // Bad bytes are replaced, never fatal: the samples' strings may come off the wire.
+      const auto j = to_json(*s);
+      const std::string text = j.dump(compact ? -1 : 2, ' ', false, json::error_handler_t::replace);
       std::fwrite(text.data(), 1, text.size(), stdout);
       std::fputc('\n', stdout);
       std::fflush(stdout);

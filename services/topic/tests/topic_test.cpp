@@ -228,6 +228,22 @@ TEST(TopicEcho, PrettyByDefault) {
   EXPECT_NE(echo.output().find("\n  \"battery\": 15.25,\n"), std::string::npos) << echo.output();
 }
 
+// A writer that did not clean its strings (bytes off the wire that are not UTF-8): printed anyway.
+TEST(TopicEcho, PrintsStringsThatAreNotUtf8) {
+  dds::Participant p(0);
+  dds::Writer<tiki_msg_FieldGeometry> writer(p, topics::vision_geometry);
+  dds::Sample<tiki_msg_FieldGeometry> g(&tiki_msg_FieldGeometry_desc);
+  fill(*g);
+  set_str(view_mut(g->lines)[0].name, "Top\xFFTouch\xC3");
+  writer.write(*g);  // transient local: the late reader gets it
+  Proc echo(cmd({"echo", "vision/geometry", "--count", "1", "--json", "--timeout", "20"}));
+  const auto status = echo.wait_exit(25);
+  ASSERT_TRUE(status);
+  EXPECT_TRUE(WIFEXITED(*status) && WEXITSTATUS(*status) == 0) << echo.output();
+  const json got = json::parse(echo.output());
+  EXPECT_EQ(got["lines"][0]["name"], "Top\\xFFTouch\\xC3");
+}
+
 TEST(TopicHz, MeasuresA100HzWriter) {
   dds::Participant p(0);
   dds::Writer<tiki_msg_WorldState> writer(p, topics::world_state);
