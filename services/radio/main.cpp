@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "tiki/common/physics.hpp"
+#include "tiki/common/protobuf_log.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/radio/radio.hpp"
 
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
            "sends none)", true);
 
   return run_service(cfg, argc, argv, [&](Service& svc) {
+    route_protobuf_log("radio");
     const Physics phys = load_physics(physics);
     const auto link = radio::open_link(s.link);
     dds::Writer<tiki_msg_RobotFeedback> feedback(svc.participant(), topics::radio_feedback);

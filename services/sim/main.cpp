@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tiki/common/physics.hpp"
+#include "tiki/common/protobuf_log.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/common/udp.hpp"
 #include "tiki/proto/bytes.hpp"
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
   cfg.bind("vision_interface", net.vision_interface, "-", "interface vision is sent on");
 
   return run_service(cfg, argc, argv, [&](Service& svc) {
+    route_protobuf_log("sim");
     auto bound = [&](int port, const char* name) {
       return UdpSocket::bound(net.bind_address, sim::checked_port(port, name));
     };
