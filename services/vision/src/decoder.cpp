@@ -198,7 +198,9 @@ std::string implausible(const tiki_msg_FieldGeometry& g) {
   }
   if (out_of(g.center_circle_radius, 0.05, half_w)) return "centre circle";
   const double reach = std::max(half_l, half_w) + g.boundary_width + 0.5;
-  auto off_field = [&](const tiki_msg_Vec2& p) { return out_of(p.x, -reach, reach) || out_of(p.y, -reach, reach); };
+  auto off_field = [&](const tiki_msg_Vec2& p) {
+    return out_of(p.x, -reach, reach) || out_of(p.y, -reach, reach);
+  };
   for (const auto& l : view(g.lines)) {
     if (off_field(l.p1) || off_field(l.p2)) return "line " + str(l.name) + " off the field";
   }
