@@ -6,6 +6,12 @@ target_compile_definitions(skeleton_test PRIVATE
 add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-skills tiki-radio)
 
+# Garbage and a second sender on the vision and referee groups: one source, one field, quiet logs.
+tiki_test(vision_flood_test NETNS TIMEOUT 60 SOURCES vision_flood_test.cpp LIBS tiki::common tiki::proto)
+target_compile_definitions(vision_flood_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           TIKI_PEERS_DIR="${CMAKE_SOURCE_DIR}/idl/tests/fixtures/peers")
+add_dependencies(vision_flood_test tiki-sim tiki-vision tiki-referee tiki-topic)
+
 # Every service's configuration file loads and names only parameters the service knows.
 foreach(svc sim gc vision referee worldmodel passsearch decision skills radio topic)
   add_test(NAME config_file_${svc} COMMAND tiki-${svc} --print_config)
