@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tiki/common/physics.hpp"
+#include "tiki/common/protobuf_log.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/common/udp.hpp"
 #include "tiki/gc/game_controller.hpp"
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   cfg.bind("summary", s.summary_path, "path", "write the match summary (JSON) here on exit");
 
   return run_service(cfg, argc, argv, [&](Service& svc) {
+    route_protobuf_log("gc");  // the simulator's replies
     const Endpoint referee_to = net.referee_to();
     const Endpoint sim_to = net.sim_to();
     auto referee_socket = UdpSocket::multicast_sender(net.interface);
