@@ -3,6 +3,13 @@
 # Made from the declarations (tiki-skills --print_defaults); a test checks they agree.
 max_angular: 6  # rad/s: turn rate limit (live)
 intent_timeout: 0.5  # s: an intent older than this is not followed: the robot stops
+world_timeout: 0.25  # s: a world state captured longer ago than this stops every robot
+stop_distance: 0.5  # m: the rules' distance to the ball when an intent keeps off it without a radius
+defense_margin: 0.2  # m: kept between a robot's body and their defense area (the rules')
+kick_approach: 0.2  # m: behind the ball, where a kick lines up (live)
+align_tolerance: 0.02  # rad: heading error on the kick line at which the kicker arms (live)
+kick_push_speed: 0.5  # m/s: speed onto the ball while the kicker is armed (live)
+dribble_speed: 0.5  # m/s: speed with the ball at the dribbler (live)
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: skills  # -: instance name, unique per process (a standby needs its own)

@@ -1,5 +1,6 @@
-// tiki-skills: decision/intent + world/state -> control/command for every robot, as soon as each
-// world state arrives (with the newest intents), stamped with that state's frame.
+// tiki-skills: decision/intent + world/state (+ vision/geometry) -> control/command and
+// skills/state for every robot, as soon as each world state arrives (with the newest intents),
+// stamped with that state's frame.
 #include <spdlog/spdlog.h>
 
 #include "tiki/common/clock.hpp"
@@ -9,29 +10,46 @@
 
 int main(int argc, char** argv) {
   tiki::Config cfg("skills", "turns every robot's intent into velocity commands");
-  tiki::skills::Motion motion;
-  auto& lim = motion.limits();
-  cfg.bind("max_angular", lim.max_angular, "rad/s", "turn rate limit", true);
-  cfg.bind("intent_timeout", lim.intent_timeout, "s",
+  tiki::skills::Settings s;
+  cfg.bind("max_angular", s.max_angular, "rad/s", "turn rate limit", true);
+  cfg.bind("intent_timeout", s.intent_timeout, "s",
            "an intent older than this is not followed: the robot stops");
+  cfg.bind("world_timeout", s.world_timeout, "s",
+           "a world state captured longer ago than this stops every robot");
+  cfg.bind("stop_distance", s.stop_distance, "m",
+           "the rules' distance to the ball when an intent keeps off it without a radius");
+  cfg.bind("defense_margin", s.defense_margin, "m",
+           "kept between a robot's body and their defense area (the rules')");
+  cfg.bind("kick_approach", s.kick_approach, "m", "behind the ball, where a kick lines up", true);
+  cfg.bind("align_tolerance", s.align_tolerance, "rad",
+           "heading error on the kick line at which the kicker arms", true);
+  cfg.bind("kick_push_speed", s.kick_push_speed, "m/s",
+           "speed onto the ball while the kicker is armed", true);
+  cfg.bind("dribble_speed", s.dribble_speed, "m/s", "speed with the ball at the dribbler", true);
   auto& physics = tiki::add_physics_param(cfg);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     const tiki::Physics phys = tiki::load_physics(physics());
-    lim.robot = phys.ours;
-    lim.ball = phys.ball;
-    tiki::skills::FrameCommands frame(motion);
+    s.robot = phys.ours;
+    s.ball = phys.ball;
+    tiki::skills::FrameCommands frame(s);
     auto& p = svc.participant();
     tiki::dds::Reader<tiki_msg_WorldState> world(p, tiki::topics::world_state);
     tiki::dds::Reader<tiki_msg_RobotIntent> intents(p, tiki::topics::decision_intent);
+    tiki::dds::Reader<tiki_msg_FieldGeometry> geometry(p, tiki::topics::vision_geometry);
     tiki::dds::Writer<tiki_msg_RobotCommand> out(p, tiki::topics::control_command);
+    tiki::dds::Writer<tiki_msg_SkillState> states(p, tiki::topics::skills_state);
 
+    svc.loop().on_data(geometry, [&](auto& samples) {
+      for (auto& g : samples) {
+        if (g.valid() && g->field_length > 0) frame.set_field(tiki::field_from(*g));
+      }
+    });
     svc.loop().on_data(intents, [&](auto& samples) {
-      for (auto& s : samples) {
-        if (!s.valid()) continue;
+      for (auto& i : samples) {
+        if (!i.valid()) continue;
         const std::string before = frame.decider();
-        if (frame.set_intent(*s) && frame.decider() != before) {
-          spdlog::info("following decider {}", frame.decider());
-        }
+        frame.set_intent(*i);  // a refused one is counted and logged there
+        if (frame.decider() != before) spdlog::info("following decider {}", frame.decider());
       }
     });
     svc.loop().on_data(world, [&](auto& samples) {
@@ -41,7 +59,9 @@ int main(int argc, char** argv) {
       }
       if (newest == nullptr) return;
       const double now = tiki::now_s();
-      for (const auto& c : frame.on_world(**newest, now)) out.write(c);
+      const auto o = frame.on_world(**newest, now);
+      for (const auto& c : o.commands) out.write(c);
+      for (const auto& st : o.states) states.write(st);
       svc.cycle_done(now - (*newest)->t_capture);
     });
     svc.run();

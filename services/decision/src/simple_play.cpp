@@ -1,6 +1,6 @@
 #include "tiki/decision/simple_play.hpp"
 
-#include <algorithm>
+#include <iterator>
 
 #include "tiki/common/seq.hpp"
 #include "tiki/common/vec.hpp"
@@ -62,20 +62,21 @@ std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& w,
       in.kind = tiki_msg_INTENT_STOP;
     } else if (r.id == goalie) {
       in.kind = tiki_msg_INTENT_KEEP_GOAL;
-      in.target = msg({-hl + 0.3, std::clamp(ball.y, -0.6, 0.6)});
     } else if (&r == chaser) {
       if (stop) {
         // Wait between the ball and our goal, outside the stop circle.
         const Vec2 away = (Vec2{-hl, 0} - ball).unit();
         in.kind = tiki_msg_INTENT_GO_TO;
         in.target = msg(ball + away * kStopDistance);
-      } else {
-        in.kind = tiki_msg_INTENT_GET_BALL;
-        in.target = w.ball.pos;
-        if (best_pass != nullptr) {  // take the ball facing the best pass
-          in.face_target = true;
-          in.target_orientation = best_pass->direction;
-        }
+      } else if (best_pass != nullptr) {  // play the best pass
+        in.kind = tiki_msg_INTENT_KICK;
+        in.target = best_pass->receive_point;
+        in.kick_kind = best_pass->kind == tiki_msg_KICK_CHIP ? tiki_msg_KICK_CHIP : tiki_msg_KICK_FLAT;
+        in.kick_speed = best_pass->kick_speed;
+      } else {  // shoot at the goal's centre, as hard as allowed
+        in.kind = tiki_msg_INTENT_KICK;
+        in.target = msg(s.field.their_goal());
+        in.kick_kind = tiki_msg_KICK_FLAT;
       }
     } else {
       Vec2 p = kFormation[spot++ % std::size(kFormation)];

@@ -38,8 +38,10 @@ TEST(SimplePlay, NearestChasesOthersTakeDistinctSpots) {
   s.play_without_referee = true;
   auto v = decision::decide(*w, nullptr, nullptr, s, 1.0);
   ASSERT_EQ(v.size(), 4u);
-  EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_GET_BALL);
-  EXPECT_DOUBLE_EQ(of(v, 3).target.x, 1.0);
+  EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_KICK) << "no pass: a shot at the goal's centre";
+  EXPECT_DOUBLE_EQ(of(v, 3).target.x, s.field.length / 2);
+  EXPECT_DOUBLE_EQ(of(v, 3).target.y, 0.0);
+  EXPECT_EQ(of(v, 3).kick_kind, tiki_msg_KICK_FLAT);
   for (int id = 0; id < 3; ++id) {
     EXPECT_EQ(of(v, id).kind, tiki_msg_INTENT_GO_TO);
     EXPECT_LT(of(v, id).target.x, 0.0);  // our half
@@ -68,21 +70,30 @@ TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
   r.ours.goalie = 0;
   auto v = decision::decide(*w, &r, nullptr, {}, 1.0);
   EXPECT_EQ(of(v, 0).kind, tiki_msg_INTENT_KEEP_GOAL);
-  EXPECT_LT(of(v, 0).target.x, -5.0);
   for (const auto& i : v) {
     EXPECT_TRUE(i.avoid_ball);
+    EXPECT_GT(i.max_speed, 0.0);
     EXPECT_LE(i.max_speed, 1.5);
+    if (i.kind == tiki_msg_INTENT_KEEP_GOAL) continue;
+    EXPECT_EQ(i.kind, tiki_msg_INTENT_GO_TO);
     EXPECT_GE(std::hypot(i.target.x - 1.0, i.target.y - 0.5), 0.5);
   }
 }
 
-TEST(SimplePlay, TheChaserTakesTheBallFacingTheBestPass) {
+TEST(SimplePlay, TheChaserKicksTheBestPassToItsReceivePoint) {
   auto w = scene();
   decision::Settings s;
   s.play_without_referee = true;
   tiki_msg_PassCandidate pass{};
+  pass.kind = tiki_msg_KICK_CHIP;
   pass.direction = 0.8;
+  pass.kick_speed = 3.5;
+  pass.receive_point = {2.5, 2.0};
   auto v = decision::decide(*w, nullptr, &pass, s, 1.0);
-  EXPECT_TRUE(of(v, 3).face_target);
-  EXPECT_DOUBLE_EQ(of(v, 3).target_orientation, 0.8);
+  EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_KICK);
+  EXPECT_DOUBLE_EQ(of(v, 3).target.x, 2.5);
+  EXPECT_DOUBLE_EQ(of(v, 3).target.y, 2.0);
+  EXPECT_EQ(of(v, 3).kick_kind, tiki_msg_KICK_CHIP);
+  EXPECT_DOUBLE_EQ(of(v, 3).kick_speed, 3.5);
+  EXPECT_EQ(of(v, 3).frame_id, w->frame_id);
 }

@@ -1,5 +1,6 @@
-// FrameCommands: one command per robot of ours for each world state, stamped with the state's
-// frame, capture time and the set's size; the newest intent per robot; a stop without one.
+// FrameCommands: one command and one skill state per robot of ours for each world state, stamped
+// with the state's frame, capture time and the set's size; the newest intent per robot; a stop
+// without one, with a stale one or a stale world state.
 #include <gtest/gtest.h>
 
 #include "tiki/common/dds.hpp"
@@ -15,6 +16,7 @@ dds::Sample<tiki_msg_WorldState> world(std::uint64_t frame, double t_capture,
   dds::Sample<tiki_msg_WorldState> w{&tiki_msg_WorldState_desc};
   w->frame_id = frame;
   w->t_capture = t_capture;
+  w->ball.pos = {0.0, 3.0};
   for (int id : ids) {
     tiki_msg_RobotState r{};
     r.id = static_cast<std::uint8_t>(id);
@@ -38,25 +40,48 @@ tiki_msg_RobotIntent go_to(int id, double x, double t, std::uint64_t frame) {
 }  // namespace
 
 TEST(FrameCommands, EveryRobotOfTheStateStampedWithItsFrame) {
-  skills::Motion motion;
-  skills::FrameCommands f(motion);
+  const skills::Settings s;
+  skills::FrameCommands f(s);
   ASSERT_TRUE(f.set_intent(go_to(2, 3.0, 10.0, 6)));
   EXPECT_EQ(f.decider(), "primary");
   const auto w = world(7, 9.99, {0, 2, 5, 16});  // 16: no team has it
-  const auto cmds = f.on_world(*w, 10.01);
-  ASSERT_EQ(cmds.size(), 3u);
-  for (const auto& c : cmds) {
+  const auto out = f.on_world(*w, 10.01);
+  ASSERT_EQ(out.commands.size(), 3u);
+  ASSERT_EQ(out.states.size(), 3u);
+  for (const auto& c : out.commands) {
     EXPECT_EQ(c.frame_id, 7u) << "the world frame answered, not the intent's";
     EXPECT_DOUBLE_EQ(c.t_capture, 9.99);
     EXPECT_EQ(c.set_size, 3);
     EXPECT_DOUBLE_EQ(c.t_issued, 10.01);
   }
-  EXPECT_EQ(cmds[0].robot_id, 0);
-  EXPECT_EQ(cmds[0].vel_forward, 0.0) << "no intent: a stop";
-  EXPECT_EQ(cmds[1].robot_id, 2);
+  EXPECT_EQ(out.commands[0].robot_id, 0);
+  EXPECT_EQ(out.commands[0].vel_forward, 0.0) << "no intent: a stop";
+  EXPECT_EQ(out.states[0].phase, tiki_msg_SKILL_STOPPED);
+  EXPECT_EQ(out.states[1].kind, tiki_msg_INTENT_GO_TO);
+  EXPECT_EQ(out.states[1].phase, tiki_msg_SKILL_GOING);
+  EXPECT_EQ(out.states[1].intent_frame_id, 6u);
+  EXPECT_EQ(out.states[1].frame_id, 7u);
+  EXPECT_EQ(str(out.states[1].decider), "primary");
   const auto next = f.on_world(*world(8, 10.006, {0, 2, 5}), 10.02);
-  ASSERT_EQ(next.size(), 3u);
-  EXPECT_EQ(next[1].frame_id, 8u);
-  EXPECT_GT(next[1].vel_forward, 0.0) << "robot 2 drives towards x = 3";
+  ASSERT_EQ(next.commands.size(), 3u);
+  EXPECT_EQ(next.commands[1].frame_id, 8u);
+  EXPECT_GT(next.commands[1].vel_forward, 0.0) << "robot 2 drives towards x = 3";
+  EXPECT_DOUBLE_EQ(next.states[1].t_phase, 10.01) << "still going since the first frame";
   EXPECT_FALSE(f.set_intent(go_to(16, 1.0, 10.0, 6)));
+}
+
+TEST(FrameCommands, StaleIntentOrWorldStateStops) {
+  const skills::Settings s;
+  skills::FrameCommands f(s);
+  ASSERT_TRUE(f.set_intent(go_to(1, 3.0, 10.0, 1)));
+  auto out = f.on_world(*world(2, 10.0 + s.intent_timeout + 0.1, {1}), 10.0 + s.intent_timeout + 0.11);
+  EXPECT_EQ(out.commands[0].vel_forward, 0.0);
+  EXPECT_EQ(out.commands[0].vel_left, 0.0);
+  EXPECT_EQ(out.states[0].phase, tiki_msg_SKILL_STOPPED);
+  EXPECT_EQ(str(out.states[0].note), "intent stale");
+  ASSERT_TRUE(f.set_intent(go_to(1, 3.0, 20.0, 3)));
+  out = f.on_world(*world(3, 20.0 - s.world_timeout - 0.1, {1}), 20.0);
+  EXPECT_EQ(out.commands[0].vel_forward, 0.0);
+  EXPECT_EQ(out.commands[0].vel_left, 0.0);
+  EXPECT_EQ(str(out.states[0].note), "world state stale");
 }

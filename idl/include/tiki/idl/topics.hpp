@@ -68,6 +68,10 @@ inline constexpr Topic<tiki_msg_RobotIntent> decision_intent{
     "decision/intent", &tiki_msg_RobotIntent_desc,
     {Reliability::Reliable, Durability::Volatile, 1, 0.0, Ownership::Exclusive,
      Liveliness::ManualByTopic, 0.5}};
+// State per robot (keyed by robot): a decider that starts late gets every robot's skill at once,
+// and a phase change (a kick left, a pass caught) is never lost.
+inline constexpr Topic<tiki_msg_SkillState> skills_state{
+    "skills/state", &tiki_msg_SkillState_desc, state()};
 // A stale command is dangerous: the deadline makes a silent writer visible at once.
 inline constexpr Topic<tiki_msg_RobotCommand> control_command{
     "control/command", &tiki_msg_RobotCommand_desc, stream(1, 0.1)};
@@ -82,7 +86,8 @@ inline constexpr Topic<tiki_msg_ParameterUpdate> system_parameter{
 inline constexpr Topic<tiki_msg_SimTruth> sim_truth{
     "sim/truth", &tiki_msg_SimTruth_desc, stream()};
 
-// Every topic, for tools that handle them all (tiki-topic, the recorder, the viewer).
+// Every topic, for tools that handle them all (tiki-topic, the recorder, the viewer). skills_state
+// joins once tiki-topic can print it (to_json).
 inline constexpr auto all = std::make_tuple(vision_frame, vision_geometry, game_referee, world_state,
                                             pass_map, decision_intent, control_command,
                                             radio_feedback, system_status, system_parameter,

@@ -1,42 +1,41 @@
-// From an intent to a velocity command: drive to the intent's point along a trapezoidal speed
-// profile (accelerate, cruise, brake in time), turn to face the ball or the target, in the robot's
-// frame. The first version has no path planning: later skills add it; the command stays the same.
+// From a drive goal to a velocity command: head for the next waypoint round the ball and the
+// defense areas (path.hpp), fast enough to be there soon and slow enough to brake in time over
+// the rest of the way; turn to the asked heading; all in the robot's frame. Re-planned each frame.
 #pragma once
 
 #include <array>
-#include <optional>
 
 #include "tiki/idl/topics.hpp"
-#include "tiki/model/ball.hpp"
-#include "tiki/model/robot.hpp"
+#include "tiki/model/field.hpp"
 #include "tiki/model/vec2.hpp"
+#include "tiki/skills/settings.hpp"
 
 namespace tiki::skills {
 
-struct Limits {
-  // Our robots and the ball as the physics file has them (speed, acceleration, braking, radii,
-  // the kick speed limit): the same numbers the predictors use.
-  model::RobotParams robot;
-  model::BallParams ball;
-  double max_angular = 6.0;      // rad/s
-  double angle_gain = 4.0;       // 1/s
-  double position_tolerance = 0.01;  // m: closer than this counts as there
-  double ball_gap = 0.01;        // m between the robot's front and the ball when getting it
-  double intent_timeout = 0.5;   // s: an intent older than this is not followed (stop instead)
+// Where and how a skill wants the robot to go this frame.
+struct Drive {
+  model::Vec2 target;        // m
+  double heading = 0;        // rad to face
+  double max_speed = 0;      // m/s; 0: the robot's limit
+  double keep_off = 0;       // m, robot centre to ball centre on the way; 0: may touch the ball
+  bool keeper = false;       // may enter our defense area
+  double dribbler = 0;       // 0..1
+  tiki_msg_KickKind kick = tiki_msg_KICK_NONE;
+  double kick_speed = 0;     // m/s, arms the kicker when > 0
 };
 
 class Motion {
  public:
-  explicit Motion(Limits l = {}) : limits_(l) {}
-  // The command for one robot; dt: time since its last command (for acceleration limits).
-  tiki_msg_RobotCommand command(const tiki_msg_RobotState& robot, const tiki_msg_RobotIntent& intent,
-                                const tiki_msg_BallState& ball, double now, double dt);
-  // A full stop, for robots without a live intent.
+  explicit Motion(const Settings& s) : s_(s) {}
+  tiki_msg_RobotCommand drive(const tiki_msg_RobotState& robot, const Drive& d, model::Vec2 ball,
+                              const model::Field& field, double now, double dt);
+  // A full stop.
   static tiki_msg_RobotCommand stop(std::uint8_t id, double now);
-  Limits& limits() { return limits_; }
+  // Forgets a robot's last velocity (after a stop).
+  void reset(std::uint8_t id) { last_vel_[id % model::kMaxRobotsPerTeam] = {}; }
 
  private:
-  Limits limits_;
+  const Settings& s_;
   std::array<model::Vec2, model::kMaxRobotsPerTeam> last_vel_{};  // field frame, per robot
 };
 

@@ -1,0 +1,29 @@
+// Everything tiki-skills is tuned by, in one struct: the physics file's robot and ball (the same
+// numbers the predictors use) and the skills' own tolerances, declared once in main with bind.
+#pragma once
+
+#include "tiki/model/ball.hpp"
+#include "tiki/model/robot.hpp"
+
+namespace tiki::skills {
+
+struct Settings {
+  model::RobotParams robot;  // ours, from the physics file only (limits, radius, chip elevation)
+  model::BallParams ball;    // radius, max_speed (the rules' kick limit)
+  double max_angular = 6.0;          // rad/s turn rate limit
+  double angle_gain = 4.0;           // 1/s heading feedback
+  double position_tolerance = 0.01;  // m: closer than this counts as there
+  double intent_timeout = 0.5;       // s: an older intent is not followed (stop)
+  double world_timeout = 0.25;       // s: an older world state (capture time) stops every robot
+  double stop_distance = 0.5;        // m, the rules' distance to the ball when keeping off it
+  double keep_off_margin = 0.05;     // m planned beyond a keep-off radius (tracking error)
+  double defense_margin = 0.2;       // m the rules ask of their defense area
+  double field_margin = 0.3;         // m outside the lines a target may lie (the boundary)
+  double kick_approach = 0.2;        // m behind the ball where a kick lines up
+  double align_tolerance = 0.02;     // rad: heading error at which the kicker arms
+  double line_tolerance = 0.015;     // m off the kick line at which the kicker arms
+  double kick_push_speed = 0.5;      // m/s onto the ball while the kicker is armed
+  double dribble_speed = 0.5;        // m/s with the ball at the dribbler
+};
+
+}  // namespace tiki::skills

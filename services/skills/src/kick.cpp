@@ -1,0 +1,79 @@
+// KICK: round the ball to a point behind it on the line ball -> target without touching it
+// (GOING), line up there (ALIGNING, holding until kick_not_before), move onto the ball with the
+// kicker armed and the dribbler on (KICKING); KICKED once the ball runs away along the line.
+// When it has stopped again, the same intent starts over.
+#include <algorithm>
+#include <cmath>
+
+#include "tiki/skills/skill.hpp"
+
+namespace tiki::skills {
+
+using model::Vec2;
+
+namespace {
+constexpr double kBehindThere = 0.05;  // m from the point behind the ball: lined up
+constexpr double kLostLine = 0.15;     // m from it while aligning: start over
+constexpr double kThrough = 0.1;       // m past the ball the kick drives towards
+constexpr double kBallAtRest = 0.3;    // m/s: a kicked ball slower than this has stopped
+}  // namespace
+
+Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase) {
+  const Settings& s = sc.s;
+  const Vec2 b = sc.ball(), p = sc.pos(), target{in.target.x, in.target.y};
+  const Vec2 u = (target - b).norm() > 1e-6 ? (target - b).unit() : Vec2{1, 0};
+  const Vec2 behind = b - u * (sc.reach() + s.kick_approach);
+  const double off = u.cross(p - b);     // m off the line
+  const double along = u.dot(p - b);     // m, negative behind the ball
+  const double herr = std::fabs(model::wrap_angle(u.angle() - sc.robot.orientation));
+  const double speed = kick_speed_for(in, b, s);
+  const double ball_speed = sc.ball_vel().norm();
+
+  Step st;
+  st.drive.heading = u.angle();
+  st.drive.target = behind;
+  st.phase = phase;
+  if (phase == tiki_msg_SKILL_KICKING) {
+    const bool left = ball_speed > std::max(s.kick_push_speed + 0.2, 0.5 * speed) &&
+                      sc.ball_vel().dot(u) > 0 && model::distance(b, p) > sc.reach() + 0.01;
+    if (left) {
+      st.phase = tiki_msg_SKILL_KICKED;
+    } else if (std::fabs(off) > 3 * s.line_tolerance || herr > 3 * s.align_tolerance || along > 0) {
+      st.phase = tiki_msg_SKILL_GOING;  // off the line: line up again
+    }
+  }
+  if (st.phase == tiki_msg_SKILL_KICKED) {
+    if (ball_speed > kBallAtRest) {
+      st.stop = true;
+      return st;
+    }
+    st.phase = tiki_msg_SKILL_GOING;
+  }
+  if (st.phase == tiki_msg_SKILL_GOING && model::distance(p, behind) < kBehindThere) {
+    st.phase = tiki_msg_SKILL_ALIGNING;
+  }
+  if (st.phase == tiki_msg_SKILL_ALIGNING) {
+    if (model::distance(p, behind) > kLostLine) {
+      st.phase = tiki_msg_SKILL_GOING;
+    } else if (herr < s.align_tolerance && std::fabs(off) < s.line_tolerance &&
+               sc.now >= in.kick_not_before) {
+      st.phase = tiki_msg_SKILL_KICKING;
+    }
+  }
+  switch (st.phase) {
+    case tiki_msg_SKILL_GOING:
+      st.drive.keep_off = sc.reach() + s.keep_off_margin;  // never touch it on the way
+      break;
+    case tiki_msg_SKILL_KICKING:
+      st.drive.target = b + u * kThrough;
+      st.drive.max_speed = s.kick_push_speed;
+      st.drive.dribbler = 1.0;
+      st.drive.kick = in.kick_kind == tiki_msg_KICK_CHIP ? tiki_msg_KICK_CHIP : tiki_msg_KICK_FLAT;
+      st.drive.kick_speed = speed;
+      break;
+    default: break;  // ALIGNING: hold behind the ball, turning
+  }
+  return st;
+}
+
+}  // namespace tiki::skills

@@ -1,0 +1,111 @@
+#include "tiki/skills/path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tiki::skills {
+
+using model::Vec2;
+using Rect = model::RectT<double>;
+
+namespace {
+
+constexpr double kCornerExtra = 0.03;  // m: corners are planned this far beyond an area's edge
+constexpr double kNearCorner = 0.08;   // m: a corner this close has been reached
+
+// The part of segment a-b inside r, longer than a graze.
+bool crosses(const Rect& r, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  if (len < 1e-9) return r.contains(a);
+  double s0 = 0, s1 = 0;
+  return r.clip(a, d / len, len, s0, s1) && s1 - s0 > 1e-6;
+}
+
+// The nearest point on r's boundary from p inside it (out through the nearest side).
+Vec2 out_of(const Rect& r, Vec2 p) {
+  const double dl = p.x - r.min.x, dr = r.max.x - p.x, db = p.y - r.min.y, dt = r.max.y - p.y;
+  const double m = std::min({dl, dr, db, dt});
+  if (m == dl) return {r.min.x - 1e-3, p.y};
+  if (m == dr) return {r.max.x + 1e-3, p.y};
+  if (m == db) return {p.x, r.min.y - 1e-3};
+  return {p.x, r.max.y + 1e-3};
+}
+
+Rect floor_for_centre(const Keepout& k) {
+  return k.field.playing_area().grown(k.field.boundary - k.robot_radius);
+}
+
+// Around a rectangle: the corner (of r grown a little) that makes the shortest way to t and
+// can be reached straight, skipping one already reached and those off the floor.
+bool corner_around(const Rect& r, Vec2 p, Vec2 t, const Keepout& k, Vec2& out) {
+  const Rect g = r.grown(kCornerExtra);
+  const Rect floor = floor_for_centre(k);
+  const Vec2 corners[] = {g.min, {g.max.x, g.min.y}, g.max, {g.min.x, g.max.y}};
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec2 c : corners) {
+    if (!floor.contains(c) || model::distance(p, c) < kNearCorner || crosses(r, p, c)) continue;
+    const double len = model::distance(p, c) + model::distance(c, t);
+    if (len < best) {
+      best = len;
+      out = c;
+    }
+  }
+  return best < std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+Rect our_area_for_centre(const Keepout& k) { return k.field.our_defense_area().grown(k.robot_radius); }
+Rect their_area_for_centre(const Keepout& k) {
+  return k.field.their_defense_area().grown(k.robot_radius + k.their_margin);
+}
+
+Vec2 legal_target(Vec2 t, const Keepout& k) {
+  const Rect floor = floor_for_centre(k);
+  t = {std::clamp(t.x, floor.min.x, floor.max.x), std::clamp(t.y, floor.min.y, floor.max.y)};
+  if (their_area_for_centre(k).contains(t)) t = out_of(their_area_for_centre(k), t);
+  if (k.our_area && our_area_for_centre(k).contains(t)) t = out_of(our_area_for_centre(k), t);
+  if (k.ball_radius > 0 && model::distance(t, k.ball) < k.ball_radius) {
+    const Vec2 away = (t - k.ball).norm() > 1e-6 ? (t - k.ball).unit() : Vec2{-1, 0};
+    t = k.ball + away * k.ball_radius;
+  }
+  return t;
+}
+
+Vec2 next_waypoint(Vec2 p, Vec2 t, const Keepout& k) {
+  Vec2 w = t;
+  const Rect theirs = their_area_for_centre(k), ours = our_area_for_centre(k);
+  if (theirs.contains(p)) return out_of(theirs, p);
+  if (k.our_area && ours.contains(p)) return out_of(ours, p);
+
+  // Round the ball: head along the tangent on the target's side, past the tangent point.
+  const double R = k.ball_radius;
+  if (R > 0 && model::distance_to_segment(k.ball, p, t) < R) {
+    const Vec2 cp = (p - k.ball).norm() > 1e-6 ? p - k.ball : p - t;
+    const double d = cp.norm();
+    const double side = cp.cross(t - k.ball) >= 0 ? 1.0 : -1.0;  // which way round is shorter
+    const Vec2 round = Vec2{-cp.y, cp.x}.unit() * side;
+    if (d < R) {
+      // Inside (tracking error, or started there): leave straight when the way leads out, else
+      // along the circle's edge.
+      if ((t - p).dot(cp) < 0) w = k.ball + cp.unit() * R + round * k.lookahead;
+    } else {
+      const double a = std::acos(std::min(1.0, R / d));
+      const Vec2 touch = k.ball + Vec2::polar(R, cp.angle() + side * a);
+      const Vec2 along = (touch - p).norm() > 1e-6 ? (touch - p).unit() : round;
+      w = touch + along * k.lookahead;
+    }
+  }
+  // Round the defense areas the leg would cut.
+  for (const Rect* r : {&theirs, k.our_area ? &ours : nullptr}) {
+    if (r != nullptr && crosses(*r, p, w)) {
+      Vec2 c;
+      if (corner_around(*r, p, w, k, c)) w = c;
+    }
+  }
+  return w;
+}
+
+}  // namespace tiki::skills

@@ -1,0 +1,64 @@
+#include "tiki/skills/skill.hpp"
+
+#include <algorithm>
+
+#include "tiki/common/seq.hpp"
+#include "tiki/model/passing.hpp"
+
+namespace tiki::skills {
+
+const tiki_msg_RobotState* Scene::opponent(int id) const {
+  for (const auto& r : view(world.theirs)) {
+    if (r.id == id) return &r;
+  }
+  return nullptr;
+}
+
+double kick_speed_for(const tiki_msg_RobotIntent& in, model::Vec2 ball, const Settings& s) {
+  if (in.kick_speed > 0) return std::min(in.kick_speed, s.ball.max_speed);
+  if (in.kick_kind == tiki_msg_KICK_CHIP) {
+    const double d = model::distance(ball, model::Vec2{in.target.x, in.target.y});
+    return model::chip_speed(s.ball, d, s.robot.chip_elevation, 0.0, s.ball.max_speed).speed;
+  }
+  return s.ball.max_speed;
+}
+
+void RobotSkill::enter(tiki_msg_IntentKind kind, tiki_msg_SkillPhase phase, double now) {
+  if (first_ || kind != kind_ || phase != phase_) t_phase_ = now;
+  first_ = false;
+  kind_ = kind;
+  phase_ = phase;
+}
+
+Step RobotSkill::idle(tiki_msg_IntentKind kind, std::string note, tiki_msg_SkillPhase phase,
+                     double now) {
+  Step st;
+  st.stop = true;
+  st.phase = phase;
+  st.note = std::move(note);
+  enter(kind, phase, now);
+  restart_ = true;  // the next live intent starts its skill afresh
+  return st;
+}
+
+Step RobotSkill::step(const tiki_msg_RobotIntent& in, const Scene& sc) {
+  const tiki_msg_SkillPhase phase = in.kind == kind_ && !restart_ ? phase_ : tiki_msg_SKILL_GOING;
+  restart_ = false;
+  Step st;
+  switch (in.kind) {
+    case tiki_msg_INTENT_STOP: st.stop = true; break;
+    case tiki_msg_INTENT_GO_TO: st = go_to(in, sc); break;
+    case tiki_msg_INTENT_KICK: st = kick(in, sc, phase); break;
+    case tiki_msg_INTENT_RECEIVE: st = receive(in, sc); break;
+    case tiki_msg_INTENT_KEEP_GOAL: st = keep_goal(in, sc); break;
+    default: st = stand_in(in, sc, phase); break;
+  }
+  // The intent's speed cap holds for every kind (STOP's 1.5 m/s reaches the keeper too).
+  if (in.max_speed > 0) {
+    st.drive.max_speed = st.drive.max_speed > 0 ? std::min(st.drive.max_speed, in.max_speed) : in.max_speed;
+  }
+  enter(in.kind, st.phase, sc.now);
+  return st;
+}
+
+}  // namespace tiki::skills

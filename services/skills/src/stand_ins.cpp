@@ -1,0 +1,122 @@
+// The kinds whose full skill is still to come, each doing the nearest simple thing and saying so:
+// INTERCEPT goes to model/'s SBIP point; DRIBBLE_TO and PLACE_BALL take the ball there slowly;
+// MARK stands off the opponent; DEFEND and DRAG go to their point.
+#include <cmath>
+#include <string>
+
+#include "tiki/model/sbip.hpp"
+#include "tiki/skills/skill.hpp"
+
+namespace tiki::skills {
+
+using model::Vec2;
+
+namespace {
+
+constexpr double kThere = 0.03;        // m: in place
+constexpr double kMarkGap = 0.3;       // m from the marked opponent
+constexpr double kBallMoving = 0.2;    // m/s: slower is a ball at rest
+constexpr double kPlaced = 0.1;        // m from the designated position (the rules allow 0.15)
+constexpr double kAtFront = 0.02;      // m beyond reach: the ball is at the dribbler
+constexpr double kLost = 0.06;         // m beyond reach: the ball got away
+
+Step to_point(Vec2 t, const Scene& sc, const char* note) {
+  Step st;
+  st.drive.target = t;
+  const Vec2 to_ball = sc.ball() - sc.pos();
+  st.drive.heading = to_ball.norm() > 1e-3 ? to_ball.angle() : sc.robot.orientation;
+  st.phase = model::distance(sc.pos(), t) < kThere ? tiki_msg_SKILL_DONE : tiki_msg_SKILL_GOING;
+  st.simplified = true;
+  st.note = note;
+  return st;
+}
+
+Step intercept(const Scene& sc) {
+  const Vec2 b = sc.ball(), v = sc.ball_vel();
+  if (v.norm() < kBallMoving) return to_point(b - (b - sc.pos()).unit() * sc.reach(), sc,
+                                              "intercept: goes to the ball, no catch yet");
+  // A ball seen rolling: its switch speed is its speed.
+  const auto ball = model::FlatBall::from_state(sc.s.ball, b, v, v.norm());
+  model::Interceptor r{sc.s.robot, sc.pos(), {sc.robot.vel.x, sc.robot.vel.y}};
+  model::SbipLimitsT<double> lim;
+  lim.field = sc.field;
+  const auto hit = model::sbip(ball, sc.s.ball, r, lim);
+  return to_point(hit.found ? hit.point : ball.stop_point(), sc,
+                  "intercept: goes to the SBIP point, no catch yet");
+}
+
+// Take the ball to t: behind it (seen from t), onto it with the dribbler, then slowly to t.
+Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
+  const Settings& s = sc.s;
+  const Vec2 b = sc.ball(), p = sc.pos();
+  const Vec2 u = (t - b).norm() > 1e-6 ? (t - b).unit() : (b - p).unit();
+  Step st;
+  st.simplified = true;
+  st.note = place ? "place_ball: carries the ball, no release and back-off yet"
+                  : "dribble_to: carries the ball, the 1 m limit not kept yet";
+  st.drive.heading = u.angle();
+  st.drive.dribbler = 1.0;
+  const double gap = model::distance(b, p) - sc.reach();
+  if (model::distance(b, t) < kPlaced && gap < kLost) {
+    st.phase = tiki_msg_SKILL_DONE;
+    st.stop = true;
+    return st;
+  }
+  if (gap < kAtFront && u.dot(b - p) > 0) phase = tiki_msg_SKILL_DRIBBLING;
+  if (phase == tiki_msg_SKILL_DRIBBLING && gap > kLost) phase = tiki_msg_SKILL_GOING;
+  const Vec2 behind = b - u * (sc.reach() + s.kick_approach);
+  if (phase == tiki_msg_SKILL_GOING && model::distance(p, behind) < kThere + 0.02) {
+    phase = tiki_msg_SKILL_ALIGNING;
+  }
+  st.phase = phase;
+  if (phase == tiki_msg_SKILL_DRIBBLING) {
+    st.drive.target = t - u * sc.reach();
+    st.drive.max_speed = s.dribble_speed;
+  } else if (phase == tiki_msg_SKILL_ALIGNING) {
+    st.drive.target = b - u * sc.reach();
+    st.drive.max_speed = s.dribble_speed;
+  } else {
+    st.drive.target = behind;
+    st.drive.keep_off = sc.reach() + s.keep_off_margin;
+    st.phase = tiki_msg_SKILL_GOING;
+  }
+  return st;
+}
+
+Step mark(const tiki_msg_RobotIntent& in, const Scene& sc) {
+  const tiki_msg_RobotState* o = sc.opponent(in.opponent_id);
+  if (o == nullptr) {
+    Step st;
+    st.stop = true;
+    st.simplified = true;
+    st.note = "mark: opponent " + std::to_string(in.opponent_id) + " not seen";
+    st.phase = tiki_msg_SKILL_GOING;
+    return st;
+  }
+  const Vec2 op{o->pos.x, o->pos.y};
+  const Vec2 towards = in.mark_mode == tiki_msg_MARK_SHOT ? sc.field.our_goal() : sc.ball();
+  return to_point(op + (towards - op).unit() * kMarkGap, sc, "mark: stands 0.3 m off the opponent");
+}
+
+}  // namespace
+
+Step stand_in(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase) {
+  const Vec2 t{in.target.x, in.target.y};
+  switch (in.kind) {
+    case tiki_msg_INTENT_INTERCEPT: return intercept(sc);
+    case tiki_msg_INTENT_DRIBBLE_TO: return carry(t, sc, phase, false);
+    case tiki_msg_INTENT_PLACE_BALL: return carry(t, sc, phase, true);
+    case tiki_msg_INTENT_MARK: return mark(in, sc);
+    case tiki_msg_INTENT_DEFEND: return to_point(t, sc, "defend: goes to the point");
+    case tiki_msg_INTENT_DRAG: return to_point(t, sc, "drag: goes to the receive point, no drag move");
+    default: {
+      Step st;
+      st.stop = true;
+      st.phase = tiki_msg_SKILL_REFUSED;
+      st.note = "unknown intent kind";
+      return st;
+    }
+  }
+}
+
+}  // namespace tiki::skills

@@ -1,0 +1,105 @@
+// Closed loop in process: tiki-sim's World (no network) seen as world states, tiki-skills'
+// FrameCommands answering each at 60 Hz, its commands applied to the simulated robots of blue
+// (ours). The host clock is the simulation's (offset), so stale checks see real ages.
+#pragma once
+
+#include <functional>
+
+#include "tiki/common/dds.hpp"
+#include "tiki/common/seq.hpp"
+#include "tiki/sim/world.hpp"
+#include "tiki/skills/frame_commands.hpp"
+
+namespace tiki::skills::testing {
+
+class SimLoop {
+ public:
+  static constexpr double kFrame = 1.0 / 60;  // s between world states
+  static constexpr double kClock = 1000.0;    // s: host time at the simulation's start
+
+  SimLoop() : world_(config()), frame_(settings) {}
+  static sim::WorldConfig config() {
+    auto c = sim::WorldConfig::division(sim::Division::A);
+    c.robots_per_team = 0;
+    return c;
+  }
+
+  sim::World& world() { return world_; }
+  FrameCommands& frame() { return frame_; }
+  double now() const { return kClock + world_.time(); }
+  const FrameCommands::Out& last() const { return last_; }
+
+  dds::Sample<tiki_msg_WorldState> state() const {
+    dds::Sample<tiki_msg_WorldState> w{&tiki_msg_WorldState_desc};
+    w->frame_id = ++frames_;
+    w->t_capture = w->t_state = now();
+    const auto& b = world_.ball();
+    w->ball.pos = {b.pos.x, b.pos.y};
+    w->ball.vel = {b.vel.x, b.vel.y};
+    w->ball.z = b.z;
+    w->ball.visible = true;
+    for (const auto& r : world_.robots()) {
+      tiki_msg_RobotState s{};
+      s.id = static_cast<std::uint8_t>(r.id);
+      s.pos = {r.pos.x, r.pos.y};
+      s.orientation = r.heading;
+      s.vel = {r.vel.x, r.vel.y};
+      s.angular_vel = r.angular;
+      s.visible = true;
+      s.has_ball = r.ball_contact;
+      push(r.team == sim::Team::Blue ? w->ours : w->theirs, s);
+    }
+    return w;
+  }
+
+  // Runs for `seconds`: before each frame `intents` may set intents (t_issued is stamped now);
+  // after each simulation step `watch` sees the world (return false to stop early).
+  void run(double seconds, const std::function<void(FrameCommands&, double now)>& intents,
+           const std::function<bool(const sim::World&)>& watch = {}) {
+    const double end = world_.time() + seconds;
+    while (world_.time() < end) {
+      if (intents) intents(frame_, now());
+      last_ = frame_.on_world(*state(), now());
+      for (const auto& c : last_.commands) apply(c);
+      const double next = world_.time() + kFrame;
+      while (world_.time() < next) {
+        world_.step();
+        if (watch && !watch(world_)) return;
+      }
+    }
+  }
+
+  Settings settings;  // model/'s defaults, the sim's too
+
+ private:
+  void apply(const tiki_msg_RobotCommand& c) {
+    sim::Robot* r = world_.find(sim::Team::Blue, c.robot_id);
+    if (r == nullptr) return;
+    sim::RobotCommand rc;
+    rc.v1 = c.vel_forward;
+    rc.v2 = c.vel_left;
+    rc.angular = c.vel_angular;
+    rc.kick_speed = c.kick_speed;
+    rc.kick_angle = c.kick_kind == tiki_msg_KICK_CHIP ? settings.robot.chip_elevation : 0.0;
+    rc.dribbler = c.dribbler > 0 ? 500.0 : 0.0;
+    world_.command(*r, rc);
+  }
+
+  sim::World world_;
+  FrameCommands frame_;
+  FrameCommands::Out last_;
+  mutable std::uint64_t frames_ = 0;
+};
+
+inline tiki_msg_RobotIntent intent(int id, tiki_msg_IntentKind kind, double x, double y, double now) {
+  tiki_msg_RobotIntent i{};
+  i.robot_id = static_cast<std::uint8_t>(id);
+  i.kind = kind;
+  i.target = {x, y};
+  i.t_issued = now;
+  i.t_capture = now;
+  set_str(i.decider, "test");
+  return i;
+}
+
+}  // namespace tiki::skills::testing

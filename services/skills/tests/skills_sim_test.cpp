@@ -1,0 +1,182 @@
+// Closed loop on tiki-sim's world (sim_loop.hpp): poses reached, the ball's keep-off circle and
+// the defense areas never entered on the way, flat kicks along their line, a chip's distance,
+// the keeper in its area.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim_loop.hpp"
+#include "tiki/model/passing.hpp"
+
+using namespace tiki;
+using skills::testing::intent;
+using skills::testing::SimLoop;
+using model::Vec2;
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+double to_rect(Vec2 p, const model::RectT<double>& r) {
+  const double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
+  const double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
+  return r.contains(p) ? -1.0 : std::hypot(dx, dy);
+}
+
+void place_ball(sim::World& w, Vec2 p) {
+  sim::Ball b;
+  b.pos = p;
+  w.set_ball(b);
+}
+
+const tiki_msg_SkillState& state_of(const SimLoop& loop, int id) {
+  for (const auto& s : loop.last().states) {
+    if (s.robot_id == id) return s;
+  }
+  throw std::runtime_error("no state");
+}
+
+// Kicks from `start` towards target; returns the angle of the ball's run off the line (rad) and
+// whether the ball moved before the kick.
+struct KickResult {
+  double off_line = 1e9;
+  bool touched_early = false;
+  bool kicked_state = false;
+  double speed = 0;
+};
+KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8.0) {
+  SimLoop loop;
+  loop.world().add_robot(sim::Team::Blue, 1, start, heading);
+  place_ball(loop.world(), {0, 0});
+  KickResult res;
+  std::uint64_t kicked_at = 0;
+  loop.run(seconds, [&](skills::FrameCommands& f, double now) {
+    auto in = intent(1, tiki_msg_INTENT_KICK, target.x, target.y, now);
+    in.kick_kind = tiki_msg_KICK_FLAT;
+    in.kick_speed = 4.0;
+    f.set_intent(in);
+    if (!loop.last().states.empty() && state_of(loop, 1).phase == tiki_msg_SKILL_KICKED) {
+      res.kicked_state = true;
+    }
+  }, [&](const sim::World& w) {
+    if (w.kicks() == 0 && w.ball().pos.norm() > 1e-3) res.touched_early = true;
+    if (w.kicks() > 0 && kicked_at == 0) kicked_at = w.steps();
+    if (kicked_at > 0 && w.steps() == kicked_at + 2) {
+      res.off_line = std::fabs(model::wrap_angle(w.ball().vel.angle() - target.angle()));
+      res.speed = w.ball().vel.norm();
+    }
+    return !(kicked_at > 0 && w.steps() > kicked_at + 40);  // long enough for the state to say so
+  });
+  return res;
+}
+
+}  // namespace
+
+TEST(SkillsSim, PoseReachedWithin2cm) {
+  SimLoop loop;
+  loop.world().add_robot(sim::Team::Blue, 2, {-2.0, -1.0}, 0.0);
+  place_ball(loop.world(), {3.0, 3.0});
+  loop.run(5.0, [](skills::FrameCommands& f, double now) {
+    auto in = intent(2, tiki_msg_INTENT_GO_TO, 1.5, 0.8, now);
+    in.face_target = true;
+    in.target_orientation = 1.0;
+    f.set_intent(in);
+  });
+  const sim::Robot* r = loop.world().find(sim::Team::Blue, 2);
+  EXPECT_LT(model::distance(r->pos, {1.5, 0.8}), 0.02);
+  EXPECT_LT(std::fabs(model::wrap_angle(r->heading - 1.0)), 2 * kDeg);
+  EXPECT_EQ(state_of(loop, 2).phase, tiki_msg_SKILL_DONE);
+}
+
+TEST(SkillsSim, KeepOffRadiusAroundTheBallNeverEntered) {
+  for (double y : {0.0, 0.05, -0.2}) {
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, 0, {-1.5, y}, 0.0);
+    place_ball(loop.world(), {0, 0});
+    double closest = 1e9;  // m, robot body to ball centre
+    loop.run(5.0, [](skills::FrameCommands& f, double now) {
+      auto in = intent(0, tiki_msg_INTENT_GO_TO, 1.5, 0.0, now);
+      in.avoid_ball = true;
+      in.keep_off_radius = 0.5;
+      f.set_intent(in);
+    }, [&](const sim::World& w) {
+      const auto& r = w.robots().front();
+      closest = std::min(closest, model::distance(r.pos, w.ball().pos) - w.config().robot.radius);
+      return true;
+    });
+    EXPECT_GE(closest, 0.5) << "start y " << y;
+    EXPECT_LT(model::distance(loop.world().robots().front().pos, {1.5, 0.0}), 0.02) << "start y " << y;
+  }
+}
+
+TEST(SkillsSim, DefenseAreasNeverEnteredOnTheWay) {
+  const skills::Settings s;
+  for (const bool theirs : {true, false}) {
+    SimLoop loop;
+    const double x = theirs ? 5.0 : -5.0;
+    loop.world().add_robot(sim::Team::Blue, 3, {x, -2.4}, 0.0);
+    place_ball(loop.world(), {0, 3});
+    const model::Field f = loop.world().config().field;
+    const auto area = theirs ? f.their_defense_area() : f.our_defense_area();
+    double closest = 1e9;  // m, robot body to the area
+    loop.run(8.0, [&](skills::FrameCommands& fc, double now) {
+      fc.set_intent(intent(3, tiki_msg_INTENT_GO_TO, x, 2.4, now));
+    }, [&](const sim::World& w) {
+      closest = std::min(closest, to_rect(w.robots().front().pos, area) - s.robot.radius);
+      return true;
+    });
+    EXPECT_GE(closest, theirs ? s.defense_margin - 0.02 : 0.0) << (theirs ? "theirs" : "ours");
+    EXPECT_LT(model::distance(loop.world().robots().front().pos, {x, 2.4}), 0.02);
+  }
+}
+
+TEST(SkillsSim, FlatKickFromOneMetreBehindLeavesOnItsLine) {
+  const Vec2 target{3.0, 1.0};
+  const Vec2 start = target.unit() * -1.0;
+  const KickResult k = kick_from(start, target.angle() + 0.3, target);
+  EXPECT_LT(k.off_line, 2 * kDeg);
+  EXPECT_FALSE(k.touched_early);
+  EXPECT_TRUE(k.kicked_state) << "skills/state says KICKED";
+  EXPECT_NEAR(k.speed, 4.0, 0.1);
+}
+
+TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
+  const Vec2 target{-2.0, 2.0};
+  const KickResult k = kick_from(target.unit() * 0.4, 0.0, target);
+  EXPECT_LT(k.off_line, 2 * kDeg);
+  EXPECT_FALSE(k.touched_early);
+}
+
+TEST(SkillsSim, ChipWithoutASpeedLandsNearItsTarget) {
+  SimLoop loop;
+  loop.world().add_robot(sim::Team::Blue, 1, {-1.0, 0.0}, 0.0);
+  place_ball(loop.world(), {0, 0});
+  double landed = -1;
+  bool flew = false;
+  loop.run(8.0, [&](skills::FrameCommands& f, double now) {
+    auto in = intent(1, tiki_msg_INTENT_KICK, 3.0, 0.0, now);
+    in.kick_kind = tiki_msg_KICK_CHIP;
+    f.set_intent(in);
+  }, [&](const sim::World& w) {
+    if (w.ball().z > 0) flew = true;
+    if (w.ball().hops > 0 && landed < 0) landed = w.ball().pos.x;  // the first landing's step
+    return landed < 0;
+  });
+  ASSERT_TRUE(flew);
+  EXPECT_NEAR(landed, 3.0, 0.3) << "within 10% of the asked distance";
+}
+
+TEST(SkillsSim, KeeperGuardsOnTheBallGoalLineInsideOurArea) {
+  SimLoop loop;
+  loop.world().add_robot(sim::Team::Blue, 0, {-3.0, 2.0}, 0.0);
+  place_ball(loop.world(), {-3.0, -2.0});
+  loop.run(4.0, [](skills::FrameCommands& f, double now) {
+    f.set_intent(intent(0, tiki_msg_INTENT_KEEP_GOAL, 0, 0, now));
+  });
+  const model::Field field = loop.world().config().field;
+  const Vec2 p = loop.world().robots().front().pos;
+  EXPECT_TRUE(field.our_defense_area().contains(p));
+  const Vec2 g = field.our_goal(), b{-3.0, -2.0};
+  EXPECT_LT(std::fabs((b - g).unit().cross(p - g)), 0.03) << "on the ball-goal line";
+}
