@@ -100,8 +100,19 @@ const char* name_of(tiki_msg_KickKind v) {
   return pick(n, v);
 }
 const char* name_of(tiki_msg_IntentKind v) {
-  static const char* const n[] = {"idle", "stop", "go_to", "get_ball", "kick", "receive",
-                                  "keep_goal"};
+  static const char* const n[] = {"stop",       "go_to",      "kick",      "receive",
+                                  "intercept",  "dribble_to", "place_ball", "keep_goal",
+                                  "mark",       "defend",     "drag"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_MarkMode v) {
+  static const char* const n[] = {"pass", "shot"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_SkillPhase v) {
+  static const char* const n[] = {"stopped",   "going",    "aligning",  "kicking",
+                                  "kicked",    "receiving", "received", "dribbling",
+                                  "done",      "refused"};
   return pick(n, v);
 }
 const char* name_of(tiki_msg_ServiceState v) {
@@ -238,10 +249,30 @@ json to_json(const tiki_msg_RobotIntent& m) {
           {"kick_speed", m.kick_speed},
           {"dribbler", m.dribbler},
           {"avoid_ball", m.avoid_ball},
+          {"keep_off_radius", m.keep_off_radius},
+          {"kick_not_before", m.kick_not_before},
+          {"ball_arrival_time", m.ball_arrival_time},
+          {"redirect_target", m.has_redirect ? vec(m.redirect_target) : json(nullptr)},
+          {"opponent_id", m.opponent_id},
+          {"mark_mode", name_of(m.mark_mode)},
           {"frame_id", m.frame_id},
           {"t_capture", m.t_capture},
           {"t_issued", m.t_issued},
           {"decider", text(m.decider)}};
+}
+
+json to_json(const tiki_msg_SkillState& m) {
+  return {{"robot_id", m.robot_id},
+          {"kind", name_of(m.kind)},
+          {"phase", name_of(m.phase)},
+          {"simplified", m.simplified},
+          {"note", text(m.note)},
+          {"decider", text(m.decider)},
+          {"intent_frame_id", m.intent_frame_id},
+          {"frame_id", m.frame_id},
+          {"t_capture", m.t_capture},
+          {"t_phase", m.t_phase},
+          {"t", m.t}};
 }
 
 json to_json(const tiki_msg_RobotCommand& m) {

@@ -125,6 +125,13 @@ void fill(tiki_msg_RobotIntent& m) {
   m.frame_id = 1234;
   set_str(m.decider, "decision-main");
 }
+void fill(tiki_msg_SkillState& m) {
+  m.robot_id = 5;
+  m.kind = tiki_msg_INTENT_KICK;
+  m.phase = tiki_msg_SKILL_KICKED;
+  set_str(m.decider, "decision-main");
+  m.frame_id = 1235;
+}
 void fill(tiki_msg_RobotCommand& m) {
   m.robot_id = 4;
   m.vel_forward = 1.5;

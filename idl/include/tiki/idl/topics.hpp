@@ -86,10 +86,9 @@ inline constexpr Topic<tiki_msg_ParameterUpdate> system_parameter{
 inline constexpr Topic<tiki_msg_SimTruth> sim_truth{
     "sim/truth", &tiki_msg_SimTruth_desc, stream()};
 
-// Every topic, for tools that handle them all (tiki-topic, the recorder, the viewer). skills_state
-// joins once tiki-topic can print it (to_json).
+// Every topic, for tools that handle them all (tiki-topic, the recorder, the viewer).
 inline constexpr auto all = std::make_tuple(vision_frame, vision_geometry, game_referee, world_state,
-                                            pass_map, decision_intent, control_command,
+                                            pass_map, decision_intent, skills_state, control_command,
                                             radio_feedback, system_status, system_parameter,
                                             sim_truth);
 

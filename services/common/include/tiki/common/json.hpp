@@ -13,6 +13,7 @@ nlohmann::json to_json(const tiki_msg_RefereeState& m);
 nlohmann::json to_json(const tiki_msg_WorldState& m);
 nlohmann::json to_json(const tiki_msg_PassMap& m);
 nlohmann::json to_json(const tiki_msg_RobotIntent& m);
+nlohmann::json to_json(const tiki_msg_SkillState& m);
 nlohmann::json to_json(const tiki_msg_RobotCommand& m);
 nlohmann::json to_json(const tiki_msg_RobotFeedback& m);
 nlohmann::json to_json(const tiki_msg_ServiceStatus& m);
@@ -25,6 +26,8 @@ const char* name_of(tiki_msg_GameCommand v);
 const char* name_of(tiki_msg_GameStage v);
 const char* name_of(tiki_msg_KickKind v);
 const char* name_of(tiki_msg_IntentKind v);
+const char* name_of(tiki_msg_MarkMode v);
+const char* name_of(tiki_msg_SkillPhase v);
 const char* name_of(tiki_msg_ServiceState v);
 
 }  // namespace tiki
