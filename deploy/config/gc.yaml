@@ -27,7 +27,7 @@ field_length_m: 12  # m: goal line to goal line
 field_width_m: 9  # m: touch line to touch line
 goal_width_m: 1.8  # m: between the goal posts
 goal_height_m: 0.155  # m: a ball above this misses the goal
-# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (the ball's radius)
+# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball's radius
 placement_offset_m: 0.2  # m: a ball out is placed this far inside the lines
 placement_tolerance_m: 0.15  # m: a ball farther from its spot at the restart is teleported again
 placement_retry_s: 0.5  # s: wait after a repeated teleport

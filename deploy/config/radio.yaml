@@ -17,7 +17,7 @@ set_wait_s: 0.002  # s: send_on set: a set still incomplete this long after its 
 resend_s: 0.05  # s: send_on set: nothing sent for this long, the timer sends (stale robots get stops) (live)
 rate_hz: 100  # Hz: the send timer's rate: every packet with send_on tick, the watchdog with send_on set
 command_timeout_s: 0.1  # s: a robot whose newest command is older than this is sent a stop (live)
-# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters: commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped; a chip is sent at ours.chip_elevation
+# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped; a chip is sent at ours.chip_elevation
 speed_margin_mps: 1  # m/s: commands up to this much faster than the robots' top speed still pass (a controller may briefly ask more than a robot can do; the robot clips it) (live)
 max_angular_radps: 10  # rad/s: commands turning faster than this are dropped (live)
 max_dribbler_rpm: 10000  # rpm: dribbler speed sent for dribbler 1.0 (scaled linearly; sim only) (live)

@@ -6,7 +6,7 @@ robots_per_team: 6  # -: robots of each team at the start (0..16), ids 0..N-1
 blue_on_positive_half: false  # -: blue starts on (and defends) the +x half; false: the -x half
 step_hz: 200  # Hz: physics steps per simulated second
 simulation_speed: 1  # -: simulated seconds per real second at the start (0 pauses; the control port can change it)
-# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters: the ball, and the 'ours' robot class for every robot of both teams
+# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball, and the 'ours' robot class for every robot of both teams
 robot_angular_acc_radps2: 30  # rad/s^2: robot angular acceleration limit
 robot_angular_speed_max_radps: 10  # rad/s: robot angular speed limit
 kick_speed_max_mps: 0  # m/s: kick speeds are clamped here; 0: the physics file's ball max_speed (the rules' limit)

@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -284,7 +285,7 @@ int main(int argc, char** argv) {
   }
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const std::string logs = std::string(TIKI_BIN_DIR) + "/../logs/pipeline_bench";
-  std::system(("mkdir -p " + logs).c_str());
+  std::filesystem::create_directories(logs);
   const std::vector<Run> runs = {{"reacting, without the pass search", false, "set"},
                                  {"reacting, with the pass search", true, "set"},
                                  {"reference: radio on a fixed 100 Hz timer", false, "tick"}};

@@ -18,7 +18,6 @@ int main(int argc, char** argv) {
   gc::NetworkSettings net;
   gc::ControllerSettings s;
   gc::Settings& m = s.match;
-  std::string physics = default_physics_path();
   // Network (defaults stay on loopback).
   cfg.bind("group", net.group, "IPv4", "multicast group of the Referee packets");
   cfg.bind("port", net.port, "UDP port", "Referee packets' port");
@@ -50,7 +49,7 @@ int main(int argc, char** argv) {
   cfg.bind("field_width_m", m.field.width, "m", "touch line to touch line");
   cfg.bind("goal_width_m", m.field.goal_width, "m", "between the goal posts");
   cfg.bind("goal_height_m", m.goal_height, "m", "a ball above this misses the goal");
-  cfg.bind("physics", physics, "path", "the shared physics parameters (the ball's radius)");
+  auto& physics = add_physics_param(cfg, "the ball's radius");
   cfg.bind("placement_offset_m", m.placement_offset, "m", "a ball out is placed this far inside the lines");
   cfg.bind("placement_tolerance_m", m.placement_tolerance, "m",
            "a ball farther from its spot at the restart is teleported again");
@@ -70,7 +69,7 @@ int main(int argc, char** argv) {
     const Endpoint sim_to = net.sim_to();
     auto referee_socket = UdpSocket::multicast_sender(net.interface);
     auto control = UdpSocket::bound(net.bind_address, 0);
-    gc::GameController gc(s, load_physics(physics), sim_to.str(),
+    gc::GameController gc(s, load_physics(physics()), sim_to.str(),
                           {.referee = [&](std::span<const std::uint8_t> bytes) {
                              referee_socket.send_to(bytes, referee_to);
                              svc.cycle_done();

@@ -18,7 +18,6 @@ int main(int argc, char** argv) {
                       "commands are in; publishes radio/feedback");
   radio::Settings s;
   radio::LinkSettings& l = s.link;
-  std::string physics = default_physics_path();
   cfg.bind("backend", l.backend, "-",
            "sim: SSL simulation protocol over UDP; serial: the radio dongle on a serial line; "
            "grsim: grSim's legacy command port");
@@ -45,10 +44,9 @@ int main(int argc, char** argv) {
            "the send timer's rate: every packet with send_on tick, the watchdog with send_on set");
   cfg.bind("command_timeout_s", s.command_timeout_s, "s",
            "a robot whose newest command is older than this is sent a stop", true);
-  cfg.bind("physics", physics, "path",
-           "the shared physics parameters: commands faster than the robots' top speed "
-           "(ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped; "
-           "a chip is sent at ours.chip_elevation");
+  auto& physics = add_physics_param(
+      cfg, "commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or "
+           "kicking harder than ball.max_speed are dropped; a chip is sent at ours.chip_elevation");
   cfg.bind("speed_margin_mps", s.speed_margin_mps, "m/s",
            "commands up to this much faster than the robots' top speed still pass (a controller may "
            "briefly ask more than a robot can do; the robot clips it)", true);
@@ -65,7 +63,7 @@ int main(int argc, char** argv) {
 
   return run_service(cfg, argc, argv, [&](Service& svc) {
     route_protobuf_log("radio");
-    const Physics phys = load_physics(physics);
+    const Physics phys = load_physics(physics());
     const auto link = radio::open_link(s.link);
     dds::Writer<tiki_msg_RobotFeedback> feedback(svc.participant(), topics::radio_feedback);
     radio::Radio radio(s, phys, *link,

@@ -21,7 +21,6 @@ int main(int argc, char** argv) {
   sim::WorldConfig& w = s.world;
   sim::VisionConfig& v = s.vision;
   sim::NetworkSettings net;
-  std::string physics = default_physics_path();
 
   cfg.bind("division", s.division, "-", "field size: A (12 x 9 m) or B (9 x 6 m)");
   cfg.bind("robots_per_team", w.robots_per_team, "-",
@@ -32,9 +31,7 @@ int main(int argc, char** argv) {
   cfg.bind("step_hz", w.step_hz, "Hz", "physics steps per simulated second");
   cfg.bind("simulation_speed", s.simulation_speed, "-",
            "simulated seconds per real second at the start (0 pauses; the control port can change it)");
-  cfg.bind("physics", physics, "path",
-           "the shared physics parameters: the ball, and the 'ours' robot class for every robot of "
-           "both teams");
+  auto& physics = add_physics_param(cfg, "the ball, and the 'ours' robot class for every robot of both teams");
 
   // Only what the shared physics file does not hold: turning, the kicker, the front, the walls.
   cfg.bind("robot_angular_acc_radps2", w.robot_sim.angular_acc_max, "rad/s^2",
@@ -103,7 +100,7 @@ int main(int argc, char** argv) {
     dds::Writer<tiki_msg_SimTruth> truth(svc.participant(), topics::sim_truth);
 
     sim::Simulation simulation(
-        s, load_physics(physics),
+        s, load_physics(physics()),
         {.vision = [&](const auto& packet) { return vision_out.send_to(proto::to_bytes(packet), vision_addr); },
          .vision_target = vision_target,
          .truth = [&](const sim::World& world) { truth.write(*sim::ground_truth(world, now_s())); }});
@@ -133,7 +130,7 @@ int main(int argc, char** argv) {
     spdlog::info("division {} field, {} robots a team, {} Hz steps, physics {}; control {}:{}, "
                  "blue {}, yellow {}, grSim {}; vision {} at {} Hz from {} cameras, latency {} s, "
                  "missed {}; command latency {} s",
-                 s.division, w.robots_per_team, w.step_hz, physics, net.bind_address,
+                 s.division, w.robots_per_team, w.step_hz, physics(), net.bind_address,
                  net.control_port, net.blue_port, net.yellow_port, net.grsim_port,
                  vision_target, s.vision_rate_hz,
                  simulation.vision().cameras().size(), v.latency, v.missed_detection,

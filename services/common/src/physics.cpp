@@ -78,9 +78,9 @@ void read_section(const YAML::Node& node, const std::string& section, Fields fie
 
 std::string default_physics_path() { return TIKI_DEPLOY_DIR "/config/physics.yaml"; }
 
-Config::Param<std::string>& add_physics_param(Config& cfg) {
+Config::Param<std::string>& add_physics_param(Config& cfg, const std::string& use) {
   return cfg.add("physics", default_physics_path(), "path",
-                 "the shared physics parameters (ball, robot classes)");
+                 "the shared physics parameters (ball, robot classes)" + (use.empty() ? "" : ": " + use));
 }
 
 Physics load_physics(const std::string& path) {

@@ -149,12 +149,17 @@ void Radio::on_reply(std::span<const std::uint8_t> bytes) {
 }
 
 void Radio::tick() {
-  if (reactive() && last_send_ >= 0 && clock_.steady() - last_send_ < settings_.resend_s) {
-    link_.receive(clock_.steady(), [this](std::span<const std::uint8_t> bytes) { on_reply(bytes); });
-    update_health(clock_.steady());
+  const double now = clock_.steady();
+  if (reactive() && last_send_ >= 0 && now - last_send_ < settings_.resend_s) {
+    receive(now);  // a packet went out lately: only the replies and the health
+    update_health(now);
     return;
   }
   send();
+}
+
+void Radio::receive(double now) {
+  link_.receive(now, [this](std::span<const std::uint8_t> bytes) { on_reply(bytes); });
 }
 
 void Radio::send() {
@@ -165,7 +170,7 @@ void Radio::send() {
   for (auto id : tick.went_stale) {
     spdlog::warn("robot {}: no command for {} s, sending stops", id, settings_.command_timeout_s);
   }
-  link_.receive(now, [this](std::span<const std::uint8_t> bytes) { on_reply(bytes); });
+  receive(now);
   if (tick.robots.empty()) {
     update_health(now);
     return;

@@ -20,8 +20,9 @@ struct Physics {
 };
 
 std::string default_physics_path();
-// The `physics` parameter (the file's path) of every process that predicts or drives.
-Config::Param<std::string>& add_physics_param(Config& cfg);
+// The `physics` parameter (the file's path) of every process that predicts or drives; `use`, when
+// given, says in --help what this process takes from the file.
+Config::Param<std::string>& add_physics_param(Config& cfg, const std::string& use = "");
 
 // Strict: unknown sections or keys, values that are not positive numbers: ConfigError naming them.
 Physics load_physics(const std::string& path = default_physics_path());

@@ -100,6 +100,7 @@ class Radio {
   void apply_settings();
   bool reactive() const { return settings_.send_on == "set"; }
   void send();  // every robot's newest command (stale ones as stops) in one packet, now
+  void receive(double now);  // the link's replies (serial: what the line holds)
   void update_health(double now);
 
   const Settings& settings_;
