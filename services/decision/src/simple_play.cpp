@@ -4,6 +4,7 @@
 
 #include "tiki/common/seq.hpp"
 #include "tiki/common/vec.hpp"
+#include "tiki/model/rules.hpp"
 
 namespace tiki::decision {
 
@@ -11,8 +12,8 @@ using model::Vec2;
 
 namespace {
 
-constexpr double kStopSpeed = 1.2;      // m/s: the rule allows 1.5 in STOP; keep a margin
-constexpr double kStopDistance = 0.65;  // m, 0.5 m from the ball plus a margin
+constexpr double kStopSpeed = model::rules::kStopMaxRobotSpeed - 0.3;     // m/s, with a margin
+constexpr double kStopDistance = model::rules::kStopBallDistance + 0.15;  // m, with a margin
 
 // Formation spots in our half, as fractions of the half-length and half-width (x < 0 is ours).
 constexpr Vec2 kFormation[] = {{-0.55, 0.0},  {-0.55, 0.45},  {-0.55, -0.45}, {-0.25, 0.25},

@@ -51,7 +51,7 @@ Checked check_intent(tiki_msg_RobotIntent& in, const model::Field& field, const 
       in.mark_mode != tiki_msg_MARK_SHOT) {
     return refuse("out_of_range", "unknown mark mode");
   }
-  const auto floor = field.playing_area().grown(s.field_margin);
+  const auto floor = field.playing_area().grown(field.boundary);  // a target may lie on the floor
   if (uses_target(in.kind) && !floor.contains({in.target.x, in.target.y})) {
     return refuse("outside_field", fmt::format("target ({:.2f}, {:.2f}) m", in.target.x, in.target.y));
   }

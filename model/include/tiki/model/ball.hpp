@@ -3,6 +3,7 @@
 #pragma once
 
 #include "tiki/model/hd.hpp"
+#include "tiki/model/rules.hpp"
 
 namespace tiki::model {
 
@@ -12,7 +13,7 @@ struct BallParamsT {
   T acc_slide = T(3.0);        // m/s^2, deceleration while the ball slides after a flat kick
   T acc_roll = T(0.3);         // m/s^2, deceleration while it rolls
   T k_switch = T(5.0 / 7.0);   // sliding turns into rolling at this fraction of the kick speed
-  T max_speed = T(6.5);        // m/s, the rule's limit (kicker limits may be lower)
+  T max_speed = T(rules::kMaxBallSpeed);  // m/s, the rule's limit (kicker limits may be lower)
   T gravity = T(9.81);         // m/s^2
   T chip_damping_xy_first = T(0.75);   // horizontal speed kept at the first landing of a chip
   T chip_damping_xy_others = T(0.95);  // ... at every later landing

@@ -62,9 +62,9 @@ struct Settings {
   double placement_tolerance = 0.15;   // m: a placed ball farther than this from its spot is re-sent
   double placement_retry_s = 0.5;      // s to wait after re-sending a teleport
   int placement_attempts = 5;          // re-sends before the restart goes ahead anyway
-  double stop_speed_max = 1.5;         // m/s, robot speed limit in STOP
+  double stop_speed_max = model::rules::kStopMaxRobotSpeed;  // m/s, robot speed limit in STOP
   double stop_grace_s = 2.0;           // s after STOP before the limit is checked
-  double kick_speed_max = model::BallParams{}.max_speed;  // m/s, the rule's ball speed limit
+  double kick_speed_max = model::rules::kMaxBallSpeed;  // m/s, the rule's ball speed limit
   std::string blue_name = "tiki blue", yellow_name = "tiki yellow";
   int blue_goalkeeper = 0, yellow_goalkeeper = 0;
   int max_allowed_bots = 11;

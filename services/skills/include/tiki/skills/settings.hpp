@@ -4,6 +4,7 @@
 
 #include "tiki/model/ball.hpp"
 #include "tiki/model/robot.hpp"
+#include "tiki/model/rules.hpp"
 
 namespace tiki::skills {
 
@@ -15,10 +16,9 @@ struct Settings {
   double position_tolerance = 0.01;  // m: closer than this counts as there
   double intent_timeout = 0.5;       // s: an older intent is not followed (stop)
   double world_timeout = 0.25;       // s: an older world state (capture time) stops every robot
-  double stop_distance = 0.5;        // m, the rules' distance to the ball when keeping off it
+  double stop_distance = model::rules::kStopBallDistance;  // m from the ball when keeping off it
   double keep_off_margin = 0.05;     // m planned beyond a keep-off radius (tracking error)
-  double defense_margin = 0.2;       // m the rules ask of their defense area
-  double field_margin = 0.3;         // m outside the lines a target may lie (the boundary)
+  double defense_margin = model::rules::kDefenseAreaMargin;  // m kept from their defense area
   double kick_approach = 0.2;        // m behind the ball where a kick lines up
   double align_tolerance = 0.02;     // rad: heading error at which the kicker arms
   double line_tolerance = 0.015;     // m off the kick line at which the kicker arms
