@@ -7,11 +7,29 @@ blue_on_positive_half: false  # -: blue starts on (and defends) the +x half; fal
 step_hz: 200  # Hz: physics steps per simulated second
 simulation_speed: 1  # -: simulated seconds per real second at the start (0 pauses; the control port can change it)
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball, and the 'ours' robot class for every robot of both teams
-robot_angular_acc_radps2: 30  # rad/s^2: robot angular acceleration limit
+robot_mass_kg: 2.5  # kg: robot mass
+robot_inertia_kgm2: 0.012  # kg m^2: robot moment of inertia about its vertical axis
+robot_drive_force_n: 7.5  # N: most the wheels push the body with while speeding up (acceleration = force / mass)
+robot_brake_force_n: 12.5  # N: most the wheels push with while slowing down
+robot_drive_torque_nm: 0.36  # N m: most the wheels turn the body with (angular acceleration = torque / inertia)
 robot_angular_speed_max_radps: 10  # rad/s: robot angular speed limit
+robot_restitution: 0.3  # -: share of its closing speed a robot gives back hitting a robot or a wall
 kick_speed_max_mps: 0  # m/s: kick speeds are clamped here; 0: the physics file's ball max_speed (the rules' limit)
-robot_front_half_angle_rad: 0.45  # rad: half the angle of the robot's front (dribbler, kicker) seen from its centre
+kick_spin: 0  # -: spin a kick gives the ball, as a share of the rolling spin at its speed (0: none, negative: back spin)
+robot_front_half_angle_rad: 0.33  # rad: half the angle of the robot's flat front (dribbler, kicker) seen from its centre; the front stands at radius * cos(angle) from the centre
+robot_front_contact_margin_m: 0.01  # m: gap up to which the ball counts as touching the front (the kicker and dribbler reach it)
+robot_front_restitution: 0.35  # -: share of its closing speed the ball keeps bouncing off the front (damped)
+dribbler_catch_speed_mps: 1.5  # m/s: a ball touching the front faster than this relative to it bounces instead of being held
+dribbler_max_acc_mps2: 6  # m/s^2: a held ball slips away from the dribbler when the robot pulls it harder than this
+ball_mass_kg: 0.046  # kg: ball mass (a golf ball)
+ball_inertia_factor: 0.4  # -: ball moment of inertia over mass * radius^2 (0.4: a solid sphere)
+ball_sliding_friction: 0.35  # -: Coulomb friction coefficient between ball and carpet while the contact point slips
+ball_rolling_resistance: 0.035  # -: rolling resistance coefficient: a rolling ball decelerates by this times g
+ball_ground_restitution: 0.55  # -: share of its vertical speed a landing ball keeps
+ball_min_hop_speed_mps: 0.25  # m/s: a ball bouncing up slower than this stays on the ground
+ball_robot_restitution: 0.55  # -: share of its closing speed the ball keeps bouncing off a robot's round body
 ball_wall_restitution: 0.5  # -: share of its speed towards a wall the ball keeps after bouncing (also off a goal's posts and outside)
+bounce_min_speed_mps: 0.1  # m/s: contacts closing slower than this do not bounce (a body pressed on another rests on it)
 goal_restitution: 0.02  # -: share of its speed towards a goal's inside wall the ball keeps (the goal's damping material): a ball shot in stays in
 goal_friction: 0.5  # -: share of its speed along a goal's inside wall the ball loses there (0..1)
 goal_wall_thickness_m: 0.02  # m: thickness of the goals' back and side walls (and posts)

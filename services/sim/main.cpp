@@ -33,22 +33,60 @@ int main(int argc, char** argv) {
            "simulated seconds per real second at the start (0 pauses; the control port can change it)");
   auto& physics = add_physics_param(cfg, "the ball, and the 'ours' robot class for every robot of both teams");
 
-  // Only what the shared physics file does not hold: turning, the kicker, the front, the walls.
-  cfg.bind("robot_angular_acc_radps2", w.robot_sim.angular_acc_max, "rad/s^2",
-           "robot angular acceleration limit");
-  cfg.bind("robot_angular_speed_max_radps", w.robot_sim.angular_speed_max, "rad/s",
+  // The simulator's own physics, beyond the shared file's sizes and limits: the robots' bodies
+  // and motors, the ball's material, the contacts. The shared file's ball decelerations are what
+  // the vision geometry reports (nominal, as real vision does), not what moves the ball.
+  sim::SimRobotParams& rs = w.robot_sim;
+  sim::SimBallParams& bs = w.ball_sim;
+  cfg.bind("robot_mass_kg", rs.mass, "kg", "robot mass");
+  cfg.bind("robot_inertia_kgm2", rs.inertia, "kg m^2", "robot moment of inertia about its vertical axis");
+  cfg.bind("robot_drive_force_n", rs.drive_force, "N",
+           "most the wheels push the body with while speeding up (acceleration = force / mass)");
+  cfg.bind("robot_brake_force_n", rs.brake_force, "N", "most the wheels push with while slowing down");
+  cfg.bind("robot_drive_torque_nm", rs.drive_torque, "N m",
+           "most the wheels turn the body with (angular acceleration = torque / inertia)");
+  cfg.bind("robot_angular_speed_max_radps", rs.angular_speed_max, "rad/s",
            "robot angular speed limit");
-  cfg.bind("kick_speed_max_mps", w.robot_sim.kick_speed_max, "m/s",
+  cfg.bind("robot_restitution", rs.restitution, "-",
+           "share of its closing speed a robot gives back hitting a robot or a wall");
+  cfg.bind("kick_speed_max_mps", rs.kick_speed_max, "m/s",
            "kick speeds are clamped here; 0: the physics file's ball max_speed (the rules' limit)");
-  cfg.bind("robot_front_half_angle_rad", w.robot_sim.front_half_angle, "rad",
-           "half the angle of the robot's front (dribbler, kicker) seen from its centre");
-  cfg.bind("ball_wall_restitution", w.ball_sim.wall_restitution, "-",
+  cfg.bind("kick_spin", rs.kick_spin, "-",
+           "spin a kick gives the ball, as a share of the rolling spin at its speed (0: none, "
+           "negative: back spin)");
+  cfg.bind("robot_front_half_angle_rad", rs.front_half_angle, "rad",
+           "half the angle of the robot's flat front (dribbler, kicker) seen from its centre; the "
+           "front stands at radius * cos(angle) from the centre");
+  cfg.bind("robot_front_contact_margin_m", rs.contact_margin, "m",
+           "gap up to which the ball counts as touching the front (the kicker and dribbler reach it)");
+  cfg.bind("robot_front_restitution", rs.front_restitution, "-",
+           "share of its closing speed the ball keeps bouncing off the front (damped)");
+  cfg.bind("dribbler_catch_speed_mps", rs.dribbler_catch_speed, "m/s",
+           "a ball touching the front faster than this relative to it bounces instead of being held");
+  cfg.bind("dribbler_max_acc_mps2", rs.dribbler_max_acc, "m/s^2",
+           "a held ball slips away from the dribbler when the robot pulls it harder than this");
+  cfg.bind("ball_mass_kg", bs.mass, "kg", "ball mass (a golf ball)");
+  cfg.bind("ball_inertia_factor", bs.inertia_factor, "-",
+           "ball moment of inertia over mass * radius^2 (0.4: a solid sphere)");
+  cfg.bind("ball_sliding_friction", bs.sliding_friction, "-",
+           "Coulomb friction coefficient between ball and carpet while the contact point slips");
+  cfg.bind("ball_rolling_resistance", bs.rolling_resistance, "-",
+           "rolling resistance coefficient: a rolling ball decelerates by this times g");
+  cfg.bind("ball_ground_restitution", bs.ground_restitution, "-",
+           "share of its vertical speed a landing ball keeps");
+  cfg.bind("ball_min_hop_speed_mps", bs.min_hop_speed, "m/s",
+           "a ball bouncing up slower than this stays on the ground");
+  cfg.bind("ball_robot_restitution", bs.robot_restitution, "-",
+           "share of its closing speed the ball keeps bouncing off a robot's round body");
+  cfg.bind("ball_wall_restitution", bs.wall_restitution, "-",
            "share of its speed towards a wall the ball keeps after bouncing (also off a goal's "
            "posts and outside)");
-  cfg.bind("goal_restitution", w.ball_sim.goal_restitution, "-",
+  cfg.bind("bounce_min_speed_mps", w.bounce_min_speed, "m/s",
+           "contacts closing slower than this do not bounce (a body pressed on another rests on it)");
+  cfg.bind("goal_restitution", bs.goal_restitution, "-",
            "share of its speed towards a goal's inside wall the ball keeps (the goal's damping "
            "material): a ball shot in stays in");
-  cfg.bind("goal_friction", w.ball_sim.goal_friction, "-",
+  cfg.bind("goal_friction", bs.goal_friction, "-",
            "share of its speed along a goal's inside wall the ball loses there (0..1)");
   cfg.bind("goal_wall_thickness_m", w.goal.wall_thickness, "m",
            "thickness of the goals' back and side walls (and posts)");

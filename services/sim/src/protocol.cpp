@@ -182,8 +182,8 @@ void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::deployed::Simulato
   b.vel = {t.vx(), t.vy()};
   b.vz = t.vz();
   b.hops = 0;
-  b.sliding = !t.roll() && b.vel.norm() > 0;
-  b.switch_speed = world_.config().ball.k_switch * b.vel.norm();
+  b.sliding = !t.roll() && b.vel.norm() > 0;  // sliding: without spin, as from a kicker
+  b.spin = {};
   world_.set_ball(b);
   if (t.teleport_safely()) world_.clear_around_ball(0.05);
   spdlog::debug("ball teleported to ({:.3f}, {:.3f}) m", b.pos.x, b.pos.y);

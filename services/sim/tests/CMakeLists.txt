@@ -12,8 +12,9 @@ tiki_test(sim_e2e_test NETNS TIMEOUT 120 SOURCES sim_e2e_test.cpp LIBS tiki::sim
 target_compile_definitions(sim_e2e_test PRIVATE TIKI_SIM_BINARY="$<TARGET_FILE:tiki-sim>")
 add_dependencies(sim_e2e_test tiki-sim)
 
-# The sim's ball against model/'s closed forms (flat kick, chip), with the shared physics file.
-tiki_test(sim_ball_model_test SOURCES ball_model_test.cpp LIBS tiki::sim tiki::common)
+# The sim's own physics: the ball (slide, roll, chip, bounces) and the robots (motors, collisions).
+tiki_test(sim_ball_physics_test SOURCES ball_physics_test.cpp LIBS tiki::sim)
+tiki_test(sim_robot_physics_test SOURCES robot_physics_test.cpp LIBS tiki::sim)
 
 # The running simulation (steps owed, frame and truth rates, latency, datagrams) with the test's clock.
 tiki_test(sim_simulation_test SOURCES simulation_test.cpp LIBS tiki::sim)

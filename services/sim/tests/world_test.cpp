@@ -1,5 +1,5 @@
 // The simulated world as a user of the simulator sees it: commanded robots move as commanded, in
-// their own frame; balls roll to a stop where v^2/2a says; robots push the ball and each other
+// their own frame; balls roll to a stop where v^2/2a says (a: the sim's rolling resistance); robots push the ball and each other
 // without overlapping; the walls keep the ball in; kicks and chips leave the front; same commands,
 // same world; a ball shot into a goal stays in it, one shot at a post bounces back; robots stop at
 // the goal walls; commands take effect after the command latency.
@@ -54,8 +54,8 @@ TEST(Robot, ConstantVelocityCoversTheCommandedDistance) {
   Robot& r = only_robot(w, {-3, 0}, 0.0);
   r.command = local(1.0, 0, 0);
   run(w, 1.0);
-  // From rest, with the acceleration ramp: v t - v^2 / 2a.
-  const double a = w.config().robot.max_accel;
+  // From rest, with the acceleration ramp: v t - v^2 / 2a (a: the motors' force over the mass).
+  const double a = w.config().robot_sim.drive_force / w.config().robot_sim.mass;
   const double expected = 1.0 * 1.0 - 1.0 / (2 * a);
   EXPECT_NEAR(r.pos.x - -3.0, expected, 0.02 * expected);
   EXPECT_NEAR(r.pos.y, 0.0, 1e-9);
@@ -70,13 +70,14 @@ TEST(Robot, AccelerationAndSpeedAreLimited) {
   World w(empty_field());
   Robot& r = only_robot(w, {-5, 1}, 0.0);
   r.command = local(10.0, 0, 0);
+  const SimRobotParams& p = w.config().robot_sim;
   run(w, 0.5);
-  EXPECT_NEAR(r.vel.x, 0.5 * w.config().robot.max_accel, 0.01);
+  EXPECT_NEAR(r.vel.x, 0.5 * p.drive_force / p.mass, 0.01);
   run(w, 1.5);
   EXPECT_NEAR(r.vel.x, w.config().robot.max_speed, 1e-9);
   r.command = local(0, 0, 0);
   run(w, 0.5);
-  EXPECT_NEAR(r.vel.x, w.config().robot.max_speed - 0.5 * w.config().robot.max_brake, 0.01);
+  EXPECT_NEAR(r.vel.x, w.config().robot.max_speed - 0.5 * p.brake_force / p.mass, 0.01);
 }
 
 TEST(Robot, LocalVelocityIsInTheRobotsFrame) {
@@ -126,7 +127,7 @@ TEST(Robot, ForwardWhileTurningDrivesACircle) {
 
 TEST(Ball, RollsToAStopAtVSquaredOverTwoA) {
   World w(empty_field());
-  const double v = 1.5, a = w.config().ball.acc_roll;
+  const double v = 1.5, a = w.config().ball_sim.rolling_resistance * w.config().ball.gravity;
   w.set_ball(rolling_ball({-2, 1}, {v, 0}));
   run(w, v / a - 0.1);
   EXPECT_GT(w.ball().vel.norm(), 0.0);  // still rolling just before v / a
@@ -138,16 +139,18 @@ TEST(Ball, RollsToAStopAtVSquaredOverTwoA) {
   EXPECT_NEAR(w.ball().pos.x - -2.0, v * v / (2 * a), 1e-3);  // and stays there
 }
 
-TEST(Ball, KickedBallSlidesThenRollsAsTheGeometryModelSays) {
+TEST(Ball, KickedBallSlidesThenRollsAsItsFrictionsSay) {
   World w(empty_field());
-  const tiki::model::BallParams& p = w.config().ball;
-  const double v0 = 3.0, vs = p.k_switch * v0;
+  const SimBallParams& p = w.config().ball_sim;
+  const double g = w.config().ball.gravity;
+  // Without spin it slides until the friction has spun it up: at 1 / (1 + k) of its speed.
+  const double v0 = 3.0, vs = v0 / (1 + p.inertia_factor);
   Ball b = rolling_ball({-4, -3}, {v0, 0});
   b.sliding = true;
-  b.switch_speed = vs;
   w.set_ball(b);
   run(w, 30.0);
-  const double expected = (v0 * v0 - vs * vs) / (2 * p.acc_slide) + vs * vs / (2 * p.acc_roll);
+  const double expected = (v0 * v0 - vs * vs) / (2 * p.sliding_friction * g) +
+                          vs * vs / (2 * p.rolling_resistance * g);
   EXPECT_NEAR(w.ball().pos.x - -4.0, expected, 0.01);
 }
 
@@ -156,7 +159,10 @@ TEST(Ball, HitByARobotIsPushedNotOverlapped) {
   Robot& r = only_robot(w, {-0.5, 0.02}, 0.0);
   r.command = local(1.0, 0, 0);
   w.set_ball(rolling_ball({0, 0}, {0, 0}));
-  const double reach = w.config().robot.radius + w.config().ball.radius;
+  // It meets the flat front (0.02 m off the axis is on it): the ball's centre stays a ball radius
+  // ahead of the front.
+  const double reach =
+      w.config().robot_sim.front_distance(w.config().robot.radius) + w.config().ball.radius;
   double min_gap = 1e9;
   for (int i = 0; i < 300; ++i) {
     w.step();
@@ -164,21 +170,30 @@ TEST(Ball, HitByARobotIsPushedNotOverlapped) {
   }
   EXPECT_GE(min_gap, -1e-9);
   EXPECT_GT(w.ball().pos.x, 0.5);  // the robot carried it on
-  // Once it stops, the ball runs on by itself at the robot's last speed along the normal.
+  // Once it stops, the ball runs on by itself (it bounced off the front).
   r.command = local(0, 0, 0);
   run(w, 2.0);
   EXPECT_GT((w.ball().pos - r.pos).norm(), reach + 0.05);
 }
 
-TEST(Ball, ARollingBallStopsAtAStandingRobot) {
+TEST(Ball, ARollingBallBouncesOffAStandingRobot) {
   World w(empty_field());
   Robot& r = only_robot(w, {1, 0}, kPi);
   w.set_ball(rolling_ball({0, 0}, {2.0, 0}));
-  run(w, 1.0);
-  const double reach = w.config().robot.radius + w.config().ball.radius;
-  EXPECT_NEAR((w.ball().pos - r.pos).norm(), reach, 1e-6);
-  EXPECT_NEAR(w.ball().vel.x, 0.0, 1e-9);
-  EXPECT_NEAR(r.pos.x, 1.0, 1e-12);  // the ball does not move robots
+  const double front =
+      w.config().robot_sim.front_distance(w.config().robot.radius) + w.config().ball.radius;
+  bool back = false;
+  for (int i = 0; i < 200; ++i) {
+    w.step();
+    back = back || w.ball().vel.x < 0;
+    // It never enters the front.
+    EXPECT_GE((w.ball().pos - r.pos).norm(), front - 1e-9);
+  }
+  // Off the damped front it comes back (its forward spin then rolls it in again).
+  EXPECT_TRUE(back);
+  // A 46 g ball hardly moves a 2.5 kg robot, whose motors hold it still.
+  EXPECT_NEAR(r.pos.x, 1.0, 1e-3);
+  EXPECT_NEAR(r.vel.norm(), 0.0, 1e-9);
 }
 
 TEST(Ball, BouncesOffTheWallsAndStaysInside) {
@@ -322,6 +337,10 @@ TEST(Dribbler, HoldsATouchingBallWhileTheRobotMoves) {
   EXPECT_TRUE(r.ball_contact);
   EXPECT_LT(w.ball().pos.x, reach - 0.2);
   EXPECT_NEAR((w.ball().pos - r.pos).norm(), reach, w.config().robot_sim.contact_margin);
+  // A hard turn pulls it off the dribbler.
+  r.command = local(0, 0, 10.0);
+  run(w, 1.0);
+  EXPECT_FALSE(r.ball_contact);
 }
 
 TEST(World, StartFormationIsOnOwnHalvesWithoutOverlap) {
@@ -391,11 +410,10 @@ TEST(World, RobotsAreAddedAndRemovedById) {
 
 namespace {
 
-// A kicked (sliding) ball, as a shot leaves the kicker.
-Ball shot(const World& w, Vec2 pos, Vec2 vel) {
+// A kicked (sliding, spinless) ball, as a shot leaves the kicker.
+Ball shot(const World&, Vec2 pos, Vec2 vel) {
   Ball b = rolling_ball(pos, vel);
   b.sliding = true;
-  b.switch_speed = w.config().ball.k_switch * vel.norm();
   return b;
 }
 

@@ -1,11 +1,12 @@
 // The simulated field: robots of both teams and one ball, advanced in fixed steps. SI units
-// throughout (m, s, rad, m/s, rad/s). The physics are model/'s, with the parameters every other
-// process predicts with (deploy/config/physics.yaml): robots track their commanded velocity
-// under model::RobotParams' limits; on the ground the ball follows model::FlatBall's two phases
-// (slide, then roll) in closed form within each step, in the air model::ChipBall's flight and
-// hops (landings at their exact time inside a step); what model/ does not cover (contacts,
-// walls, dribbler, turning, the kicker) is the simulator's own, in SimRobotParams and
-// SimBallParams. No randomness: the same commands give the same world, step for step.
+// throughout (m, s, rad, m/s, rad/s). The simulator's physics are its own, integrated step by
+// step, not the closed forms every predicting process uses (model/): the ball carries linear
+// velocity and spin, slides under Coulomb friction until its contact point stops slipping, then
+// rolls against rolling resistance, flies under gravity and bounces off the ground, the walls and
+// the robots with restitution; robots have mass and a moment of inertia, their motors' forces
+// bring them to the commanded velocity, and they collide with each other and the walls by
+// impulses. From model/ only sizes and limits are read (radii, top speed, gravity, the rules'
+// ball speed). No randomness: the same commands give the same world, step for step.
 #pragma once
 
 #include <cmath>
@@ -50,19 +51,45 @@ struct FieldMarkings {
   static FieldMarkings division(Division d);
 };
 
-// What only the simulator needs of a robot; its size and motion limits are model::RobotParams.
+// The robot's body and drive as the simulator moves it; its size and top speed are
+// model::RobotParams' (the physics file's "ours" class).
 struct SimRobotParams {
-  double angular_acc_max = 30.0;    // rad/s^2
+  double mass = 2.5;                // kg
+  double inertia = 0.012;           // kg m^2 about the vertical axis
+  double drive_force = 7.5;         // N: most the wheels push with while speeding up
+  double brake_force = 12.5;        // N: most they push with while slowing down
+  double drive_torque = 0.36;       // N m: most the wheels turn the body with
   double angular_speed_max = 10.0;  // rad/s
+  double restitution = 0.3;         // normal speed kept when a robot hits a robot or a wall
   // m/s the kicker reaches at most; 0: the ball's max_speed (the rules' limit, physics file).
   double kick_speed_max = 0.0;
-  double front_half_angle = 0.45;   // rad, half the angle of the flat front (dribbler, kicker)
-  double contact_margin = 0.005;    // m, gap up to which the ball counts as touching the front
+  // Spin a kick gives, as a share of the rolling spin at the ball's horizontal speed (0: none,
+  // below 0: back spin).
+  double kick_spin = 0.0;
+  // rad: half the angle the flat front (dribbler, kicker) spans seen from the centre; the front
+  // stands at radius * cos(front_half_angle) from the centre.
+  double front_half_angle = 0.33;
+  double contact_margin = 0.01;     // m, gap up to which the ball counts as touching the front
+  double front_restitution = 0.35;  // normal speed the ball keeps off the front (damped)
+  double dribbler_catch_speed = 1.5;  // m/s: a ball faster than this relative to the front bounces
+  double dribbler_max_acc = 6.0;    // m/s^2: the held ball slips away when pulled harder
+
+  // The front's distance from the centre and its half width, for a body of this radius [m].
+  double front_distance(double radius) const { return radius * std::cos(front_half_angle); }
+  double front_half_width(double radius) const { return radius * std::sin(front_half_angle); }
 };
 
-// What only the simulator needs of the ball; its motion is model::BallParams (the same numbers
-// go out as the vision geometry's ball models).
+// The ball's material and contacts as the simulator moves it; its radius, gravity and the rules'
+// speed limit are model::BallParams' (whose decelerations go out, nominal, as the vision
+// geometry's ball models, and are not used here).
 struct SimBallParams {
+  double mass = 0.046;            // kg (a golf ball)
+  double inertia_factor = 0.4;    // I = inertia_factor m r^2 (0.4: a solid sphere)
+  double sliding_friction = 0.35; // Coulomb coefficient ball-carpet while the contact slips
+  double rolling_resistance = 0.035;  // rolling deceleration / g
+  double ground_restitution = 0.55;   // vertical speed kept at a landing
+  double min_hop_speed = 0.25;    // m/s: a bounce slower than this leaves the ball on the ground
+  double robot_restitution = 0.55;  // normal speed kept off a robot's round body
   double wall_restitution = 0.5;  // share of the normal speed kept at a wall (and a goal's outside)
   // Share kept at a goal's inside walls: the rules line them with energy-absorbing material, so a
   // ball shot in stays in.
@@ -113,16 +140,18 @@ struct Robot {
     return pending.empty() ? command : pending.back().second;
   }
   bool ball_contact = false;  // the ball touches the front (dribbler) after the last step
+  bool holding = false;       // the dribbler held the ball in the last step
 };
 
 struct Ball {
-  Vec2 pos;                   // m
-  double z = 0.0;             // m above the ground
-  Vec2 vel;                   // m/s
-  double vz = 0.0;            // m/s
-  bool sliding = false;       // sliding phase of a flat kick (decelerates with acc_slide)
-  double switch_speed = 0.0;  // m/s at which sliding becomes rolling
-  int hops = 0;               // landings since the chip
+  Vec2 pos;              // m
+  double z = 0.0;        // m above the ground
+  Vec2 vel;              // m/s
+  double vz = 0.0;       // m/s
+  // rad/s about the horizontal axes x and y (a spin about the vertical changes nothing here).
+  Vec2 spin;
+  bool sliding = false;  // on the ground with its contact point slipping (after the last step)
+  int hops = 0;          // landings since it last left the ground
   bool airborne() const { return z > 0.0 || vz > 0.0; }
 };
 
@@ -134,6 +163,8 @@ struct WorldConfig {
   model::BallParams ball;
   SimBallParams ball_sim;
   GoalParams goal;
+  // m/s: contacts closing slower than this do not bounce (a robot pressed on a wall rests on it).
+  double bounce_min_speed = 0.1;
   double command_latency = 0.0;  // s (simulation time) from a command's arrival to its effect
   int robots_per_team = 6;
   double step_hz = 200.0;
@@ -159,8 +190,9 @@ class World {
   const WorldConfig& config() const { return config_; }
 
   const Ball& ball() const { return ball_; }
-  // Places the ball (velocities as given; rolling or sliding as asked).
-  void set_ball(const Ball& b) { ball_ = b; }
+  // Places the ball with its velocities. On the ground and not `sliding`, it rolls (its spin is
+  // made the rolling spin); otherwise its spin is as given (zero: a pure slide).
+  void set_ball(const Ball& b);
   // Moves robots whose body is within `clearance` of the ball out of the way and stops them.
   void clear_around_ball(double clearance);
 
@@ -192,15 +224,17 @@ class World {
   static Vec2 formation(const Field& field, int index, int count, bool positive_half);
 
  private:
-  void move_robots();
-  void keep_inside(Robot& r) const;
-  void separate_robots();
-  void move_ball();
-  void fly_ball(double& left);
-  void roll_ball(double left);
+  void move_robots();                    // robot_physics.cpp
+  void keep_inside(Robot& r) const;      // collisions.cpp, from here down
+  void collide_robots();
   void ball_walls();
   void ball_goals();
-  void ball_robots();
+  // The ball against one robot's body and front: true when it touches the front.
+  bool ball_robot(Robot& r);
+  void ball_robots();                    // world.cpp: contacts, then kicks and the dribbler
+  void kick(Robot& r);
+  // Holds a ball that touches the front, unless it came (or is pulled) too fast.
+  void dribble(Robot& r, Vec2 ball_vel_before);
   void apply_due_commands();
 
   WorldConfig config_;
