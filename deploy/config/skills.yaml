@@ -10,6 +10,8 @@ kick_approach: 0.2  # m: behind the ball, where a kick lines up (live)
 align_tolerance: 0.02  # rad: heading error on the kick line at which the kicker arms (live)
 kick_push_speed: 0.5  # m/s: speed onto the ball while the kicker is armed (live)
 dribble_speed: 0.5  # m/s: speed with the ball at the dribbler (live)
+place_clearance: 0.12  # m: between a placed ball and the robot's front once it backed off (the rules ask 0.05) (live)
+place_backoff_speed: 0.3  # m/s: backing off a placed ball (live)
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: skills  # -: instance name, unique per process (a standby needs its own)

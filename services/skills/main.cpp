@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   cfg.bind("kick_push_speed", s.kick_push_speed, "m/s",
            "speed onto the ball while the kicker is armed", true);
   cfg.bind("dribble_speed", s.dribble_speed, "m/s", "speed with the ball at the dribbler", true);
+  cfg.bind("place_clearance", s.place_clearance, "m",
+           "between a placed ball and the robot's front once it backed off (the rules ask 0.05)", true);
+  cfg.bind("place_backoff_speed", s.place_backoff_speed, "m/s", "backing off a placed ball", true);
   auto& physics = tiki::add_physics_param(cfg);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     const tiki::Physics phys = tiki::load_physics(physics());

@@ -1,1 +1,2 @@
-tiki_test(decision_test SOURCES simple_play_test.cpp LIBS tiki::decision)
+tiki_test(decision_test SOURCES simple_play_test.cpp game_state_test.cpp set_plays_test.cpp
+          baseline_test.cpp LIBS tiki::decision)

@@ -6,6 +6,7 @@
 #include "tiki/common/dds.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/decision/simple_play.hpp"
+#include "scene.hpp"
 
 using namespace tiki;
 
@@ -23,11 +24,12 @@ dds::Sample<tiki_msg_WorldState> scene() {
   return w;
 }
 
-const tiki_msg_RobotIntent& of(const std::vector<tiki_msg_RobotIntent>& v, int id) {
-  for (const auto& i : v) {
-    if (i.robot_id == id) return i;
-  }
-  throw std::runtime_error("no intent");
+using decision::testing::of;
+
+decision::Intents decide(const tiki_msg_WorldState& w, const tiki_msg_RefereeState* r,
+                         const tiki_msg_PassCandidate* pass, const decision::Settings& s) {
+  auto d = decision::simple_decider(s);
+  return d.decide(w, r, pass, 1.0);
 }
 
 }  // namespace
@@ -36,7 +38,7 @@ TEST(SimplePlay, NearestChasesOthersTakeDistinctSpots) {
   auto w = scene();
   decision::Settings s;
   s.play_without_referee = true;
-  auto v = decision::decide(*w, nullptr, nullptr, s, 1.0);
+  auto v = decide(*w, nullptr, nullptr, s);
   ASSERT_EQ(v.size(), 4u);
   EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_KICK) << "no pass: a shot at the goal's centre";
   EXPECT_DOUBLE_EQ(of(v, 3).target.x, s.field.length / 2);
@@ -55,12 +57,13 @@ TEST(SimplePlay, NearestChasesOthersTakeDistinctSpots) {
 
 TEST(SimplePlay, HaltedWithoutRefereeByDefaultAndOnHalt) {
   auto w = scene();
-  for (auto& i : decision::decide(*w, nullptr, nullptr, {}, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
+  for (auto& i : decide(*w, nullptr, nullptr, {})) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
   tiki_msg_RefereeState r{};
   r.command = tiki_msg_CMD_HALT;
+  r.ours.max_allowed_bots = 11;
   decision::Settings s;
   s.play_without_referee = true;
-  for (auto& i : decision::decide(*w, &r, nullptr, s, 1.0)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
+  for (auto& i : decide(*w, &r, nullptr, s)) EXPECT_EQ(i.kind, tiki_msg_INTENT_STOP);
 }
 
 TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
@@ -68,7 +71,8 @@ TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
   tiki_msg_RefereeState r{};
   r.command = tiki_msg_CMD_STOP;
   r.ours.goalie = 0;
-  auto v = decision::decide(*w, &r, nullptr, {}, 1.0);
+  r.ours.max_allowed_bots = 11;
+  auto v = decide(*w, &r, nullptr, {});
   EXPECT_EQ(of(v, 0).kind, tiki_msg_INTENT_KEEP_GOAL);
   for (const auto& i : v) {
     EXPECT_TRUE(i.avoid_ball);
@@ -76,7 +80,7 @@ TEST(SimplePlay, StopKeepsOffTheBallSlowlyAndKeeperGuards) {
     EXPECT_LE(i.max_speed, 1.5);
     if (i.kind == tiki_msg_INTENT_KEEP_GOAL) continue;
     EXPECT_EQ(i.kind, tiki_msg_INTENT_GO_TO);
-    EXPECT_GE(std::hypot(i.target.x - 1.0, i.target.y - 0.5), 0.5);
+    EXPECT_GE(std::hypot(i.target.x - 1.0, i.target.y - 0.5), 0.5 + decision::testing::kRobotRadius);
   }
 }
 
@@ -89,7 +93,7 @@ TEST(SimplePlay, TheChaserKicksTheBestPassToItsReceivePoint) {
   pass.direction = 0.8;
   pass.kick_speed = 3.5;
   pass.receive_point = {2.5, 2.0};
-  auto v = decision::decide(*w, nullptr, &pass, s, 1.0);
+  auto v = decide(*w, nullptr, &pass, s);
   EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_KICK);
   EXPECT_DOUBLE_EQ(of(v, 3).target.x, 2.5);
   EXPECT_DOUBLE_EQ(of(v, 3).target.y, 2.0);

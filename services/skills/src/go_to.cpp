@@ -1,4 +1,5 @@
-// GO_TO: to the pose at up to the speed cap, round the ball by the keep-off radius when asked.
+// GO_TO: to the pose at up to the speed cap, round the ball by the keep-off radius when asked;
+// into our defense area only when the target lies in it (the keeper's spots).
 #include <cmath>
 
 #include "tiki/skills/path.hpp"
@@ -16,6 +17,9 @@ Step go_to(const tiki_msg_RobotIntent& in, const Scene& sc) {
   st.drive.target = t;
   st.drive.max_speed = in.max_speed;
   st.drive.dribbler = in.dribbler;
+  // A target inside our defense area is the keeper's (the goal line at their penalty): only a
+  // decider's keeper is sent there, and it may enter.
+  st.drive.keeper = sc.field.our_defense_area().contains(t);
   if (in.avoid_ball) {
     const double body = in.keep_off_radius > 0 ? in.keep_off_radius : sc.s.stop_distance;
     st.drive.keep_off = body + sc.s.robot.radius + sc.s.keep_off_margin;

@@ -1,9 +1,13 @@
 // The kinds whose full skill is still to come, each doing the nearest simple thing and saying so:
-// INTERCEPT goes to model/'s SBIP point; DRIBBLE_TO and PLACE_BALL take the ball there slowly;
+// INTERCEPT goes to model/'s SBIP point; DRIBBLE_TO takes the ball there slowly (PLACE_BALL is
+// the same carry, then releases the ball and backs off as the rules ask: a full skill);
 // MARK stands off the opponent; DEFEND and DRAG go to their point.
+#include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "tiki/common/vec.hpp"
+#include "tiki/model/rules.hpp"
 #include "tiki/model/sbip.hpp"
 #include "tiki/skills/skill.hpp"
 
@@ -19,6 +23,8 @@ constexpr double kBallMoving = 0.2;    // m/s: slower is a ball at rest
 constexpr double kPlaced = 0.1;        // m from the designated position (the rules allow 0.15)
 constexpr double kAtFront = 0.02;      // m beyond reach: the ball is at the dribbler
 constexpr double kLost = 0.06;         // m beyond reach: the ball got away
+constexpr double kStill = 0.05;        // m/s: a placed ball and its robot at rest
+constexpr double kSlowDown = 1.0;      // 1/s: the placing speed per metre still to go
 
 Step to_point(Vec2 t, const Scene& sc, const char* note) {
   Step st;
@@ -46,18 +52,41 @@ Step intercept(const Scene& sc) {
 }
 
 // Take the ball to t: behind it (seen from t), onto it with the dribbler, then slowly to t.
+// Placing, once the ball lies within kPlaced of t: dribbler off and straight back from the ball
+// to the rules' clearance (DONE), starting over if the ball is no longer where it should be.
 Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
   const Settings& s = sc.s;
   const Vec2 b = sc.ball(), p = sc.pos();
   const Vec2 u = (t - b).norm() > 1e-6 ? (t - b).unit() : (b - p).unit();
   Step st;
-  st.simplified = true;
-  st.note = place ? "place_ball: carries the ball, no release and back-off yet"
-                  : "dribble_to: carries the ball, the 1 m limit not kept yet";
+  st.simplified = !place;
+  st.note = place ? "" : "dribble_to: carries the ball, the 1 m limit not kept yet";
   st.drive.heading = u.angle();
   st.drive.dribbler = 1.0;
   const double gap = model::distance(b, p) - sc.reach();
-  if (model::distance(b, t) < kPlaced && gap < kLost) {
+  if (place) {
+    if (phase == tiki_msg_SKILL_DONE && model::distance(b, t) > model::rules::kPlacementTolerance - 0.02) {
+      phase = tiki_msg_SKILL_GOING;  // the ball got away: place it again
+    }
+    if (phase == tiki_msg_SKILL_DRIBBLING && model::distance(b, t) < kPlaced && gap < kLost) {
+      // There: brake with the ball held, and let go only once robot and ball are still.
+      if (vec(sc.robot.vel).norm() > kStill || sc.ball_vel().norm() > kStill) {
+        st.phase = phase;
+        st.drive.target = p;
+        return st;
+      }
+      phase = tiki_msg_SKILL_DONE;
+    }
+    if (phase == tiki_msg_SKILL_DONE) {
+      const Vec2 back = (p - b).norm() > 1e-6 ? (p - b).unit() : -u;
+      st.phase = phase;
+      st.drive.target = b + back * (sc.reach() + s.place_clearance);
+      st.drive.heading = (-back).angle();
+      st.drive.dribbler = 0.0;
+      st.drive.max_speed = s.place_backoff_speed;
+      return st;
+    }
+  } else if (model::distance(b, t) < kPlaced && gap < kLost) {
     st.phase = tiki_msg_SKILL_DONE;
     st.stop = true;
     return st;
@@ -71,7 +100,9 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
   st.phase = phase;
   if (phase == tiki_msg_SKILL_DRIBBLING) {
     st.drive.target = t - u * sc.reach();
-    st.drive.max_speed = s.dribble_speed;
+    // Slower on the last centimetres, so the ball stops where it should.
+    st.drive.max_speed = place ? std::min(s.dribble_speed, kSlowDown * model::distance(b, t) + 0.1)
+                               : s.dribble_speed;
   } else if (phase == tiki_msg_SKILL_ALIGNING) {
     st.drive.target = b - u * sc.reach();
     st.drive.max_speed = s.dribble_speed;

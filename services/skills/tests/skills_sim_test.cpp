@@ -1,6 +1,6 @@
 // Closed loop on tiki-sim's world (sim_loop.hpp): poses reached, the ball's keep-off circle and
 // the defense areas never entered on the way, flat kicks along their line, a chip's distance,
-// the keeper in its area.
+// the keeper in its area and on its goal line, a placement within the rules.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 
 #include "sim_loop.hpp"
 #include "tiki/model/passing.hpp"
+#include "tiki/model/rules.hpp"
 
 using namespace tiki;
 using skills::testing::intent;
@@ -179,4 +180,41 @@ TEST(SkillsSim, KeeperGuardsOnTheBallGoalLineInsideOurArea) {
   EXPECT_TRUE(field.our_defense_area().contains(p));
   const Vec2 g = field.our_goal(), b{-3.0, -2.0};
   EXPECT_LT(std::fabs((b - g).unit().cross(p - g)), 0.03) << "on the ball-goal line";
+}
+
+TEST(SkillsSim, PlacementEndsWithinTheRulesAndBacksOff) {
+  for (const Vec2 target : {Vec2{2.5, -1.0}, Vec2{-1.5, 2.0}}) {
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, 4, {-1.0, 0.0}, 0.0);
+    place_ball(loop.world(), {1.0, 1.0});
+    double placed_at = -1;
+    loop.run(15.0, [&](skills::FrameCommands& f, double now) {
+      f.set_intent(intent(4, tiki_msg_INTENT_PLACE_BALL, target.x, target.y, now));
+    }, [&](const sim::World& w) {
+      const auto& r = w.robots().front();
+      const double clear = model::distance(r.pos, w.ball().pos) - w.config().robot.radius -
+                           w.config().ball.radius;
+      const bool done = model::distance(w.ball().pos, target) < model::rules::kPlacementTolerance &&
+                        w.ball().vel.norm() < 0.01 && clear > model::rules::kPlacementRobotDistance;
+      if (done && placed_at < 0) placed_at = w.time();
+      if (!done) placed_at = -1;
+      return !(placed_at >= 0 && w.time() - placed_at > 0.5);  // held for half a second
+    });
+    EXPECT_GE(placed_at, 0.0) << "target " << target.x << ", " << target.y;
+    EXPECT_LT(loop.world().time(), 15.0);
+    EXPECT_EQ(state_of(loop, 4).phase, tiki_msg_SKILL_DONE);
+    EXPECT_FALSE(state_of(loop, 4).simplified);
+  }
+}
+
+TEST(SkillsSim, KeeperGoesToItsGoalLine) {
+  SimLoop loop;
+  loop.world().add_robot(sim::Team::Blue, 0, {-3.0, 1.0}, 0.0);
+  place_ball(loop.world(), {-2.0, 0.0});
+  const model::Field field = loop.world().config().field;
+  const Vec2 spot{-field.half_length() + 0.045, 0.3};
+  loop.run(5.0, [&](skills::FrameCommands& f, double now) {
+    f.set_intent(intent(0, tiki_msg_INTENT_GO_TO, spot.x, spot.y, now));
+  });
+  EXPECT_LT(model::distance(loop.world().robots().front().pos, spot), 0.03);
 }

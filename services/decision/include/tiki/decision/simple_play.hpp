@@ -1,28 +1,22 @@
-// The first decider: the robot nearest the ball kicks it (to the best pass's receive point when
-// the pass search has one, else at the goal's centre), the keeper guards the goal, the others take
-// a formation; HALT stops everyone and STOP keeps everyone 0.5 m off the ball at 1.5 m/s.
-// The paper's strategy replaces it; the intents it writes are the same.
+// tiki-decision's play while the ball is in play, until the paper's strategy replaces it: the
+// robot nearest the ball kicks it (to the best pass's receive point when the pass search has one,
+// else at the goal's centre), the keeper guards the goal, the others take a formation in our
+// half. Its set pieces kick the best pass too. The set plays for every referee state are the
+// Decider's (decider.hpp).
 #pragma once
 
-#include <string>
-#include <vector>
-
-#include "tiki/idl/topics.hpp"
-#include "tiki/model/field.hpp"
+#include "tiki/decision/decider.hpp"
 
 namespace tiki::decision {
 
-struct Settings {
-  std::string name = "decision";   // written into every intent (which decider owns the robot)
-  bool play_without_referee = false;  // before any referee packet: play (true) or halt (false)
-  model::Field field = model::Field::division_a();  // the vision's, once its geometry arrives
+class SimplePlay : public Play {
+ public:
+  Intents running(const Frame& f) override;
+  std::vector<model::Vec2> formation(const Frame& f, std::size_t n) const override;
+  Kick set_piece_kick(const Frame& f) const override;
 };
 
-// Intents for every robot of ours in the world state. best_pass (may be null): the pass search's
-// best pass for this state; the robot at the ball plays it.
-std::vector<tiki_msg_RobotIntent> decide(const tiki_msg_WorldState& world,
-                                         const tiki_msg_RefereeState* referee,
-                                         const tiki_msg_PassCandidate* best_pass, const Settings& s,
-                                         double now);
+// tiki-decision's decider: the set plays around SimplePlay.
+inline Decider simple_decider(Settings s) { return Decider(std::move(s), std::make_unique<SimplePlay>()); }
 
 }  // namespace tiki::decision

@@ -24,6 +24,12 @@ struct Settings {
   double line_tolerance = 0.015;     // m off the kick line at which the kicker arms
   double kick_push_speed = 0.5;      // m/s onto the ball while the kicker is armed
   double dribble_speed = 0.5;        // m/s with the ball at the dribbler
+  // m between the placed ball and the robot's front after a placement: the rules'
+  // kPlacementRobotDistance plus a margin for the ball's and the robot's tracking
+  double place_clearance = 0.12;
+  double place_backoff_speed = 0.3;  // m/s backing off a placed ball (not to drag it along)
 };
+
+static_assert(Settings{}.place_clearance > model::rules::kPlacementRobotDistance);
 
 }  // namespace tiki::skills

@@ -1,0 +1,107 @@
+#include "tiki/decision/decider.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tiki/common/seq.hpp"
+#include "tiki/common/vec.hpp"
+#include "geometry.hpp"
+
+namespace tiki::decision {
+
+using model::Vec2;
+
+tiki_msg_RobotIntent Frame::intent(const tiki_msg_RobotState& r, tiki_msg_IntentKind kind) const {
+  tiki_msg_RobotIntent in{};
+  in.robot_id = r.id;
+  in.kind = kind;
+  in.frame_id = world.frame_id;
+  in.t_capture = world.t_capture;
+  in.t_issued = now;
+  set_str(in.decider, s.name);
+  return in;
+}
+
+const tiki_msg_RobotState* Frame::nearest(Vec2 p, int except) const {
+  const tiki_msg_RobotState* best = nullptr;
+  for (const auto* r : players) {
+    if (r == keeper || r->id == except) continue;
+    if (best == nullptr || model::distance(vec(r->pos), p) < model::distance(vec(best->pos), p)) best = r;
+  }
+  return best;
+}
+
+Vec2 exit_spot(const model::Field& field, Vec2 from, std::size_t index) {
+  // Off the touch line nearer to the robot, beside the halfway line, a robot's width apart.
+  const double side = from.y >= 0 ? 1.0 : -1.0;
+  const double x = -0.3 - 0.3 * static_cast<double>(index);
+  return {x, side * (field.half_width() + field.boundary - kRobotRadius - 0.05)};
+}
+
+Decider::Decider(Settings s, std::unique_ptr<Play> play) : s_(std::move(s)), play_(std::move(play)) {}
+
+Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
+                        const tiki_msg_PassCandidate* best_pass, double now) {
+  Intents out;
+  const auto ours = view(world.ours);
+  game_ = tracker_.update(world, referee, s_.play_without_referee);
+  if (ours.empty()) return out;
+  Frame f{world, game_, s_, best_pass, now, {}, nullptr};
+
+  // The players: the keeper first, then those nearest the field's middle stay; the rest (the
+  // referee's allowed number exceeded: a card) go off by the halfway line.
+  std::vector<const tiki_msg_RobotState*> rest;
+  for (const auto& r : ours) {
+    if (r.id == game_.goalie) f.keeper = &r;
+    else rest.push_back(&r);
+  }
+  auto to_exit = [&](const tiki_msg_RobotState* r) {
+    const Vec2 p = vec(r->pos);
+    return std::fabs(p.x) + std::max(0.0, s_.field.half_width() - std::fabs(p.y));
+  };
+  std::stable_sort(rest.begin(), rest.end(), [&](auto* a, auto* b) { return to_exit(a) > to_exit(b); });
+  std::vector<const tiki_msg_RobotState*> leaving;
+  std::size_t room = game_.max_robots;
+  if (f.keeper != nullptr) {
+    if (room > 0) {
+      f.players.push_back(f.keeper);
+      --room;
+    } else {
+      leaving.push_back(f.keeper);
+      f.keeper = nullptr;
+    }
+  }
+  for (auto* r : rest) {
+    if (room > 0) {
+      f.players.push_back(r);
+      --room;
+    } else {
+      leaving.push_back(r);
+    }
+  }
+  // In id order (keeper first), so that formation spots do not swap with the sort above.
+  std::sort(f.players.begin() + (f.keeper != nullptr ? 1 : 0), f.players.end(),
+            [](auto* a, auto* b) { return a->id < b->id; });
+
+  int special = -1;
+  if (game_.phase == Phase::Running) {
+    out = play_->running(f);
+  } else {
+    out = set_play(f, *play_, tracker_, placer_, special);
+  }
+  if (game_.phase != Phase::OurPlacement) placer_ = -1;
+  guard(f, out, special);
+
+  std::size_t k = 0;
+  for (const auto* r : leaving) {
+    tiki_msg_RobotIntent in = f.intent(*r, tiki_msg_INTENT_GO_TO);
+    in.target = msg(exit_spot(s_.field, vec(r->pos), k++));
+    if (game_.phase == Phase::Halted) in.kind = tiki_msg_INTENT_STOP;
+    in.avoid_ball = game_.phase != Phase::Running;
+    if (game_.phase == Phase::Stopped) in.max_speed = kStopSpeed;
+    out.push_back(in);
+  }
+  return out;
+}
+
+}  // namespace tiki::decision

@@ -1,0 +1,65 @@
+// The distances the set plays keep (the rules' numbers plus a margin for tracking error) and the
+// shapes a target is pushed out of: a circle, a stadium (a segment's surroundings), a rectangle.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "tiki/model/field.hpp"
+#include "tiki/model/robot.hpp"
+#include "tiki/model/rules.hpp"
+
+namespace tiki::decision {
+
+namespace rules = model::rules;
+
+inline constexpr double kRobotRadius = model::RobotParams{}.radius;  // m
+inline constexpr double kCentreCircleRadius = 0.5;  // m, the field's (both divisions)
+inline constexpr double kMargin = 0.06;  // m beyond each distance the rules set
+inline constexpr double kStopSpeed = rules::kStopMaxRobotSpeed - 0.3;  // m/s
+// Robot centre to ball centre while keeping off the ball (the rules measure from the body).
+inline constexpr double kBallClear = rules::kStopBallDistance + kRobotRadius + kMargin;
+// The same distance as the skills' keep-off radius (ball centre to the robot's body).
+inline constexpr double kKeepOff = rules::kStopBallDistance + kMargin;
+
+inline model::Vec2 out_of_circle(model::Vec2 p, model::Vec2 c, double r) {
+  const model::Vec2 d = p - c;
+  if (d.norm() >= r) return p;
+  return c + (d.norm() > 1e-6 ? d.unit() : model::Vec2{-1, 0}) * r;
+}
+
+// Out of the points within r of segment a-b, sideways (away from the segment).
+inline model::Vec2 out_of_stadium(model::Vec2 p, model::Vec2 a, model::Vec2 b, double r) {
+  const model::Vec2 ab = b - a;
+  const double len2 = ab.norm2();
+  const double s = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const model::Vec2 q = a + ab * s;
+  const model::Vec2 d = p - q;
+  if (d.norm() >= r) return p;
+  model::Vec2 away = d.unit();
+  if (d.norm() < 1e-6) {  // on the segment: to the side nearer the field's middle
+    away = model::Vec2{-ab.y, ab.x}.unit();
+    if (away.dot(-q) < 0) away = -away;
+    if (len2 <= 1e-12) away = {-1, 0};
+  }
+  return q + away * r;
+}
+
+// Out of rectangle r through its nearest side.
+inline model::Vec2 out_of_rect(model::Vec2 p, const model::RectT<double>& r) {
+  if (!r.contains(p)) return p;
+  const double dl = p.x - r.min.x, dr = r.max.x - p.x, db = p.y - r.min.y, dt = r.max.y - p.y;
+  const double m = std::min({dl, dr, db, dt});
+  if (m == dl) return {r.min.x - 1e-3, p.y};
+  if (m == dr) return {r.max.x + 1e-3, p.y};
+  if (m == db) return {p.x, r.min.y - 1e-3};
+  return {p.x, r.max.y + 1e-3};
+}
+
+// On the floor inside the field lines' surroundings, where a robot fits.
+inline model::Vec2 on_floor(model::Vec2 p, const model::Field& f) {
+  const auto a = f.playing_area().grown(std::max(0.0, f.boundary - kRobotRadius - 0.05));
+  return {std::clamp(p.x, a.min.x, a.max.x), std::clamp(p.y, a.min.y, a.max.y)};
+}
+
+}  // namespace tiki::decision

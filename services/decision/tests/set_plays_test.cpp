@@ -1,0 +1,275 @@
+// What a coach checks in every referee state, for both deciders: the distances to the ball, STOP's
+// speed, kickoff and penalty positions, one kicker and the double touch, the placement and its
+// lane, a robot sent off by a card, finite numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "scene.hpp"
+#include "tiki/decision/baseline.hpp"
+#include "tiki/decision/simple_play.hpp"
+
+using namespace tiki;
+using decision::testing::count;
+using decision::testing::finite;
+using decision::testing::kRobotRadius;
+using decision::testing::of;
+using decision::testing::Scene;
+using decision::testing::target;
+using model::Vec2;
+
+namespace {
+
+constexpr double kStopDistance = 0.5;  // m, the rules' (robot body to ball)
+const model::Field kField = model::Field::division_a();
+
+bool in_area(Vec2 p, const model::RectT<double>& r, double grow) { return r.grown(grow).contains(p); }
+
+class SetPlays : public ::testing::TestWithParam<const char*> {
+ protected:
+  decision::Decider make() {
+    decision::Settings s;
+    return std::string(GetParam()) == "baseline" ? decision::baseline_decider(s)
+                                                 : decision::simple_decider(s);
+  }
+  // Every robot but `except` keeps the rules' distance to the ball in what it is told.
+  static void keeps_off(const decision::Intents& v, Vec2 ball, int except = -1) {
+    for (const auto& i : v) {
+      if (i.robot_id == except || i.kind == tiki_msg_INTENT_KEEP_GOAL || i.kind == tiki_msg_INTENT_STOP) continue;
+      EXPECT_EQ(i.kind, tiki_msg_INTENT_GO_TO) << "robot " << int(i.robot_id);
+      EXPECT_TRUE(i.avoid_ball) << "robot " << int(i.robot_id);
+      EXPECT_GE(i.keep_off_radius, kStopDistance) << "robot " << int(i.robot_id);
+      EXPECT_GE(model::distance(target(i), ball) - kRobotRadius, kStopDistance) << "robot " << int(i.robot_id);
+    }
+  }
+};
+
+}  // namespace
+
+TEST_P(SetPlays, HaltAndTimeoutsStopEveryone) {
+  Scene sc;
+  auto d = make();
+  for (auto cmd : {tiki_msg_CMD_HALT, tiki_msg_CMD_OUR_TIMEOUT, tiki_msg_CMD_THEIR_TIMEOUT}) {
+    sc.command(cmd);
+    const auto v = sc.decide(d);
+    EXPECT_EQ(v.size(), 6u);
+    EXPECT_EQ(count(v, tiki_msg_INTENT_STOP), 6);
+  }
+}
+
+TEST_P(SetPlays, StopKeepsHalfAMetreAtWalkingSpeedOutOfTheDefenseAreas) {
+  for (const Vec2 ball : {Vec2{1.0, 0.5}, Vec2{-3.9, 0.3}, Vec2{3.8, -1.0}, Vec2{0.62, 0.3}}) {
+    Scene sc(ball);
+    auto d = make();
+    const auto v = sc.decide(d);
+    ASSERT_EQ(v.size(), 6u);
+    keeps_off(v, ball);
+    for (const auto& i : v) {
+      EXPECT_GT(i.max_speed, 0.0);
+      EXPECT_LE(i.max_speed, 1.5);
+      if (i.robot_id == 0) continue;  // the keeper
+      EXPECT_FALSE(in_area(target(i), kField.our_defense_area(), kRobotRadius)) << int(i.robot_id);
+      EXPECT_FALSE(in_area(target(i), kField.their_defense_area(), kRobotRadius + 0.2)) << int(i.robot_id);
+    }
+  }
+}
+
+TEST_P(SetPlays, TheirFreeKickKeepsHalfAMetreAndWallsTheGoal) {
+  Scene sc({-2.0, 1.0});
+  auto d = make();
+  sc.command(tiki_msg_CMD_THEIR_DIRECT_FREE);
+  const auto v = sc.decide(d);
+  keeps_off(v, sc.ball());
+  // One robot stands on the line from the ball to our goal.
+  int walls = 0;
+  for (const auto& i : v) {
+    if (i.kind == tiki_msg_INTENT_GO_TO && model::distance_to_segment(target(i), sc.ball(), kField.our_goal()) < 0.05) ++walls;
+  }
+  EXPECT_GE(walls, 1);
+}
+
+TEST_P(SetPlays, OurFreeKickOneKickerThatLeavesTheBallAfterIt) {
+  Scene sc({2.0, -1.0});
+  auto d = make();
+  sc.command(tiki_msg_CMD_OUR_DIRECT_FREE);
+  sc.ref.current_action_time_remaining = 5.0;
+  auto v = sc.decide(d);
+  ASSERT_EQ(count(v, tiki_msg_INTENT_KICK), 1);
+  int kicker = -1;
+  for (const auto& i : v) {
+    if (i.kind == tiki_msg_INTENT_KICK) kicker = i.robot_id;
+  }
+  EXPECT_NE(kicker, 0) << "not the keeper";
+  EXPECT_EQ(of(v, kicker).kick_not_before, 0.0) << "at once: within the rules' time";
+  keeps_off(v, sc.ball(), kicker);
+  // The ball was kicked: the kicker must not touch it again before another robot did.
+  sc.set_ball({2.6, -1.0});
+  sc.world->ball.last_touched_by = static_cast<std::int16_t>(kicker);
+  v = sc.decide(d);
+  EXPECT_EQ(d.game().phase, decision::Phase::Running);
+  const auto& k = of(v, kicker);
+  EXPECT_EQ(k.kind, tiki_msg_INTENT_GO_TO);
+  EXPECT_TRUE(k.avoid_ball);
+  EXPECT_GE(model::distance(target(k), sc.ball()), 0.5);
+  EXPECT_EQ(count(v, tiki_msg_INTENT_KICK), 1) << "another robot goes for the ball";
+  // Once an opponent touched it, the kicker may play it again.
+  sc.world->ball.last_touched_by = -2;
+  sc.decide(d);
+  EXPECT_EQ(d.game().no_touch, -1);
+}
+
+TEST_P(SetPlays, KickoffPositions) {
+  for (const bool ours : {true, false}) {
+    Scene sc({0, 0});
+    auto d = make();
+    sc.command(ours ? tiki_msg_CMD_OUR_KICKOFF_PREPARE : tiki_msg_CMD_THEIR_KICKOFF_PREPARE);
+    for (int step = 0; step < 2; ++step) {
+      const auto v = sc.decide(d);
+      int kicker = -1;
+      for (const auto& i : v) {
+        const Vec2 t = target(i);
+        if (ours && (i.kind == tiki_msg_INTENT_KICK || (i.kind == tiki_msg_INTENT_GO_TO && t.norm() < 0.5))) {
+          EXPECT_EQ(kicker, -1) << "one kicker";
+          kicker = i.robot_id;
+          if (i.kind == tiki_msg_INTENT_GO_TO) {
+            EXPECT_LT(t.x, 0.0) << "the kicker waits behind the ball";
+          }
+          continue;
+        }
+        if (i.kind != tiki_msg_INTENT_GO_TO) continue;
+        EXPECT_LE(t.x, -kRobotRadius) << "our half, robot " << int(i.robot_id);
+        EXPECT_GE(t.norm(), 0.5 + kRobotRadius) << "out of the centre circle, robot " << int(i.robot_id);
+      }
+      if (ours) {
+        EXPECT_NE(kicker, -1);
+        if (step == 1) {
+          EXPECT_EQ(of(v, kicker).kind, tiki_msg_INTENT_KICK) << "after NORMAL_START";
+        }
+      } else {
+        keeps_off(v, sc.ball());
+      }
+      sc.command(tiki_msg_CMD_NORMAL_START);
+    }
+  }
+}
+
+TEST_P(SetPlays, PenaltyPositions) {
+  const double hl = kField.half_length();
+  {  // ours: at their goal
+    Scene sc({hl - 3.0, 0});  // the ball in front of their defense area
+    auto d = make();
+    sc.command(tiki_msg_CMD_OUR_PENALTY_PREPARE);
+    auto v = sc.decide(d);
+    int kicker = -1;
+    for (const auto& i : v) {
+      if (i.robot_id == 0) continue;
+      if (model::distance(target(i), sc.ball()) < 0.5) {
+        kicker = i.robot_id;
+        EXPECT_LT(target(i).x, sc.ball().x) << "behind the ball";
+        continue;
+      }
+      EXPECT_LE(target(i).x + kRobotRadius, sc.ball().x - 1.0) << "robot " << int(i.robot_id);
+    }
+    ASSERT_NE(kicker, -1);
+    sc.command(tiki_msg_CMD_NORMAL_START);
+    v = sc.decide(d);
+    EXPECT_EQ(of(v, kicker).kind, tiki_msg_INTENT_KICK);
+    EXPECT_GT(of(v, kicker).target.x, hl - 0.01) << "at the goal";
+  }
+  {  // theirs: at our goal
+    Scene sc({-hl + 3.0, 0.2});
+    auto d = make();
+    sc.command(tiki_msg_CMD_THEIR_PENALTY_PREPARE);
+    const auto v = sc.decide(d);
+    const auto& k = of(v, 0);
+    EXPECT_EQ(k.kind, tiki_msg_INTENT_GO_TO);
+    EXPECT_LT(std::fabs(k.target.x + hl), kRobotRadius) << "the keeper touches the goal line";
+    EXPECT_LT(std::fabs(k.target.y), kField.goal_width / 2);
+    for (const auto& i : v) {
+      if (i.robot_id == 0) continue;
+      EXPECT_GE(target(i).x - kRobotRadius, sc.ball().x + 1.0) << "robot " << int(i.robot_id);
+    }
+  }
+}
+
+TEST_P(SetPlays, OurPlacementPlacesAtTheDesignatedPointInOurFrame) {
+  Scene sc({1.0, 0.5});
+  sc.world->flipped = true;  // we defend +x: league coordinates are turned round
+  auto d = make();
+  sc.command(tiki_msg_CMD_OUR_BALL_PLACEMENT);
+  sc.ref.has_designated_position = true;
+  sc.ref.designated_position = {-2.0, 1.0};  // league: ours is (2, -1)
+  const auto v = sc.decide(d);
+  ASSERT_EQ(count(v, tiki_msg_INTENT_PLACE_BALL), 1);
+  for (const auto& i : v) {
+    if (i.kind != tiki_msg_INTENT_PLACE_BALL) continue;
+    EXPECT_EQ(i.robot_id, 4) << "the robot nearest the ball";
+    EXPECT_DOUBLE_EQ(i.target.x, 2.0);
+    EXPECT_DOUBLE_EQ(i.target.y, -1.0);
+  }
+  keeps_off(v, sc.ball(), 4);
+  // A force start follows: once placed, the placer keeps 0.5 m too.
+  sc.ref.next_command = tiki_msg_CMD_FORCE_START;
+  sc.set_ball({2.05, -1.0});
+  const auto placed = sc.decide(d);
+  EXPECT_EQ(of(placed, 4).kind, tiki_msg_INTENT_GO_TO);
+  EXPECT_GE(model::distance(target(of(placed, 4)), sc.ball()) - kRobotRadius, 0.5);
+}
+
+TEST_P(SetPlays, TheirPlacementKeepsClearOfTheBallToTargetLine) {
+  Scene sc({-1.5, 0.0});
+  auto d = make();
+  sc.command(tiki_msg_CMD_THEIR_BALL_PLACEMENT);
+  sc.ref.has_designated_position = true;
+  sc.ref.designated_position = {-3.5, -2.0};  // the lane crosses where robots 1 and 2 stand
+  const auto v = sc.decide(d);
+  const Vec2 t{-3.5, -2.0};
+  for (const auto& i : v) {
+    if (i.kind != tiki_msg_INTENT_GO_TO) continue;
+    EXPECT_GE(model::distance_to_segment(target(i), sc.ball(), t) - kRobotRadius, 0.5) << int(i.robot_id);
+  }
+  keeps_off(v, sc.ball());
+}
+
+TEST_P(SetPlays, AYellowCardSendsARobotOffByTheHalfwayLine) {
+  for (auto cmd : {tiki_msg_CMD_STOP, tiki_msg_CMD_FORCE_START, tiki_msg_CMD_THEIR_DIRECT_FREE}) {
+    Scene sc;
+    sc.ref.ours.max_allowed_bots = 5;
+    auto d = make();
+    sc.command(cmd);
+    const auto v = sc.decide(d);
+    ASSERT_EQ(v.size(), 6u);
+    int off = 0;
+    for (const auto& i : v) {
+      const Vec2 t = target(i);
+      if (i.kind == tiki_msg_INTENT_GO_TO && std::fabs(t.y) - kRobotRadius > kField.half_width()) {
+        ++off;
+        EXPECT_NE(i.robot_id, 0) << "the keeper stays";
+        EXPECT_LT(std::fabs(t.x), 1.0) << "by the halfway line";
+      }
+    }
+    EXPECT_EQ(off, 1);
+  }
+}
+
+TEST_P(SetPlays, IntentsAreFiniteInEveryState) {
+  tiki_msg_PassCandidate pass{};
+  pass.receive_point = {std::nan(""), 1.0};
+  pass.kick_speed = std::numeric_limits<double>::infinity();
+  for (int c = tiki_msg_CMD_HALT; c <= tiki_msg_CMD_UNKNOWN; ++c) {
+    for (const Vec2 ball : {Vec2{0, 0}, Vec2{-5.9, 0.1}, Vec2{5.9, -4.4}}) {
+      Scene sc(ball);
+      auto d = make();
+      sc.command(static_cast<tiki_msg_GameCommand>(c));
+      sc.ref.has_designated_position = true;
+      sc.ref.designated_position = {1.0, 1.0};
+      for (int step = 0; step < 2; ++step) {
+        for (const auto& i : sc.decide(d, &pass)) EXPECT_TRUE(finite(i)) << "command " << c;
+        sc.command(tiki_msg_CMD_NORMAL_START);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(BothDeciders, SetPlays, ::testing::Values("simple", "baseline"));
