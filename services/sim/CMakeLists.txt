@@ -6,3 +6,8 @@ tiki_service(sim SOURCES src/world.cpp src/ball_physics.cpp src/robot_physics.cp
 add_executable(sim_step_bench bench/sim_step_bench.cpp)
 target_link_libraries(sim_step_bench PRIVATE tiki::sim)
 tiki_warnings(sim_step_bench)
+
+# SBIP's interception time against when a robot in the sim reaches the ball (README: benchmarks).
+add_executable(sbip_bench bench/sbip_bench.cpp)
+target_link_libraries(sbip_bench PRIVATE tiki::sim)
+tiki_warnings(sbip_bench)
