@@ -13,7 +13,14 @@ half_s: 300  # s: length of each half
 half_time_s: 300  # s: break between the halves
 halt_s: 1  # s: HALT before each half's first STOP
 stop_s: 3  # s: STOP before each kickoff or free kick
-kickoff_delay_s: 3  # s: from PREPARE_KICKOFF to NORMAL_START
+kickoff_delay_s: 2  # s: PREPARE_* at least (and STOP after a placement) before the game goes on
+prepare_timeout_s: 10  # s: PREPARE_* at most: NORMAL_START even when the robots are not in position
+free_kick_time_s: 5  # s: a kickoff or free kick not in play after this: FORCE_START
+no_progress_s: 5  # s: the ball at rest in play this long: FORCE_START
+penalty_time_s: 10  # s: a penalty not scored in this time failed
+placement_time_s: 30  # s: a team's time to place the ball
+blue_can_place: true  # -: blue places the ball itself (else the rig does)
+yellow_can_place: true  # -: yellow places the ball itself (else the rig does)
 first_kickoff: blue  # -: team kicking off the first half
 blue_on_positive_half: false  # -: blue defends the +x half in the first half (sides swap at half time)
 blue_name: tiki blue  # -: blue team's name
@@ -27,13 +34,11 @@ field_length_m: 12  # m: goal line to goal line
 field_width_m: 9  # m: touch line to touch line
 goal_width_m: 1.8  # m: between the goal posts
 goal_height_m: 0.155  # m: a ball above this misses the goal
-# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball's radius
-placement_offset_m: 0.2  # m: a ball out is placed this far inside the lines
-placement_tolerance_m: 0.15  # m: a ball farther from its spot at the restart is teleported again
+# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball and our robots (fouls, the possession times)
+placement_tolerance_m: 0.15  # m: a placed ball lies within this of its spot (else placed or teleported again)
 placement_retry_s: 0.5  # s: wait after a repeated teleport
 placement_attempts: 5  # -: repeated teleports before the restart goes ahead anyway
 stop_speed_max_mps: 1.5  # m/s: robot speed limit in STOP
-stop_grace_s: 2  # s: time to slow down after STOP
 kick_speed_max_mps: 6.5  # m/s: ball speed limit
 duration: 0  # s: stop after this long; 0: run until SIGINT/SIGTERM
 summary: ""  # path: write the match summary (JSON) here on exit

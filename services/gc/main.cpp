@@ -33,7 +33,17 @@ int main(int argc, char** argv) {
   cfg.bind("half_time_s", m.half_time_s, "s", "break between the halves");
   cfg.bind("halt_s", m.halt_s, "s", "HALT before each half's first STOP");
   cfg.bind("stop_s", m.stop_s, "s", "STOP before each kickoff or free kick");
-  cfg.bind("kickoff_delay_s", m.kickoff_delay_s, "s", "from PREPARE_KICKOFF to NORMAL_START");
+  cfg.bind("kickoff_delay_s", m.kickoff_delay_s, "s",
+           "PREPARE_* at least (and STOP after a placement) before the game goes on");
+  cfg.bind("prepare_timeout_s", m.prepare_timeout_s, "s",
+           "PREPARE_* at most: NORMAL_START even when the robots are not in position");
+  cfg.bind("free_kick_time_s", m.free_kick_time_s, "s",
+           "a kickoff or free kick not in play after this: FORCE_START");
+  cfg.bind("no_progress_s", m.no_progress_s, "s", "the ball at rest in play this long: FORCE_START");
+  cfg.bind("penalty_time_s", m.penalty_time_s, "s", "a penalty not scored in this time failed");
+  cfg.bind("placement_time_s", m.placement_time_s, "s", "a team's time to place the ball");
+  cfg.bind("blue_can_place", m.blue_can_place, "-", "blue places the ball itself (else the rig does)");
+  cfg.bind("yellow_can_place", m.yellow_can_place, "-", "yellow places the ball itself (else the rig does)");
   cfg.bind("first_kickoff", s.first_kickoff, "-", "team kicking off the first half");
   cfg.bind("blue_on_positive_half", m.blue_on_positive_half, "-",
            "blue defends the +x half in the first half (sides swap at half time)");
@@ -49,15 +59,13 @@ int main(int argc, char** argv) {
   cfg.bind("field_width_m", m.field.width, "m", "touch line to touch line");
   cfg.bind("goal_width_m", m.field.goal_width, "m", "between the goal posts");
   cfg.bind("goal_height_m", m.goal_height, "m", "a ball above this misses the goal");
-  auto& physics = add_physics_param(cfg, "the ball's radius");
-  cfg.bind("placement_offset_m", m.placement_offset, "m", "a ball out is placed this far inside the lines");
+  auto& physics = add_physics_param(cfg, "the ball and our robots (fouls, the possession times)");
   cfg.bind("placement_tolerance_m", m.placement_tolerance, "m",
-           "a ball farther from its spot at the restart is teleported again");
+           "a placed ball lies within this of its spot (else placed or teleported again)");
   cfg.bind("placement_retry_s", m.placement_retry_s, "s", "wait after a repeated teleport");
   cfg.bind("placement_attempts", m.placement_attempts, "-",
            "repeated teleports before the restart goes ahead anyway");
   cfg.bind("stop_speed_max_mps", m.stop_speed_max, "m/s", "robot speed limit in STOP");
-  cfg.bind("stop_grace_s", m.stop_grace_s, "s", "time to slow down after STOP");
   cfg.bind("kick_speed_max_mps", m.kick_speed_max, "m/s", "ball speed limit");
   // The run.
   cfg.bind("duration", s.duration_s, "s", "stop after this long; 0: run until SIGINT/SIGTERM");

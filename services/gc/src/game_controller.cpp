@@ -1,5 +1,6 @@
 #include "tiki/gc/game_controller.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include <spdlog/spdlog.h>
@@ -30,7 +31,8 @@ Settings match_settings(const ControllerSettings& s, const Physics& physics) {
   }
   Settings m = s.match;
   m.first_kickoff = team_named(s.first_kickoff, "first_kickoff");
-  m.ball_radius = physics.ball.radius;
+  m.ball = physics.ball;
+  m.robot = physics.ours;
   return m;
 }
 
@@ -53,7 +55,8 @@ GameController::GameController(const ControllerSettings& settings, const Physics
       sim_name_(std::move(sim_name)),
       out_(std::move(outputs)),
       clock_(std::move(clock)),
-      match_(match_settings(settings, physics), clock_.wall()),
+      match_(match_settings(settings, physics), clock_.steady()),
+      match_t_(clock_.steady()),
       bad_control_("gc simulator " + sim_name_) {}
 
 void GameController::on_truth(const tiki_msg_SimTruth& sample) {
@@ -63,7 +66,11 @@ void GameController::on_truth(const tiki_msg_SimTruth& sample) {
     bad_truth_.drop("non-finite truth", why);
     return;
   }
-  match_.on_truth(*t, clock_.wall());
+  // The match runs on the simulator's time: a paused or sped-up simulation keeps the rules' clock
+  // (a gap or a restart of the simulator counts as at most kMaxTruthStepS).
+  if (last_t_sim_ >= 0) match_t_ += std::clamp(t->t_sim - last_t_sim_, 0.0, kMaxTruthStepS);
+  last_t_sim_ = t->t_sim;
+  match_.on_truth(*t, match_t_);
   last_truth_ = clock_.steady();
   flush();
 }
@@ -89,12 +96,14 @@ void GameController::on_sim_response(std::span<const std::uint8_t> bytes, const 
 }
 
 void GameController::update() {
-  match_.update(clock_.wall());
+  // Before the simulator speaks the match's opening HALT runs on this host's clock.
+  if (last_t_sim_ < 0) match_t_ = std::max(match_t_, clock_.steady());
+  match_.update(match_t_);
   flush();
 }
 
 void GameController::send_referee() {
-  if (out_.referee) out_.referee(bytes_of(match_.referee(clock_.wall())));
+  if (out_.referee) out_.referee(bytes_of(match_.referee(match_t_, clock_.wall())));
 }
 
 // After every input: the teleports the match asked for, and a packet at once on a change.
@@ -128,7 +137,7 @@ std::string GameController::check_health() {
 }
 
 void GameController::finish() {
-  const auto summary = match_.summary(clock_.wall());
+  const auto summary = match_.summary(match_t_);
   std::string written = "not written (no --summary)";
   if (!settings_.summary_path.empty()) {
     std::ofstream out(settings_.summary_path);
@@ -136,11 +145,13 @@ void GameController::finish() {
     written = out ? "written to " + settings_.summary_path
                   : "NOT written: cannot write " + settings_.summary_path;
   }
-  spdlog::info("match summary: blue {} : {} yellow, {} kicks, {} passes, possession blue {:.0f}%, "
-               "{:.1f} s, {}; {}",
+  spdlog::info("match summary: blue {} : {} yellow, {} shots, {} of {} passes, {} fouls, possession "
+               "blue {:.0f}% yellow {:.0f}%, {:.1f} s, {}; {}",
                summary["score"]["blue"].get<int>(), summary["score"]["yellow"].get<int>(),
-               summary["kicks"].get<int>(), summary["passes"].get<int>(),
+               summary["shots"].get<int>(), summary["passes"].get<int>(),
+               summary["passes_tried"].get<int>(), summary["fouls"].get<int>(),
                summary["possession"]["blue"].get<double>() * 100.0,
+               summary["possession"]["yellow"].get<double>() * 100.0,
                summary["run_time_s"].get<double>(), summary["stage"].get<std::string>(), written);
 }
 

@@ -6,70 +6,65 @@
 
 #include <spdlog/spdlog.h>
 
+#include "league.hpp"
+
 namespace tiki::gc {
 
 namespace {
 
 using R = ssl::Referee;
+using E = ssl::GameEvent;
+using model::Vec2;
 
 std::uint64_t us(double t) { return t > 0 ? static_cast<std::uint64_t>(std::llround(t * 1e6)) : 0; }
 
-ssl::Team league(Team t) {
-  switch (t) {
-    case Team::Blue: return ssl::BLUE;
-    case Team::Yellow: return ssl::YELLOW;
-    default: return ssl::UNKNOWN;
-  }
-}
-
-void set_vec(ssl::Vector2* v, model::Vec2 p) {
-  v->set_x(static_cast<float>(p.x));
-  v->set_y(static_cast<float>(p.y));
-}
-
 double sign(double v) { return v < 0 ? -1.0 : 1.0; }
 
+bool placing(R::Command c) { return c == R::BALL_PLACEMENT_BLUE || c == R::BALL_PLACEMENT_YELLOW; }
+
+bool preparing(R::Command c) {
+  return c == R::PREPARE_KICKOFF_BLUE || c == R::PREPARE_KICKOFF_YELLOW ||
+         c == R::PREPARE_PENALTY_BLUE || c == R::PREPARE_PENALTY_YELLOW;
+}
+
+// Commands under which the ball is (or is being brought) into play.
+bool play_command(R::Command c) {
+  return c == R::NORMAL_START || c == R::FORCE_START || c == R::DIRECT_FREE_BLUE ||
+         c == R::DIRECT_FREE_YELLOW;
+}
+
 }  // namespace
-
-Team other(Team t) {
-  switch (t) {
-    case Team::Blue: return Team::Yellow;
-    case Team::Yellow: return Team::Blue;
-    default: return Team::Unknown;
-  }
-}
-
-const char* name_of(Team t) {
-  switch (t) {
-    case Team::Blue: return "blue";
-    case Team::Yellow: return "yellow";
-    default: return "unknown";
-  }
-}
 
 Match::Match(Settings settings, double t_start)
     : s_(std::move(settings)),
       t_start_(t_start),
       t_(t_start),
-      stage_start_(t_start),
       command_time_(t_start),
-      blue_positive_(s_.blue_on_positive_half) {
+      blue_positive_(s_.blue_on_positive_half),
+      auto_ref_(FoulSettings{.field = s_.field,
+                             .ball_radius = s_.ball.radius,
+                             .robot_radius = s_.robot.radius,
+                             .kick_speed_max = s_.kick_speed_max,
+                             .stop_speed_max = s_.stop_speed_max}),
+      stats_(StatsSettings{.field = s_.field, .ball = s_.ball, .robot = s_.robot}) {
   const auto& f = s_.field;
   if (!(f.length > 0 && f.width > 0 && f.goal_width > 0 && f.goal_width < f.width)) {
     throw std::invalid_argument("field: length, width and goal width must be > 0, the goal narrower");
   }
-  if (!(s_.ball_radius > 0 && s_.goal_height > 0)) {
-    throw std::invalid_argument("ball radius and goal height must be > 0");
+  if (!(s_.ball.radius > 0 && s_.robot.radius > 0 && s_.goal_height > 0)) {
+    throw std::invalid_argument("ball radius, robot radius and goal height must be > 0");
   }
   if (!(s_.half_s > 0 && s_.half_time_s >= 0 && s_.halt_s >= 0 && s_.stop_s >= 0 &&
-        s_.kickoff_delay_s >= 0 && s_.stop_grace_s >= 0 && s_.placement_retry_s > 0)) {
+        s_.kickoff_delay_s >= 0 && s_.prepare_timeout_s >= s_.kickoff_delay_s &&
+        s_.free_kick_time_s > 0 && s_.no_progress_s > 0 && s_.penalty_time_s > 0 &&
+        s_.placement_time_s > 0 && s_.placement_retry_s > 0)) {
     throw std::invalid_argument(
-        "half_s and placement_retry_s must be > 0; half_time_s, halt_s, stop_s, kickoff_delay_s and "
-        "stop_grace_s >= 0");
+        "half_s, the free kick, no-progress, penalty and placement times and placement_retry_s must "
+        "be > 0; half_time_s, halt_s, stop_s and kickoff_delay_s >= 0; prepare_timeout_s >= "
+        "kickoff_delay_s");
   }
-  if (!(s_.placement_offset >= 0 && s_.placement_offset < f.half_width() &&
-        s_.placement_tolerance > 0 && s_.placement_attempts >= 0)) {
-    throw std::invalid_argument("placement offset must lie inside the field, its tolerance be > 0");
+  if (!(s_.placement_tolerance > 0 && s_.placement_attempts >= 0)) {
+    throw std::invalid_argument("placement tolerance must be > 0, attempts >= 0");
   }
   if (!(s_.stop_speed_max > 0 && s_.kick_speed_max > 0)) {
     throw std::invalid_argument("speed limits must be > 0");
@@ -80,18 +75,6 @@ Match::Match(Settings settings, double t_start)
   schedule(Step::FirstStop, t_start + s_.halt_s);
 }
 
-bool Match::running() const {
-  switch (command_) {
-    case R::NORMAL_START:
-    case R::FORCE_START:
-    case R::DIRECT_FREE_BLUE:
-    case R::DIRECT_FREE_YELLOW:
-      return true;
-    default:
-      return false;
-  }
-}
-
 Team Match::defender_of(bool positive_x) const {
   return positive_x == blue_positive_ ? Team::Blue : Team::Yellow;
 }
@@ -99,9 +82,32 @@ Team Match::defender_of(bool positive_x) const {
 Match::Command Match::kickoff_of(Team t) const {
   return t == Team::Yellow ? R::PREPARE_KICKOFF_YELLOW : R::PREPARE_KICKOFF_BLUE;
 }
-
 Match::Command Match::free_kick_of(Team t) const {
   return t == Team::Yellow ? R::DIRECT_FREE_YELLOW : R::DIRECT_FREE_BLUE;
+}
+Match::Command Match::penalty_of(Team t) const {
+  return t == Team::Yellow ? R::PREPARE_PENALTY_YELLOW : R::PREPARE_PENALTY_BLUE;
+}
+Match::Command Match::placement_of(Team t) const {
+  return t == Team::Yellow ? R::BALL_PLACEMENT_YELLOW : R::BALL_PLACEMENT_BLUE;
+}
+Match::Command Match::command_of(Restart r, Team t) const {
+  switch (r) {
+    case Restart::Kickoff: return kickoff_of(t);
+    case Restart::Penalty: return penalty_of(t);
+    case Restart::FreeKick: return free_kick_of(t);
+    case Restart::ForceStart: break;
+  }
+  return R::FORCE_START;
+}
+
+bool Match::can_place(Team t) const {
+  if (t == Team::Unknown || side(t).placement_failures >= rules::kPlacementFailures) return false;
+  return t == Team::Blue ? s_.blue_can_place : s_.yellow_can_place;
+}
+
+int Match::allowed_bots(Team t) const {
+  return std::max(0, s_.max_allowed_bots - static_cast<int>(side(t).card_left.size()));
 }
 
 void Match::set_command(Command c, double t, std::optional<Command> next) {
@@ -110,7 +116,6 @@ void Match::set_command(Command c, double t, std::optional<Command> next) {
   ++counter_;
   command_time_ = t;
   changed_ = true;
-  if (c == R::STOP) too_fast_reported_.clear();
   if (next) {
     spdlog::info("command {} #{} (next {})", R::Command_Name(c), counter_, R::Command_Name(*next));
   } else {
@@ -119,39 +124,94 @@ void Match::set_command(Command c, double t, std::optional<Command> next) {
 }
 
 void Match::set_stage(Stage s, double t) {
+  (void)t;
   stage_ = s;
-  stage_start_ = t;
+  stage_game_s_ = 0;
   changed_ = true;
   spdlog::info("stage {} (blue on the {} half, score blue {} : {} yellow)", R::Stage_Name(s),
-               blue_positive_ ? "+x" : "-x", blue_.goals, yellow_.goals);
+               blue_positive_ ? "+x" : "-x", score(Team::Blue), score(Team::Yellow));
 }
 
-double Match::stage_time_left(double t) const {
+// The rules pause the game's time in HALT, STOP and ball placement; the break runs on.
+bool Match::game_time_runs() const {
+  if (stage_ == R::NORMAL_HALF_TIME) return true;
+  if (stage_ != R::NORMAL_FIRST_HALF && stage_ != R::NORMAL_SECOND_HALF) return false;
+  return command_ != R::HALT && command_ != R::STOP && !placing(command_);
+}
+
+double Match::stage_time_left() const {
   double length = 0;
   if (stage_ == R::NORMAL_FIRST_HALF || stage_ == R::NORMAL_SECOND_HALF) length = s_.half_s;
   else if (stage_ == R::NORMAL_HALF_TIME) length = s_.half_time_s;
   else return 0;
-  return std::max(0.0, length - (t - stage_start_));
+  return std::max(0.0, length - stage_game_s_);
 }
 
 void Match::update(double t) {
+  const double dt = std::max(0.0, t - t_);
   t_ = std::max(t_, t);
-  if ((stage_ == R::NORMAL_FIRST_HALF || stage_ == R::NORMAL_SECOND_HALF) &&
-      t_ - stage_start_ >= s_.half_s) {
+  if (game_time_runs()) {
+    stage_game_s_ += dt;
+    if (stage_ != R::NORMAL_HALF_TIME) {
+      for (Side* sd : {&blue_, &yellow_}) {
+        for (double& left : sd->card_left) left -= dt;
+        std::erase_if(sd->card_left, [](double left) { return left <= 0; });
+      }
+    }
+  }
+  if ((stage_ == R::NORMAL_FIRST_HALF || stage_ == R::NORMAL_SECOND_HALF) && stage_game_s_ >= s_.half_s) {
     designated_.reset();
-    pending_kick_.reset();
+    in_play_ = false;
+    set_piece_ball_.reset();
+    stats_.on_stoppage();
     if (stage_ == R::NORMAL_FIRST_HALF) {
       blue_positive_ = !blue_positive_;  // the teams change ends at half time
+      blue_.placement_failures = yellow_.placement_failures = 0;
       set_stage(R::NORMAL_HALF_TIME, t_);
       set_command(R::HALT, t_);
-      schedule(Step::SecondHalf, t_ + s_.half_time_s);
+      schedule(Step::None, 0);
     } else {
       set_stage(R::POST_GAME, t_);
       set_command(R::HALT, t_);
       schedule(Step::None, 0);
-      spdlog::info("final score: blue {} : {} yellow", blue_.goals, yellow_.goals);
+      spdlog::info("final score: blue {} : {} yellow", score(Team::Blue), score(Team::Yellow));
     }
   }
+  if (stage_ == R::NORMAL_HALF_TIME && stage_game_s_ >= s_.half_time_s && step_ == Step::None) {
+    schedule(Step::SecondHalf, t_);
+  }
+  // A set piece not brought into play in time goes on with a force start.
+  if (set_piece_ball_ && !in_play_ && play_command(command_) && set_piece_ != Restart::Penalty &&
+      t_ - command_time_ > s_.free_kick_time_s) {
+    E e;
+    e.set_type(E::NO_PROGRESS_IN_GAME);
+    set_vec(e.mutable_no_progress_in_game()->mutable_location(), *set_piece_ball_);
+    e.mutable_no_progress_in_game()->set_time(static_cast<float>(t_ - command_time_));
+    raise(std::move(e), t_, true);
+    set_piece_ball_.reset();
+    designated_.reset();
+    set_command(R::FORCE_START, t_);
+    in_play_ = true;
+    play_origin_ = Restart::ForceStart;
+    play_origin_team_ = Team::Unknown;
+    progress_t_ = t_;
+    progress_ball_ = last_.ball;
+  }
+  // A penalty must be scored in its time; after that the defenders get a free kick.
+  if (set_piece_ == Restart::Penalty && (set_piece_ball_ || play_origin_ == Restart::Penalty) &&
+      command_ == R::NORMAL_START && t_ - command_time_ > s_.penalty_time_s) {
+    E e;
+    e.set_type(E::PENALTY_KICK_FAILED);
+    auto* m = e.mutable_penalty_kick_failed();
+    m->set_by_team(league(set_piece_team_));
+    set_vec(m->mutable_location(), last_.ball);
+    m->set_reason("not scored in time");
+    raise(std::move(e), t_, true);
+    const Team defender = other(set_piece_team_);
+    set_piece_ = Restart::FreeKick;
+    stoppage(Restart::FreeKick, defender, free_kick_spot(last_.ball), t_);
+  }
+  if (placing(command_)) check_placement(t_);
   // Each step schedules the next one later (or retries later), so this ends.
   while (step_ != Step::None && t_ >= step_at_) do_step(t_);
 }
@@ -162,29 +222,41 @@ void Match::do_step(double t) {
   switch (step) {
     case Step::None:
       break;
-    case Step::FirstStop:
-      restart_team_ = stage_ == R::NORMAL_SECOND_HALF_PRE ? other(s_.first_kickoff) : s_.first_kickoff;
-      restart_spot_ = {0, 0};
-      placement_tries_ = 0;
-      teleport(restart_spot_);
-      set_command(R::STOP, t, kickoff_of(restart_team_));
-      schedule(Step::Kickoff, t + s_.stop_s);
+    case Step::FirstStop: {
+      const Team team =
+          stage_ == R::NORMAL_SECOND_HALF_PRE ? other(s_.first_kickoff) : s_.first_kickoff;
+      stoppage(Restart::Kickoff, team, {0, 0}, t);
       break;
-    case Step::Kickoff:
-      if (!placed(Step::Kickoff, t)) break;
-      set_command(kickoff_of(restart_team_), t, R::NORMAL_START);
-      schedule(Step::KickoffStart, t + s_.kickoff_delay_s);
+    }
+    case Step::AfterStop:
+      if (restart_ == Restart::Kickoff || restart_ == Restart::Penalty || !can_place(placing_)) {
+        if (!teleported(Step::AfterStop, t)) break;
+        begin_restart(t);
+      } else if (have_truth_ && model::distance(last_.ball, restart_spot_) <= s_.placement_tolerance &&
+                 last_.ball_vel.norm() < 0.1) {
+        begin_restart(t);  // already where it must be
+      } else {
+        start_placement(placing_, t);
+      }
       break;
-    case Step::KickoffStart:
+    case Step::AfterPlacement:
+      begin_restart(t);
+      break;
+    case Step::Prepared: {
+      const bool ready = !have_truth_ || positions_ready(last_);
+      if (!ready && t - command_time_ < s_.prepare_timeout_s) {
+        schedule(Step::Prepared, t + 0.1);
+        break;
+      }
       // A half begins with its kickoff's NORMAL_START (its stage time runs from here).
       if (stage_ == R::NORMAL_FIRST_HALF_PRE) set_stage(R::NORMAL_FIRST_HALF, t);
       else if (stage_ == R::NORMAL_SECOND_HALF_PRE) set_stage(R::NORMAL_SECOND_HALF, t);
       set_command(R::NORMAL_START, t);
+      set_piece_ball_ = have_truth_ ? last_.ball : restart_spot_;
+      set_piece_team_ = restart_team_;
+      set_piece_ = restart_;
       break;
-    case Step::FreeKick:
-      if (!placed(Step::FreeKick, t)) break;
-      set_command(free_kick_of(restart_team_), t);
-      break;
+    }
     case Step::SecondHalf:
       set_stage(R::NORMAL_SECOND_HALF_PRE, t);
       next_command_ = R::STOP;  // still HALT, as during the break
@@ -193,9 +265,127 @@ void Match::do_step(double t) {
   }
 }
 
-// Before a restart: the ball must lie at its spot (when the truth shows it); if not, the teleport is
-// sent again and the restart waits, a few times, then goes ahead anyway.
-bool Match::placed(Step retry, double t) {
+void Match::stoppage(Restart r, Team team, Vec2 spot, double t) {
+  in_play_ = false;
+  set_piece_ball_.reset();
+  kicker_.reset();
+  designated_.reset();
+  restart_ = r;
+  restart_team_ = team;
+  restart_spot_ = spot;
+  placement_tries_ = 0;
+  tried_other_placer_ = false;
+  auto_ref_.new_phase();
+  stats_.on_stoppage();
+  // The referee places the ball for kickoffs and penalties; for a free kick the team that takes it
+  // places it (for a force start, the teams in turn); when it cannot, the referee does.
+  if (r == Restart::ForceStart) placing_ = (++force_starts_ % 2) ? Team::Blue : Team::Yellow;
+  else placing_ = team;
+  if (!can_place(placing_) && r == Restart::ForceStart) placing_ = other(placing_);
+  Command next = command_of(r, team);
+  if (r == Restart::Kickoff || r == Restart::Penalty || !can_place(placing_)) {
+    teleport(spot);
+  } else {
+    designated_ = spot;
+    if (!have_truth_ || model::distance(last_.ball, spot) > s_.placement_tolerance) next = placement_of(placing_);
+  }
+  if (r == Restart::FreeKick) designated_ = spot;
+  set_command(R::STOP, t, next);
+  schedule(Step::AfterStop, t + s_.stop_s);
+}
+
+void Match::begin_restart(double t) {
+  switch (restart_) {
+    case Restart::Kickoff:
+    case Restart::Penalty:
+      set_command(command_of(restart_, restart_team_), t, R::NORMAL_START);
+      schedule(Step::Prepared, t + s_.kickoff_delay_s);
+      return;
+    case Restart::FreeKick:
+      set_command(free_kick_of(restart_team_), t);
+      set_piece_ball_ = have_truth_ ? last_.ball : restart_spot_;
+      set_piece_team_ = restart_team_;
+      set_piece_ = Restart::FreeKick;
+      designated_ = restart_spot_;
+      return;
+    case Restart::ForceStart:
+      designated_.reset();
+      set_command(R::FORCE_START, t);
+      in_play_ = true;
+      play_origin_ = Restart::ForceStart;
+      play_origin_team_ = Team::Unknown;
+      progress_t_ = t;
+      progress_ball_ = last_.ball;
+      return;
+  }
+}
+
+void Match::start_placement(Team team, double t) {
+  placing_ = team;
+  placement_start_ = t;
+  placement_from_ = have_truth_ ? last_.ball : restart_spot_;
+  designated_ = restart_spot_;
+  set_command(placement_of(team), t, command_of(restart_, restart_team_));
+}
+
+// The rules' success: in 30 s, within 0.15 m of the spot, at rest, every robot 0.05 m away (0.5 m
+// before a force start). A failure gives the free kick to the other team, which places in turn;
+// when it fails too, the referee places the ball.
+void Match::check_placement(double t) {
+  if (!have_truth_) return;
+  const double off = model::distance(last_.ball, restart_spot_);
+  const double keep = (restart_ == Restart::ForceStart ? rules::kStopBallDistance
+                                                       : rules::kPlacementRobotDistance) +
+                      s_.robot.radius + s_.ball.radius;
+  double nearest = 1e9;
+  double nearest_own = 1e9;
+  for (const auto& r : last_.robots) {
+    const double d = model::distance(r.pos, last_.ball);
+    nearest = std::min(nearest, d);
+    if (r.team == placing_) nearest_own = std::min(nearest_own, d);
+  }
+  const bool done = off <= s_.placement_tolerance && last_.ball_vel.norm() < 0.1 && nearest >= keep;
+  if (done) {
+    E e;
+    e.set_type(E::PLACEMENT_SUCCEEDED);
+    auto* m = e.mutable_placement_succeeded();
+    m->set_by_team(league(placing_));
+    m->set_time_taken(static_cast<float>(t - placement_start_));
+    m->set_precision(static_cast<float>(off));
+    m->set_distance(static_cast<float>(model::distance(placement_from_, restart_spot_)));
+    raise(std::move(e), t, false);
+    side(placing_).placement_failures = 0;
+    set_command(R::STOP, t, command_of(restart_, restart_team_));
+    schedule(Step::AfterPlacement, t + s_.kickoff_delay_s);
+    return;
+  }
+  if (t - placement_start_ <= s_.placement_time_s) return;
+  E e;
+  e.set_type(E::PLACEMENT_FAILED);
+  auto* m = e.mutable_placement_failed();
+  m->set_by_team(league(placing_));
+  m->set_remaining_distance(static_cast<float>(off));
+  m->set_nearest_own_bot_distance(static_cast<float>(nearest_own));
+  raise(std::move(e), t, false);
+  ++side(placing_).placement_failures;
+  const Team next = other(placing_);
+  if (restart_ == Restart::FreeKick && !tried_other_placer_ && can_place(next)) {
+    tried_other_placer_ = true;
+    restart_team_ = next;
+    start_placement(next, t);
+    return;
+  }
+  // The referee places it.
+  placement_tries_ = 0;
+  teleport(restart_spot_);
+  set_command(R::STOP, t, command_of(restart_, restart_team_));
+  placing_ = Team::Unknown;
+  schedule(Step::AfterStop, t + s_.placement_retry_s);
+}
+
+// Before a restart the referee places: the ball must lie at its spot (when the truth shows it); if
+// not, the teleport is sent again and the restart waits, a few times, then goes ahead anyway.
+bool Match::teleported(Step retry, double t) {
   if (!have_truth_) return true;
   const double off = model::distance(last_.ball, restart_spot_);
   if (off <= s_.placement_tolerance) return true;
@@ -210,12 +400,12 @@ bool Match::placed(Step retry, double t) {
   return false;
 }
 
-void Match::teleport(model::Vec2 p) { teleports_.push_back({p}); }
+void Match::teleport(Vec2 p) { teleports_.push_back({p}); }
 
-void Match::raise(ssl::GameEvent e, double t, bool stoppage) {
+void Match::raise(E e, double t, bool stoppage) {
   e.set_created_timestamp(us(t));
   e.set_id("tiki-gc-" + std::to_string(++event_id_));
-  const std::string type = ssl::GameEvent::Type_Name(e.type());
+  const std::string type = E::Type_Name(e.type());
   ++event_counts_[type];
   spdlog::info("game event {}", e.ShortDebugString());
   // A stoppage starts a new list: the packet names what led to the current command.
@@ -225,96 +415,239 @@ void Match::raise(ssl::GameEvent e, double t, bool stoppage) {
   changed_ = true;
 }
 
+void Match::on_foul(const Foul& f, double t) {
+  const bool stops = f.stops && play_command(command_) && stage_ != R::POST_GAME;
+  raise(f.event, t, stops);
+  const std::vector<Team> offenders =
+      f.offender == Team::Unknown ? std::vector<Team>{Team::Blue, Team::Yellow}
+                                  : std::vector<Team>{f.offender};
+  for (Team o : offenders) {
+    Side& sd = side(o);
+    ++sd.fouls;
+    stats_.on_foul(o);
+    if (sd.fouls % rules::kFoulsPerCard == 0) {
+      E e;
+      e.set_type(E::MULTIPLE_FOULS);
+      e.mutable_multiple_fouls()->set_by_team(league(o));
+      *e.mutable_multiple_fouls()->add_caused_game_events() = f.event;
+      raise(std::move(e), t, false);
+      yellow_card(o, t);
+    }
+  }
+  if (!stops || f.offender == Team::Unknown) return;
+  const Team to = other(f.offender);
+  if (f.sanction == Sanction::Penalty) stoppage(Restart::Penalty, to, penalty_mark(to), t);
+  else if (f.sanction == Sanction::FreeKick) stoppage(Restart::FreeKick, to, free_kick_spot(f.where), t);
+}
+
+// A card takes a robot off for its time; every third card gives the other team a penalty.
+void Match::yellow_card(Team team, double t) {
+  Side& sd = side(team);
+  ++sd.cards;
+  sd.card_left.push_back(rules::kYellowCardS);
+  stats_.on_yellow_card(team);
+  spdlog::info("yellow card for {} ({} so far): {} robots allowed", name_of(team), sd.cards,
+               allowed_bots(team));
+  if (sd.cards % rules::kCardsPerPenalty != 0) return;
+  E e;
+  e.set_type(E::MULTIPLE_CARDS);
+  e.mutable_multiple_cards()->set_by_team(league(team));
+  raise(std::move(e), t, true);
+  stoppage(Restart::Penalty, other(team), penalty_mark(other(team)), t);
+}
+
 void Match::on_truth(const Truth& truth, double t) {
   update(t);
-  if (have_truth_) {
-    // Possession over the interval belongs to the last touch at its start; a gap in the truth
-    // (the simulator paused) is not counted beyond half a second.
-    if (running()) {
-      const double dt = std::clamp(t_ - last_truth_t_, 0.0, 0.5);
-      if (last_.last_touch_team == Team::Unknown) unknown_possession_s_ += dt;
-      else stats_mut(last_.last_touch_team).possession_s += dt;
-    }
-    check_kicks(truth, t_);
-    track_touches(truth);
-  } else {
+  if (!have_truth_) {
     first_t_sim_ = truth.t_sim;
+    progress_ball_ = truth.ball;
+    progress_t_ = t_;
+  } else if (truth.kicks > last_.kicks) {
+    kick_location_ = truth.ball;
   }
-  check_stop_speed(truth, t_);
+  check_in_play(truth, t_);
+  if (have_truth_) {
+    for (const auto& f : auto_ref_.check(truth, situation(t_), t_)) on_foul(f, t_);
+  } else {
+    auto_ref_.check(truth, situation(t_), t_);
+  }
+  check_progress(truth, t_);
+  check_team_sizes(truth, t_);
   check_ball(truth, t_);
+  const bool in_half = stage_ == R::NORMAL_FIRST_HALF || stage_ == R::NORMAL_SECOND_HALF;
+  stats_.on_truth(truth, t_, in_half, in_play_, blue_positive_);
   last_ = truth;
   have_truth_ = true;
   last_truth_t_ = t_;
   ++truth_samples_;
+  if (placing(command_)) check_placement(t_);
 }
 
-void Match::check_kicks(const Truth& truth, double t) {
-  if (truth.kicks <= last_.kicks) return;  // none, or the simulator restarted (a new baseline)
-  const std::uint32_t n = truth.kicks - last_.kicks;
-  const Team k = truth.last_kick_team;
-  if (k == Team::Unknown) unknown_kicks_ += n;
-  else stats_mut(k).kicks += n;
-  pending_kick_ = std::make_pair(k, truth.last_kick_id);
-  kick_location_ = truth.ball;
-  const double ball_speed = std::hypot(truth.ball_vel.norm(), truth.ball_vz);
-  const double speed = std::max(truth.last_kick_speed, ball_speed);
-  if (command_ != R::HALT && speed > s_.kick_speed_max) {
-    ssl::GameEvent e;
-    e.set_type(ssl::GameEvent::BOT_KICKED_BALL_TOO_FAST);
-    auto* m = e.mutable_bot_kicked_ball_too_fast();
-    m->set_by_team(league(k));
-    if (truth.last_kick_id >= 0) m->set_by_bot(static_cast<std::uint32_t>(truth.last_kick_id));
-    set_vec(m->mutable_location(), truth.ball);
-    m->set_initial_ball_speed(static_cast<float>(speed));
-    m->set_chipped(truth.ball_vz > 0.0 || truth.ball_z > s_.ball_radius);
-    raise(std::move(e), t, false);
-  }
+Situation Match::situation(double t) const {
+  Situation g;
+  g.command = command_;
+  g.in_play = in_play_;
+  g.since_command_s = t - command_time_;
+  if (placing(command_)) g.set_piece = placing_;
+  else if (!in_play_ && (preparing(command_) || set_piece_ball_)) g.set_piece = restart_team_;
+  if (placing(command_)) g.placement_target = restart_spot_;
+  g.kicker = kicker_;
+  g.blue_positive = blue_positive_;
+  g.blue_goalie = s_.blue_goalkeeper;
+  g.yellow_goalie = s_.yellow_goalkeeper;
+  return g;
 }
 
-// A kick is a pass when the next robot to touch the ball, other than the kicker, is a teammate.
-void Match::track_touches(const Truth& truth) {
-  if (!pending_kick_) return;
-  if (truth.last_touch_team == last_.last_touch_team && truth.last_touch_id == last_.last_touch_id) {
-    return;
-  }
-  const auto [team, id] = *pending_kick_;
-  if (truth.last_touch_team == team && truth.last_touch_id == id) return;  // the kicker itself
-  if (team != Team::Unknown && truth.last_touch_team == team) ++stats_mut(team).passes;
-  pending_kick_.reset();
-}
-
-void Match::check_stop_speed(const Truth& truth, double t) {
-  if (command_ != R::STOP || t - command_time_ < s_.stop_grace_s) return;
-  for (const auto& r : truth.robots) {
-    const double speed = r.vel.norm();
-    if (r.team == Team::Unknown || speed <= s_.stop_speed_max) continue;
-    if (!too_fast_reported_.insert({r.team, r.id}).second) continue;  // once per robot per STOP
-    ssl::GameEvent e;
-    e.set_type(ssl::GameEvent::BOT_TOO_FAST_IN_STOP);
-    auto* m = e.mutable_bot_too_fast_in_stop();
-    m->set_by_team(league(r.team));
-    m->set_by_bot(static_cast<std::uint32_t>(r.id));
-    set_vec(m->mutable_location(), r.pos);
-    m->set_speed(static_cast<float>(speed));
-    raise(std::move(e), t, false);
-  }
-}
-
-void Match::check_ball(const Truth& truth, double t) {
-  const double hl = s_.field.half_length(), hw = s_.field.half_width(), r = s_.ball_radius;
-  const model::Vec2 b = truth.ball;
-  if (std::abs(b.x) <= hl && std::abs(b.y) <= hw) {
-    last_inside_ = std::make_pair(b, truth.ball_z);
-    // A free kick's ball is in play once it moved: its spot is no longer news.
-    if (designated_ && running() && model::distance(b, *designated_) > 0.05) {
-      designated_.reset();
-      changed_ = true;
+// The ball is in play once it moved 0.05 m from where it lay at the set piece's command; its
+// kicker may not touch it again before another robot did.
+void Match::check_in_play(const Truth& truth, double t) {
+  if (in_play_) {
+    const bool someone = truth.last_touch_team != Team::Unknown;
+    if (kicker_ && someone && std::make_pair(truth.last_touch_team, truth.last_touch_id) != *kicker_) {
+      kicker_.reset();
+    }
+    if (someone && play_origin_team_ != Team::Unknown && truth.last_touch_team != play_origin_team_) {
+      origin_team_only_ = false;
     }
     return;
   }
-  // Only a ball seen in the field since the last stoppage can leave it (one whose placement never
-  // landed does not stop the game again and again).
-  if (!running() || !last_inside_) return;
+  if (!set_piece_ball_ || !play_command(command_)) return;
+  if (model::distance(truth.ball, *set_piece_ball_) <= rules::kInPlayDistance) return;
+  in_play_ = true;
+  if (truth.last_touch_team != Team::Unknown) kicker_ = std::make_pair(truth.last_touch_team, truth.last_touch_id);
+  play_origin_ = set_piece_;
+  play_origin_team_ = set_piece_team_;
+  origin_team_only_ = true;
+  set_piece_ball_.reset();
+  progress_ball_ = truth.ball;
+  progress_t_ = t;
+  if (designated_) {
+    designated_.reset();
+    changed_ = true;
+  }
+}
+
+// Nothing happens with the ball for the rules' time: a force start where it lies.
+void Match::check_progress(const Truth& truth, double t) {
+  if (!in_play_) return;
+  if (model::distance(truth.ball, progress_ball_) > rules::kInPlayDistance) {
+    progress_ball_ = truth.ball;
+    progress_t_ = t;
+    return;
+  }
+  if (t - progress_t_ <= s_.no_progress_s) return;
+  E e;
+  e.set_type(E::NO_PROGRESS_IN_GAME);
+  set_vec(e.mutable_no_progress_in_game()->mutable_location(), truth.ball);
+  e.mutable_no_progress_in_game()->set_time(static_cast<float>(t - progress_t_));
+  raise(std::move(e), t, true);
+  stoppage(Restart::ForceStart, Team::Unknown, free_kick_spot(truth.ball), t);
+}
+
+// More robots on the field than allowed (a card's robot not taken out) beyond the removal time.
+void Match::check_team_sizes(const Truth& truth, double t) {
+  const double hl = s_.field.half_length() + s_.robot.radius;
+  const double hw = s_.field.half_width() + s_.robot.radius;
+  for (Team team : {Team::Blue, Team::Yellow}) {
+    int on_field = 0;
+    for (const auto& r : truth.robots) {
+      if (r.team == team && std::abs(r.pos.x) < hl && std::abs(r.pos.y) < hw) ++on_field;
+    }
+    Side& sd = side(team);
+    if (on_field <= allowed_bots(team)) {
+      sd.too_many_since = -1;
+      continue;
+    }
+    if (sd.too_many_since < 0) sd.too_many_since = t;
+    if (t - sd.too_many_since <= rules::kCardRemovalS) continue;
+    sd.too_many_since = t;  // again after another removal time
+    Foul f;
+    f.event.set_type(E::TOO_MANY_ROBOTS);
+    auto* m = f.event.mutable_too_many_robots();
+    m->set_by_team(league(team));
+    m->set_num_robots_allowed(allowed_bots(team));
+    m->set_num_robots_on_field(on_field);
+    set_vec(m->mutable_ball_location(), truth.ball);
+    f.offender = team;
+    on_foul(f, t);
+  }
+}
+
+bool Match::positions_ready(const Truth& truth) const {
+  const Team attacker = restart_team_;
+  const double r = s_.robot.radius;
+  if (restart_ == Restart::Kickoff) {
+    bool kicker_seen = false;
+    for (const auto& b : truth.robots) {
+      const bool positive = defender_of(true) == b.team;  // this team's half is +x
+      if ((positive ? b.pos.x : -b.pos.x) < -r) return false;
+      if (b.pos.norm() < 0.5 + r) {
+        if (b.team != attacker || kicker_seen) return false;
+        kicker_seen = true;
+      }
+    }
+    return true;
+  }
+  if (restart_ == Restart::Penalty) {
+    const Vec2 mark = restart_spot_;
+    const double toward = defender_of(true) == other(attacker) ? 1.0 : -1.0;  // the attacked goal
+    const double goal_x = toward * s_.field.half_length();
+    const Vec2* kicker = nullptr;
+    double kicker_d = 1e9;
+    for (const auto& b : truth.robots) {
+      if (b.team == attacker && model::distance(b.pos, mark) < kicker_d) {
+        kicker_d = model::distance(b.pos, mark);
+        kicker = &b.pos;
+      }
+    }
+    const int keeper = other(attacker) == Team::Blue ? s_.blue_goalkeeper : s_.yellow_goalkeeper;
+    for (const auto& b : truth.robots) {
+      if (&b.pos == kicker) continue;
+      if (b.team == other(attacker) && b.id == keeper) {
+        if (std::abs(b.pos.x - goal_x) > r + 0.05) return false;  // on its goal line
+        continue;
+      }
+      if ((b.pos.x - mark.x) * toward > -rules::kPenaltyBehindDistance) return false;
+    }
+    return true;
+  }
+  return true;
+}
+
+Vec2 Match::free_kick_spot(Vec2 p) const {
+  const double x_max = s_.field.half_length() - rules::kLineDistance;
+  const double y_max = s_.field.half_width() - rules::kLineDistance;
+  p = {std::clamp(p.x, -x_max, x_max), std::clamp(p.y, -y_max, y_max)};
+  for (const auto& area : {s_.field.our_defense_area(), s_.field.their_defense_area()}) {
+    const Vec2 q{std::clamp(p.x, area.min.x, area.max.x), std::clamp(p.y, area.min.y, area.max.y)};
+    const double d = model::distance(p, q);
+    if (d >= rules::kDefenseAreaDistance) continue;
+    if (d > 1e-9) {
+      p = q + (p - q) * (rules::kDefenseAreaDistance / d);
+    } else {  // inside: straight out into the field
+      const double inner = area.min.x < 0 && area.max.x > 0 ? 0.0 : (area.min.x < 0 ? area.max.x : area.min.x);
+      p.x = inner + sign(-inner) * rules::kDefenseAreaDistance;
+    }
+  }
+  return {std::clamp(p.x, -x_max, x_max), std::clamp(p.y, -y_max, y_max)};
+}
+
+Vec2 Match::penalty_mark(Team attacker) const {
+  const double toward = defender_of(true) == other(attacker) ? 1.0 : -1.0;
+  const double x_max = s_.field.half_length() - rules::kLineDistance;
+  const double x = toward * (s_.field.half_length() - rules::kPenaltyMarkDistance);
+  return {std::clamp(x, -x_max, x_max), 0.0};
+}
+
+void Match::check_ball(const Truth& truth, double t) {
+  const double hl = s_.field.half_length(), hw = s_.field.half_width(), r = s_.ball.radius;
+  const Vec2 b = truth.ball;
+  if (std::abs(b.x) <= hl && std::abs(b.y) <= hw) {
+    last_inside_ = std::make_pair(b, truth.ball_z);
+    return;
+  }
+  // Only a ball in play, seen in the field since, can leave it.
+  if (!in_play_ || !last_inside_) return;
   // Out only when the whole ball is over a line.
   const bool over_goal_line = std::abs(b.x) > hl + r, over_touch_line = std::abs(b.y) > hw + r;
   if (!over_goal_line && !over_touch_line) return;
@@ -328,18 +661,21 @@ void Match::check_ball(const Truth& truth, double t) {
   const double uy = std::abs(b.y) > hw ? crossing(a.y, b.y, sign(b.y) * hw) : 2.0;
   const bool via_goal_line = over_goal_line && (!over_touch_line || ux <= uy);
   const double u = via_goal_line ? ux : uy;
-  const model::Vec2 p = a + (b - a) * u;
+  const Vec2 p = a + (b - a) * u;
   const double z = za + (truth.ball_z - za) * u;
-  pending_kick_.reset();
   last_inside_.reset();
 
   // A goal: the centre crossed between the posts with the whole ball under the crossbar (z is the
   // ball's lowest point above the ground).
   if (via_goal_line && std::abs(p.y) < s_.field.goal_width * 0.5 && z + 2 * r < s_.goal_height) {
     const Team defender = defender_of(b.x > 0), scorer = other(defender);
-    ++stats_mut(scorer).goals;
-    ssl::GameEvent e;
-    e.set_type(ssl::GameEvent::GOAL);
+    const bool set_piece_goal = play_origin_team_ == scorer && origin_team_only_;
+    const GoalKind kind = set_piece_goal && play_origin_ == Restart::Penalty    ? GoalKind::Penalty
+                          : set_piece_goal && play_origin_ == Restart::FreeKick ? GoalKind::FreeKick
+                                                                                : GoalKind::Regular;
+    stats_.on_goal(scorer, kind);
+    E e;
+    e.set_type(E::GOAL);
     auto* g = e.mutable_goal();
     g->set_by_team(league(scorer));
     if (truth.last_kick_team != Team::Unknown) {
@@ -349,31 +685,26 @@ void Match::check_ball(const Truth& truth, double t) {
     }
     set_vec(g->mutable_location(), p);
     raise(std::move(e), t, true);
-    spdlog::info("goal for {}: blue {} : {} yellow", name_of(scorer), blue_.goals, yellow_.goals);
+    spdlog::info("goal for {} ({}): blue {} : {} yellow", name_of(scorer),
+                 kind == GoalKind::Penalty ? "penalty" : kind == GoalKind::FreeKick ? "free kick" : "play",
+                 score(Team::Blue), score(Team::Yellow));
     // The team that conceded kicks off, from the centre.
-    restart_team_ = defender;
-    restart_spot_ = {0, 0};
-    placement_tries_ = 0;
-    designated_.reset();
-    teleport(restart_spot_);
-    set_command(R::STOP, t, kickoff_of(restart_team_));
-    schedule(Step::Kickoff, t + s_.stop_s);
+    stoppage(Restart::Kickoff, defender, {0, 0}, t);
     return;
   }
 
   // Ball out: a free kick for the team that did not touch it last (unknown: the defender of that
-  // half), placed placement_offset inside the lines: at the crossing for the touch line, in the
-  // corner on the side it left for the goal line.
-  const double off = s_.placement_offset;
-  const double x_max = hl - off, y_max = hw - off;
-  model::Vec2 spot;
-  if (via_goal_line) spot = {sign(p.x) * x_max, sign(p.y) * y_max};
-  else spot = {std::clamp(p.x, -x_max, x_max), sign(p.y) * y_max};
+  // half). Over the touch line: at the crossing; over the goal line: a corner kick when the
+  // defenders touched it last, else a goal kick 1 m from the goal line, on the side it left.
   const Team toucher = truth.last_touch_team;
   const Team taker = toucher != Team::Unknown ? other(toucher) : defender_of(p.x >= 0);
-  ssl::GameEvent e;
-  e.set_type(via_goal_line ? ssl::GameEvent::BALL_LEFT_FIELD_GOAL_LINE
-                           : ssl::GameEvent::BALL_LEFT_FIELD_TOUCH_LINE);
+  const double x_line = hl - rules::kLineDistance, y_line = hw - rules::kLineDistance;
+  Vec2 spot;
+  if (!via_goal_line) spot = {p.x, sign(p.y) * y_line};
+  else if (taker == defender_of(p.x >= 0)) spot = {sign(p.x) * (hl - rules::kGoalKickDistance), sign(p.y) * y_line};
+  else spot = {sign(p.x) * x_line, sign(p.y) * y_line};
+  E e;
+  e.set_type(via_goal_line ? E::BALL_LEFT_FIELD_GOAL_LINE : E::BALL_LEFT_FIELD_TOUCH_LINE);
   auto* m = via_goal_line ? e.mutable_ball_left_field_goal_line() : e.mutable_ball_left_field_touch_line();
   m->set_by_team(league(toucher));
   if (toucher != Team::Unknown && truth.last_touch_id >= 0) {
@@ -381,38 +712,35 @@ void Match::check_ball(const Truth& truth, double t) {
   }
   set_vec(m->mutable_location(), p);
   raise(std::move(e), t, true);
-  restart_team_ = taker;
-  restart_spot_ = spot;
-  placement_tries_ = 0;
-  designated_ = spot;
-  teleport(spot);
-  set_command(R::STOP, t, free_kick_of(taker));
-  schedule(Step::FreeKick, t + s_.stop_s);
+  stoppage(Restart::FreeKick, taker, free_kick_spot(spot), t);
 }
 
-ssl::Referee Match::referee(double t) const {
+ssl::Referee Match::referee(double t, std::optional<double> wall) const {
+  const double now = wall.value_or(t);
   ssl::Referee r;
   r.set_source_identifier("tiki-gc");
   r.set_match_type(ssl::FRIENDLY);
-  r.set_packet_timestamp(us(t));
+  r.set_packet_timestamp(us(now));
   r.set_stage(stage_);
-  r.set_stage_time_left(std::llround(stage_time_left(t) * 1e6));
+  r.set_stage_time_left(std::llround(stage_time_left() * 1e6));
   r.set_command(command_);
   r.set_command_counter(counter_);
-  r.set_command_timestamp(us(command_time_));
+  r.set_command_timestamp(us(now - (t - command_time_)));
   auto team = [&](ssl::Referee::TeamInfo* info, Team which) {
     const bool blue = which == Team::Blue;
+    const Side& sd = side(which);
     info->set_name(blue ? s_.blue_name : s_.yellow_name);
-    info->set_score(stats(which).goals);
+    info->set_score(score(which));
     info->set_red_cards(0);
-    info->set_yellow_cards(0);
+    info->set_yellow_cards(sd.cards);
+    for (double left : sd.card_left) info->add_yellow_card_times(static_cast<std::uint32_t>(us(left)));
     info->set_timeouts(static_cast<std::uint32_t>(std::max(0, s_.timeouts)));
     info->set_timeout_time(static_cast<std::uint32_t>(us(s_.timeout_time_s)));
     info->set_goalkeeper(static_cast<std::uint32_t>(blue ? s_.blue_goalkeeper : s_.yellow_goalkeeper));
-    info->set_foul_counter(0);
-    info->set_ball_placement_failures(0);
-    info->set_can_place_ball(false);  // the rig places the ball itself (teleport)
-    info->set_max_allowed_bots(static_cast<std::uint32_t>(std::max(0, s_.max_allowed_bots)));
+    info->set_foul_counter(sd.fouls);
+    info->set_ball_placement_failures(static_cast<std::uint32_t>(sd.placement_failures));
+    info->set_can_place_ball(can_place(which));
+    info->set_max_allowed_bots(static_cast<std::uint32_t>(allowed_bots(which)));
   };
   team(r.mutable_blue(), Team::Blue);
   team(r.mutable_yellow(), Team::Yellow);
@@ -420,6 +748,12 @@ ssl::Referee Match::referee(double t) const {
     r.mutable_designated_position()->set_x(static_cast<float>(designated_->x * 1e3));
     r.mutable_designated_position()->set_y(static_cast<float>(designated_->y * 1e3));
   }
+  // The time left for what is under way: a placement, bringing a set piece into play, preparing.
+  double action_left = -1;
+  if (placing(command_)) action_left = s_.placement_time_s - (t - placement_start_);
+  else if (set_piece_ball_ && !in_play_ && set_piece_ != Restart::Penalty) action_left = s_.free_kick_time_s - (t - command_time_);
+  else if (preparing(command_)) action_left = s_.prepare_timeout_s - (t - command_time_);
+  if (action_left >= 0) r.set_current_action_time_remaining(std::llround(action_left * 1e6));
   r.set_blue_team_on_positive_half(blue_positive_);
   if (next_command_) r.set_next_command(*next_command_);
   for (const auto& e : events_) *r.add_game_events() = e;
@@ -431,17 +765,13 @@ bool Match::take_changed() { return std::exchange(changed_, false); }
 std::vector<Teleport> Match::take_teleports() { return std::exchange(teleports_, {}); }
 
 nlohmann::json Match::summary(double t) const {
-  const double known = blue_.possession_s + yellow_.possession_s;
-  auto share = [&](const TeamStats& s) { return known > 0 ? s.possession_s / known : 0.0; };
   auto team = [&](Team which) {
-    const TeamStats& s = stats(which);
-    return nlohmann::json{{"name", which == Team::Blue ? s_.blue_name : s_.yellow_name},
-                          {"goals", s.goals},
-                          {"kicks", s.kicks},
-                          {"passes", s.passes},
-                          {"possession", share(s)},
-                          {"possession_s", s.possession_s}};
+    nlohmann::json j = stats_.json()[which == Team::Blue ? "blue" : "yellow"];
+    j["name"] = which == Team::Blue ? s_.blue_name : s_.yellow_name;
+    return j;
   };
+  const auto& b = stats_.team(Team::Blue);
+  const auto& y = stats_.team(Team::Yellow);
   nlohmann::json events = nlohmann::json::object();
   for (const auto& [type, n] : event_counts_) events[type] = n;
   return {{"source", "tiki-gc"},
@@ -451,12 +781,17 @@ nlohmann::json Match::summary(double t) const {
           {"stage", R::Stage_Name(stage_)},
           {"command", R::Command_Name(command_)},
           {"command_counter", counter_},
-          {"score", {{"blue", blue_.goals}, {"yellow", yellow_.goals}}},
-          {"goals", blue_.goals + yellow_.goals},
-          {"kicks", blue_.kicks + yellow_.kicks + unknown_kicks_},
-          {"passes", blue_.passes + yellow_.passes},
-          {"possession", {{"blue", share(blue_)}, {"yellow", share(yellow_)}}},
-          {"possession_unknown_s", unknown_possession_s_},
+          {"score", {{"blue", b.goals()}, {"yellow", y.goals()}}},
+          {"goals", b.goals() + y.goals()},
+          {"kicks", b.kicks + y.kicks},
+          {"shots", b.shots + y.shots},
+          {"passes", b.passes_completed + y.passes_completed},
+          {"passes_tried", b.passes_tried + y.passes_tried},
+          {"fouls", b.fouls + y.fouls},
+          {"possession", {{"blue", stats_.possession_rate(Team::Blue)},
+                          {"yellow", stats_.possession_rate(Team::Yellow)}}},
+          {"match_s", stats_.match_s()},
+          {"in_play_s", stats_.in_play_s()},
           {"teams", {{"blue", team(Team::Blue)}, {"yellow", team(Team::Yellow)}}},
           {"events", events}};
 }

@@ -6,6 +6,22 @@
 
 namespace tiki::gc {
 
+Team other(Team t) {
+  switch (t) {
+    case Team::Blue: return Team::Yellow;
+    case Team::Yellow: return Team::Blue;
+    default: return Team::Unknown;
+  }
+}
+
+const char* name_of(Team t) {
+  switch (t) {
+    case Team::Blue: return "blue";
+    case Team::Yellow: return "yellow";
+    default: return "unknown";
+  }
+}
+
 Team team_of(tiki_msg_TeamColor c) {
   switch (c) {
     case tiki_msg_TEAM_BLUE: return Team::Blue;
@@ -39,7 +55,7 @@ std::optional<Truth> truth_from(const tiki_msg_SimTruth& m, std::string* why) {
     if (!finite({r.pos.x, r.pos.y, r.vel.x, r.vel.y})) {
       return fail("robot " + std::to_string(r.id) + " not finite at step " + std::to_string(m.step));
     }
-    t.robots.push_back({team_of(r.team), r.id, {r.pos.x, r.pos.y}, {r.vel.x, r.vel.y}});
+    t.robots.push_back({team_of(r.team), r.id, {r.pos.x, r.pos.y}, {r.vel.x, r.vel.y}, r.ball_contact});
   }
   t.kicks = m.kicks;
   t.last_kick_team = team_of(m.last_kick_team);

@@ -1,4 +1,5 @@
-tiki_test(gc_match_test SOURCES match_test.cpp LIBS tiki::gc)
+tiki_test(gc_match_test SOURCES match_test.cpp match_flow_test.cpp LIBS tiki::gc)
+tiki_test(gc_fouls_test SOURCES fouls_test.cpp LIBS tiki::gc)
 # The loop around the match (packets, teleports and answers, health, summary) with the test's clock.
 tiki_test(gc_game_controller_test SOURCES game_controller_test.cpp LIBS tiki::gc)
 

@@ -136,3 +136,36 @@ TEST(GameController, SettingsItCannotRunWithAreConfigErrors) {
   EXPECT_THROW(net.referee_to(), ConfigError);
   EXPECT_EQ(net.sim_to().port, 10300);
 }
+
+// The rules' clock is the simulator's: at twice real time a 20 s half is over after 10 s of this
+// host's time, and a paused simulator stops it.
+TEST(GameController, TheStageClockFollowsTheSimulatorsTime) {
+  ControllerSettings s;
+  s.match.half_s = 20;
+  s.match.halt_s = 0.5;
+  s.match.stop_s = 1;
+  s.match.kickoff_delay_s = 1;
+  s.match.no_progress_s = 1000;
+  Rig rig(s);
+  tiki_msg_SimTruth m = truth_sample(0);
+  double host_at_start = -1;
+  while (rig.t < 60 && rig.gc->match().stage() != ssl::Referee::NORMAL_HALF_TIME) {
+    rig.t += 0.01;
+    m.t_sim += 0.02;  // twice real time
+    rig.gc->on_truth(m);
+    rig.gc->update();
+    if (host_at_start < 0 && rig.gc->match().stage() == ssl::Referee::NORMAL_FIRST_HALF) {
+      host_at_start = rig.t;
+    }
+  }
+  ASSERT_GE(host_at_start, 0);
+  ASSERT_EQ(rig.gc->match().stage(), ssl::Referee::NORMAL_HALF_TIME);
+  EXPECT_NEAR(rig.t - host_at_start, 10.0, 0.03);
+  // HALT, STOP and the kickoff's 1 s each took half as long on this host's clock.
+  EXPECT_NEAR(host_at_start, 0.25 + 0.5 + 0.5, 0.03);
+
+  // Paused: time passes here, not in the simulator, and the break does not run.
+  const double left = rig.gc->match().stage_time_left();
+  rig.advance(5.0);
+  EXPECT_NEAR(rig.gc->match().stage_time_left(), left, 1e-9);
+}

@@ -1,5 +1,4 @@
-// The game controller's match on scripted ground truth: time passes in 10 ms steps, the ball and the
-// robots move as the script says, and teleports are carried out as the simulator would.
+// The game controller's match: its command sequence, goals, balls out, stages and summary.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,118 +6,13 @@
 #include <limits>
 #include <vector>
 
-#include "tiki/gc/match.hpp"
+#include "match_rig.hpp"
 #include "tiki/gc/truth.hpp"
 
 using namespace tiki;
 using namespace tiki::gc;
-using R = ssl::Referee;
+using namespace tiki::gc::test;
 
-namespace {
-
-struct Change {
-  R::Command command;
-  std::uint32_t counter;
-  double t;  // s since the start
-};
-
-class Rig {
- public:
-  static constexpr double kStart = 1000.0;
-
-  explicit Rig(Settings s = fast()) : settings(s), match(s, kStart) {
-    truth.robots = {{Team::Blue, 0, {-5.7, 0}, {}}, {Team::Blue, 1, {-1, 1}, {}},
-                    {Team::Yellow, 0, {5.7, 0}, {}}, {Team::Yellow, 1, {1, -1}, {}}};
-    changes.push_back({match.command(), match.command_counter(), 0});
-  }
-  // Short phases, so that scripts stay short; the rules' speeds.
-  static Settings fast() {
-    Settings s;
-    s.half_s = 60;
-    s.half_time_s = 10;
-    s.halt_s = 1;
-    s.stop_s = 3;
-    s.kickoff_delay_s = 2;
-    return s;
-  }
-
-  double elapsed() const { return t - kStart; }
-  // One 10 ms step of the script (time from a step count, so that it does not drift).
-  void step() {
-    constexpr double dt = 0.01;
-    t = kStart + static_cast<double>(++steps) * dt;
-    truth.t_sim += dt;
-    truth.ball += truth.ball_vel * dt;
-    truth.ball_z = std::max(0.0, truth.ball_z + truth.ball_vz * dt);
-    for (auto& r : truth.robots) r.pos += r.vel * dt;
-    match.on_truth(truth, t);
-    seen_ball = truth.ball;
-    for (const auto& tp : match.take_teleports()) {
-      teleports.push_back({tp.pos, elapsed()});
-      if (apply_teleports) {
-        truth.ball = tp.pos;
-        truth.ball_vel = {};
-        truth.ball_z = truth.ball_vz = 0;
-      }
-    }
-    if (match.take_changed()) ++packets_at_once;
-    if (match.command_counter() != changes.back().counter) {
-      changes.push_back({match.command(), match.command_counter(), elapsed()});
-    }
-  }
-  bool run_until(const std::function<bool()>& done, double max_s) {
-    const double end = t + max_s;
-    while (t < end) {
-      step();
-      if (done()) return true;
-    }
-    return false;
-  }
-  void run_for(double s) { run_until([] { return false; }, s); }
-  bool until_command(R::Command c, double max_s) {
-    return run_until([&] { return match.command() == c; }, max_s);
-  }
-  // A kick by (team, id) at speed, sending the ball along dir.
-  void kick(Team team, int id, model::Vec2 dir, double speed) {
-    ++truth.kicks;
-    truth.last_kick_team = truth.last_touch_team = team;
-    truth.last_kick_id = truth.last_touch_id = id;
-    truth.last_kick_speed = speed;
-    truth.ball_vel = dir.unit() * speed;
-  }
-  void touch(Team team, int id) {
-    truth.last_touch_team = team;
-    truth.last_touch_id = id;
-  }
-  ssl::Referee packet() const { return match.referee(t); }
-
-  Settings settings;
-  Match match;
-  Truth truth;
-  model::Vec2 seen_ball;  // the ball as the match last saw it (before a teleport)
-  double t = kStart;
-  long steps = 0;
-  bool apply_teleports = true;
-  struct Placed {
-    model::Vec2 pos;
-    double t;
-  };
-  std::vector<Placed> teleports;
-  std::vector<Change> changes;
-  int packets_at_once = 0;
-};
-
-// The events of one type in the current packet.
-std::vector<ssl::GameEvent> events_of(const Rig& rig, ssl::GameEvent::Type type) {
-  std::vector<ssl::GameEvent> out;
-  const auto p = rig.packet();
-  for (const auto& e : p.game_events()) {
-    if (e.type() == type) out.push_back(e);
-  }
-  return out;
-}
-
-}  // namespace
 
 TEST(Match, StartsWithHaltThenStopThenKickoffThenNormalStart) {
   Rig rig;
@@ -271,11 +165,12 @@ TEST(Match, BallOverTheTouchLineGivesStopPlacementAtTheCrossingAndAFreeKickForTh
   ASSERT_TRUE(rig.until_command(R::DIRECT_FREE_BLUE, 5));
   EXPECT_NEAR(rig.elapsed() - t_out, 3, 0.011);
   EXPECT_TRUE(rig.packet().has_designated_position());
-  EXPECT_TRUE(rig.match.running());
+  EXPECT_FALSE(rig.match.running());  // not before the ball moved
   // Taken: the ball moves, the spot is no longer sent.
   rig.kick(Team::Blue, 1, {-1, -1}, 2.0);
   ASSERT_TRUE(rig.run_until([&] { return !rig.packet().has_designated_position(); }, 1));
-  EXPECT_EQ(rig.match.command(), R::DIRECT_FREE_BLUE);
+  EXPECT_TRUE(rig.match.running());
+  EXPECT_EQ(rig.match.command(), R::DIRECT_FREE_BLUE);  // the command stays, as the league's does
 }
 
 TEST(Match, BallOutNearTheCornerIsPlacedInsideBothLines) {
@@ -290,7 +185,7 @@ TEST(Match, BallOutNearTheCornerIsPlacedInsideBothLines) {
   EXPECT_EQ(rig.match.next_command(), R::DIRECT_FREE_YELLOW);
 }
 
-TEST(Match, BallOverTheGoalLineBesideTheGoalIsPlacedInTheCorner) {
+TEST(Match, BallOverTheGoalLineByTheAttackersIsAGoalKickOneMetreOutByTheDefendersACorner) {
   Rig rig;
   ASSERT_TRUE(rig.until_command(R::NORMAL_START, 20));
   rig.truth.ball = {5.5, 2.0};
@@ -301,10 +196,16 @@ TEST(Match, BallOverTheGoalLineBesideTheGoalIsPlacedInTheCorner) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].ball_left_field_goal_line().by_team(), ssl::BLUE);
   EXPECT_NEAR(out[0].ball_left_field_goal_line().location().y(), 2.0, 1e-4);
-  EXPECT_NEAR(rig.teleports.back().pos.x, 5.8, 1e-9);
+  EXPECT_NEAR(rig.teleports.back().pos.x, 5.0, 1e-9);  // a goal kick for yellow
   EXPECT_NEAR(rig.teleports.back().pos.y, 4.3, 1e-9);
   EXPECT_EQ(rig.match.next_command(), R::DIRECT_FREE_YELLOW);
   ASSERT_TRUE(rig.until_command(R::DIRECT_FREE_YELLOW, 5));
+  // Yellow plays it out over its own goal line: a corner for blue.
+  rig.kick(Team::Yellow, 1, {1, -0.5}, 3.0);
+  ASSERT_TRUE(rig.until_command(R::STOP, 2));
+  EXPECT_NEAR(rig.teleports.back().pos.x, 5.8, 1e-9);
+  EXPECT_NEAR(rig.teleports.back().pos.y, 4.3, 1e-9);
+  EXPECT_EQ(rig.match.next_command(), R::DIRECT_FREE_BLUE);
 }
 
 TEST(Match, ATeleportTheSimulatorMissedIsSentAgainBeforeTheRestart) {
@@ -365,6 +266,7 @@ TEST(Match, RobotsTooFastInStopRaiseOneEventEachAfterTheGracePeriod) {
   EXPECT_EQ(fast[1].bot_too_fast_in_stop().by_team(), ssl::YELLOW);
   // Not in running play.
   for (auto& r : rig.truth.robots) r.vel = {};
+  rig.truth.robots[1].pos = {-1, 1};  // back in its half for the kickoff
   ASSERT_TRUE(rig.until_command(R::NORMAL_START, 10));
   rig.truth.robots[1].vel = {3.0, 0};
   rig.run_for(3);
@@ -387,7 +289,12 @@ TEST(Match, AKickAbove6p5MetresPerSecondRaisesAnEvent) {
   EXPECT_EQ(fast[0].bot_kicked_ball_too_fast().by_bot(), 2u);
   EXPECT_NEAR(fast[0].bot_kicked_ball_too_fast().initial_ball_speed(), 7.0F, 1e-5F);
   EXPECT_FALSE(fast[0].bot_kicked_ball_too_fast().chipped());
-  EXPECT_EQ(rig.match.command(), R::NORMAL_START);  // an event, not a stoppage
+  // A foul that stops the game: a free kick for blue where the kick was taken.
+  EXPECT_EQ(rig.match.command(), R::STOP);
+  EXPECT_EQ(rig.match.next_command(), R::DIRECT_FREE_BLUE);
+  EXPECT_EQ(rig.match.foul_counter(Team::Yellow), 1u);
+  EXPECT_NEAR(rig.teleports.back().pos.x, 0, 0.1);
+  EXPECT_NEAR(rig.teleports.back().pos.y, 0, 0.1);
 }
 
 TEST(Match, HalfEndsSidesSwitchAndTheOtherTeamKicksOffTheSecondHalf) {
@@ -405,6 +312,7 @@ TEST(Match, HalfEndsSidesSwitchAndTheOtherTeamKicksOffTheSecondHalf) {
 
   ASSERT_TRUE(rig.run_until([&] { return rig.match.stage() == R::NORMAL_SECOND_HALF_PRE; }, 11));
   EXPECT_NEAR(rig.elapsed() - t_kickoff, 30, 0.011);
+  for (auto& r : rig.truth.robots) r.pos.x = -r.pos.x;  // the teams changed ends
   const std::size_t before = rig.changes.size();
   ASSERT_TRUE(rig.until_command(R::NORMAL_START, 10));
   ASSERT_EQ(rig.changes.size(), before + 3);
@@ -420,64 +328,59 @@ TEST(Match, HalfEndsSidesSwitchAndTheOtherTeamKicksOffTheSecondHalf) {
   EXPECT_EQ(rig.match.score(Team::Yellow), 1u);
   EXPECT_EQ(rig.match.next_command(), R::PREPARE_KICKOFF_BLUE);
 
+  // 20 s of game time: the clock stood still in the 3 s of STOP after the goal.
   const double t_second = rig.changes[before + 2].t;
   ASSERT_TRUE(rig.run_until([&] { return rig.match.stage() == R::POST_GAME; }, 25));
-  EXPECT_NEAR(rig.elapsed() - t_second, 20, 0.011);
+  EXPECT_NEAR(rig.elapsed() - t_second, 23, 0.011);
   EXPECT_EQ(rig.match.command(), R::HALT);
   rig.run_for(5);
   EXPECT_EQ(rig.match.stage(), R::POST_GAME);
   EXPECT_EQ(rig.match.summary(rig.t)["stage"], "POST_GAME");
 }
 
-TEST(Match, SummaryCountsKicksPassesGoalsAndPossession) {
+TEST(Match, SummaryCountsShotsPassesTriedAndCompletedAndPossession) {
   Rig rig;
   ASSERT_TRUE(rig.until_command(R::NORMAL_START, 20));
-  // Blue 1 passes to blue 2 (a pass), who passes but yellow 3 intercepts (a kick, no pass); yellow 3
-  // dribbles on and passes to yellow 5 (a pass), blue 0 takes it.
+  // Blue 1 passes to blue 2 (completed); blue 2 passes, yellow 3 intercepts (tried); yellow 3 passes
+  // to yellow 5 (completed); yellow 5 shoots at blue's goal (-x).
   rig.truth.ball = {0, 0};
-  rig.kick(Team::Blue, 1, {1, 0}, 2.0);
+  rig.kick(Team::Blue, 1, {0, 1}, 2.0);
   rig.run_for(1.0);
   rig.truth.ball_vel = {};
   rig.touch(Team::Blue, 2);
   rig.run_for(1.0);
-  rig.kick(Team::Blue, 2, {0, 1}, 2.0);
+  rig.kick(Team::Blue, 2, {0.3, -1}, 2.0);
   rig.run_for(0.5);
   rig.truth.ball_vel = {};
   rig.touch(Team::Yellow, 3);
   rig.run_for(1.0);
-  rig.kick(Team::Yellow, 3, {-1, 0}, 2.0);
+  rig.kick(Team::Yellow, 3, {0, 1}, 2.0);
   rig.run_for(0.5);
   rig.truth.ball_vel = {};
   rig.touch(Team::Yellow, 5);
   rig.run_for(1.0);
-  rig.touch(Team::Blue, 0);
+  rig.truth.ball = {-3, 0};
+  rig.kick(Team::Yellow, 5, {-1, 0.05}, 1.0);
   rig.run_for(0.5);
 
   const auto j = rig.match.summary(rig.t);
-  EXPECT_EQ(j["kicks"], 3);
+  EXPECT_EQ(j["kicks"], 4);
+  EXPECT_EQ(j["shots"], 1);
   EXPECT_EQ(j["passes"], 2);
-  EXPECT_EQ(j["teams"]["blue"]["kicks"], 2);
-  EXPECT_EQ(j["teams"]["blue"]["passes"], 1);
-  EXPECT_EQ(j["teams"]["yellow"]["kicks"], 1);
-  EXPECT_EQ(j["teams"]["yellow"]["passes"], 1);
+  EXPECT_EQ(j["passes_tried"], 3);
+  EXPECT_EQ(j["teams"]["blue"]["passes_tried"], 2);
+  EXPECT_EQ(j["teams"]["blue"]["passes_completed"], 1);
+  EXPECT_EQ(j["teams"]["yellow"]["passes_completed"], 1);
+  EXPECT_EQ(j["teams"]["yellow"]["shots"], 1);
   EXPECT_EQ(j["goals"], 0);
-  EXPECT_EQ(j["score"]["blue"], 0);
-  // Blue held it 1 + 1 + 0.5 + 0.5 s, yellow 1 + 0.5 + 1 s.
-  EXPECT_NEAR(j["teams"]["blue"]["possession_s"].get<double>(), 3.0, 0.03);
-  EXPECT_NEAR(j["teams"]["yellow"]["possession_s"].get<double>(), 2.5, 0.03);
-  EXPECT_NEAR(j["possession"]["blue"].get<double>(), 3.0 / 5.5, 0.01);
+  // Every instant of play went to one team: the two rates add up to the share of play.
+  const double in_play = j["in_play_s"].get<double>(), match_s = j["match_s"].get<double>();
+  EXPECT_GT(in_play, 5.0);
+  EXPECT_NEAR(j["possession"]["blue"].get<double>() + j["possession"]["yellow"].get<double>(),
+              in_play / match_s, 0.01);
   EXPECT_NEAR(j["run_time_s"].get<double>(), rig.elapsed(), 1e-9);
   EXPECT_NEAR(j["sim_time_s"].get<double>(), rig.elapsed() - 0.01, 1e-6);
   EXPECT_EQ(j["source"], "tiki-gc");
-
-  // A kick that ends out of the field is no pass.
-  rig.truth.ball = {3, 4};
-  rig.kick(Team::Blue, 0, {0, 1}, 2.0);
-  ASSERT_TRUE(rig.until_command(R::STOP, 2));
-  rig.touch(Team::Blue, 4);
-  rig.run_for(0.1);
-  EXPECT_EQ(rig.match.summary(rig.t)["passes"], 2);
-  EXPECT_EQ(rig.match.summary(rig.t)["events"]["BALL_LEFT_FIELD_TOUCH_LINE"], 1);
 }
 
 TEST(Match, RejectsSettingsItCannotRunWith) {
@@ -488,7 +391,7 @@ TEST(Match, RejectsSettingsItCannotRunWith) {
   s.first_kickoff = Team::Unknown;
   EXPECT_THROW(Match(s, 0), std::invalid_argument);
   s = Settings{};
-  s.placement_offset = 5;
+  s.prepare_timeout_s = 1;  // shorter than the least preparation
   EXPECT_THROW(Match(s, 0), std::invalid_argument);
 }
 

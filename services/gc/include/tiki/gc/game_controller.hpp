@@ -35,7 +35,7 @@ struct NetworkSettings {
 };
 
 struct ControllerSettings {
-  Settings match;  // its ball_radius comes from the physics file, first_kickoff from below
+  Settings match;  // its ball and robot come from the physics file, first_kickoff from below
   std::string first_kickoff = name_of(Settings{}.first_kickoff);  // blue or yellow
   double rate_hz = 10.0;          // Referee packets per second
   double truth_timeout_s = 1.0;   // no sim/truth for this long: degraded
@@ -46,7 +46,8 @@ struct ControllerSettings {
 // blue or yellow; throws ConfigError naming the parameter otherwise.
 Team team_named(const std::string& text, const char* parameter);
 
-// The two clocks: wall (the match and its packets) and steady (timeouts; never jumps).
+// The two clocks: wall (the packets' timestamps) and steady (timeouts and the match until the
+// simulator speaks; never jumps).
 struct Clock {
   std::function<double()> wall = now_s;
   std::function<double()> steady = steady_s;
@@ -83,6 +84,8 @@ class GameController {
   static constexpr double kHealthPeriodS = 1.0;
   // A teleport unanswered this long: the simulator's control port is silent.
   static constexpr double kAnswerTimeoutS = 1.0;
+  // The most simulated time one truth sample may advance the match (a paused simulator's gap).
+  static constexpr double kMaxTruthStepS = 0.5;
 
  private:
   void flush();
@@ -99,6 +102,8 @@ class GameController {
   bool warned_silent_ = false;
   std::set<std::string> refusals_logged_;  // error codes from the simulator, each logged once
   double last_truth_ = -1;        // steady s
+  double match_t_;                // s, the match's clock: the simulator's time once it speaks
+  double last_t_sim_ = -1;        // s, the last sample's simulated time
 };
 
 }  // namespace tiki::gc

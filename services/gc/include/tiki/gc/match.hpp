@@ -1,14 +1,15 @@
-// The rig's game controller: runs a match from the simulator's ground truth. Stages and their time,
-// the command sequence (HALT, STOP, kickoffs, free kicks), goals and ball-out decisions, the rule
-// checks raised as game events, and the match statistics. No sockets and no clock of its own: the
-// caller passes the time (seconds, any clock that does not jump; packets carry it in µs) and
-// carries out the teleports it asks for.
+// The rig's game controller: runs a match from the simulator's ground truth as the league's game
+// controller and auto-referee do together. Stages and their time (which, as the rules say, stands
+// still in HALT, STOP and ball placement), the command sequence (kickoffs, free kicks, penalties,
+// ball placement by the teams, force start), goals and ball-out decisions, the fouls (fouls.hpp)
+// with their foul counter, yellow cards and free kicks or penalties, and the match's table
+// (match_stats.hpp). No sockets and no clock of its own: the caller passes the match's time (s, a
+// clock that does not jump: the simulator's) and carries out the teleports it asks for.
 #pragma once
 
 #include <cstdint>
 #include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,55 +17,40 @@
 #include <nlohmann/json.hpp>
 
 #include "ssl_gc_referee_message.pb.h"
+#include "tiki/gc/fouls.hpp"
+#include "tiki/gc/match_stats.hpp"
+#include "tiki/gc/truth.hpp"
 #include "tiki/model/ball.hpp"
 #include "tiki/model/field.hpp"
+#include "tiki/model/robot.hpp"
+#include "tiki/model/rules.hpp"
 #include "tiki/model/vec2.hpp"
 
 namespace tiki::gc {
 
-enum class Team : std::uint8_t { Unknown, Blue, Yellow };
-Team other(Team t);
-const char* name_of(Team t);  // "blue", "yellow", "unknown"
-
-// One ground-truth sample (league coordinates, SI units).
-struct TruthRobot {
-  Team team = Team::Unknown;
-  int id = 0;
-  model::Vec2 pos, vel;
-};
-struct Truth {
-  double t_sim = 0;  // s of simulated time
-  model::Vec2 ball;
-  double ball_z = 0;
-  model::Vec2 ball_vel;
-  double ball_vz = 0;
-  std::vector<TruthRobot> robots;
-  std::uint32_t kicks = 0;  // kicks since the simulator started
-  Team last_kick_team = Team::Unknown;
-  int last_kick_id = -1;
-  double last_kick_speed = 0;  // m/s
-  Team last_touch_team = Team::Unknown;
-  int last_touch_id = -1;
-};
-
 struct Settings {
   model::Field field = model::Field::division_a();
-  double ball_radius = 0.0215;    // m
+  model::BallParams ball;         // its radius and model (the table's interception times)
+  model::RobotParams robot;       // the robots' radius and limits (fouls, the table)
   double goal_height = 0.155;     // m: a ball higher than this passes over the goal
-  double half_s = 300;            // s, length of each half
+  double half_s = 300;            // s of game time in each half
   double half_time_s = 300;       // s, the break between the halves
   double halt_s = 1.0;            // s of HALT before each half's first STOP
-  double stop_s = 3.0;            // s of STOP before each kickoff or free kick
-  double kickoff_delay_s = 3.0;   // s from PREPARE_KICKOFF to NORMAL_START
+  double stop_s = 3.0;            // s of STOP before a placement, kickoff or free kick
+  double kickoff_delay_s = rules::kGraceS;  // s of PREPARE_* at least, before NORMAL_START
+  double prepare_timeout_s = rules::kPrepareTimeoutS;  // s of PREPARE_* at most
+  double free_kick_time_s = rules::kFreeKickTimeS;     // s to bring a kickoff or free kick into play
+  double no_progress_s = rules::kNoProgressS;          // s the ball may rest in play
+  double penalty_time_s = rules::kPenaltyTimeS;        // s to score a penalty
+  double placement_time_s = rules::kPlacementTimeS;    // s a team has to place the ball
+  bool blue_can_place = true, yellow_can_place = true;  // the teams place the ball themselves
   Team first_kickoff = Team::Blue;
   bool blue_on_positive_half = false;  // in the first half; the second half swaps
-  double placement_offset = 0.2;       // m inside the lines a ball out is placed
-  double placement_tolerance = 0.15;   // m: a placed ball farther than this from its spot is re-sent
+  double placement_tolerance = rules::kPlacementTolerance;  // m, a placed ball from its spot
   double placement_retry_s = 0.5;      // s to wait after re-sending a teleport
   int placement_attempts = 5;          // re-sends before the restart goes ahead anyway
-  double stop_speed_max = model::rules::kStopMaxRobotSpeed;  // m/s, robot speed limit in STOP
-  double stop_grace_s = 2.0;           // s after STOP before the limit is checked
-  double kick_speed_max = model::rules::kMaxBallSpeed;  // m/s, the rule's ball speed limit
+  double stop_speed_max = rules::kStopMaxRobotSpeed;  // m/s, robot speed limit in STOP
+  double kick_speed_max = rules::kMaxBallSpeed;  // m/s, the rule's ball speed limit
   std::string blue_name = "tiki blue", yellow_name = "tiki yellow";
   int blue_goalkeeper = 0, yellow_goalkeeper = 0;
   int max_allowed_bots = 11;
@@ -76,13 +62,6 @@ struct Settings {
 // "Put the ball at rest here" (the simulator's TeleportBall).
 struct Teleport {
   model::Vec2 pos;
-};
-
-struct TeamStats {
-  std::uint32_t goals = 0;
-  std::uint32_t kicks = 0;
-  std::uint32_t passes = 0;
-  double possession_s = 0;  // s of running play with this team's last touch
 };
 
 class Match {
@@ -98,8 +77,9 @@ class Match {
   // A ground-truth sample at time t (also updates the time).
   void on_truth(const Truth& truth, double t);
 
-  // The Referee packet as of time t (the last update's state).
-  ssl::Referee referee(double t) const;
+  // The Referee packet as of time t (the last update's state); wall: the sender's clock for the
+  // timestamps (t itself when not given).
+  ssl::Referee referee(double t, std::optional<double> wall = std::nullopt) const;
   // True once after anything a team must hear at once changed (command, stage, score, events).
   bool take_changed();
   // Teleports asked for since the last call.
@@ -109,46 +89,77 @@ class Match {
   Command command() const { return command_; }
   std::optional<Command> next_command() const { return next_command_; }
   std::uint32_t command_counter() const { return counter_; }
-  std::uint32_t score(Team t) const { return stats(t).goals; }
+  std::uint32_t score(Team t) const { return stats_.team(t).goals(); }
   bool blue_on_positive_half() const { return blue_positive_; }
   std::optional<model::Vec2> designated_position() const { return designated_; }
-  double stage_time_left(double t) const;
+  double stage_time_left() const;
   // Game events in the current packet, and every event raised so far (type -> count).
   const std::vector<ssl::GameEvent>& events() const { return events_; }
   const std::map<std::string, std::uint32_t>& event_counts() const { return event_counts_; }
-  const TeamStats& stats(Team t) const { return t == Team::Yellow ? yellow_ : blue_; }
-  // The ball is in play (NORMAL_START, FORCE_START or a free kick).
-  bool running() const;
+  const MatchStats& stats() const { return stats_; }
+  // The ball is in play (after FORCE_START, or once it moved 0.05 m after a kickoff, free kick or
+  // penalty).
+  bool running() const { return in_play_; }
+  // Robots this team may have on the field now (fewer for each running yellow card).
+  int allowed_bots(Team t) const;
+  std::uint32_t foul_counter(Team t) const { return side(t).fouls; }
 
-  // The match summary as JSON (score, kicks, passes, possession, run time, events).
+  // The match summary as JSON (score, the table, run time, events).
   nlohmann::json summary(double t) const;
 
  private:
-  enum class Step { None, FirstStop, Kickoff, KickoffStart, FreeKick, SecondHalf };
+  // What the game goes on with after a stoppage.
+  enum class Restart { Kickoff, FreeKick, Penalty, ForceStart };
+  enum class Step { None, FirstStop, AfterStop, AfterPlacement, Prepared, SecondHalf };
+  struct Side {
+    std::uint32_t fouls = 0;
+    std::uint32_t cards = 0;              // yellow cards so far
+    std::vector<double> card_left;        // s of game time left on each running card
+    int placement_failures = 0;           // in a row, this half
+    double too_many_since = -1;           // s, more robots than allowed since then
+  };
 
   void set_command(Command c, double t, std::optional<Command> next = std::nullopt);
   void set_stage(Stage s, double t);
   void schedule(Step step, double at) { step_ = step; step_at_ = at; }
   void do_step(double t);
-  bool placed(Step retry, double t);
+  // Stop the game; it goes on with this restart for this team at this spot.
+  void stoppage(Restart r, Team team, model::Vec2 spot, double t);
+  void begin_restart(double t);       // after the placement: the restart's command
+  void start_placement(Team team, double t);
+  void check_placement(double t);
+  bool teleported(Step retry, double t);
   void teleport(model::Vec2 p);
   void raise(ssl::GameEvent e, double t, bool stoppage);
+  void on_foul(const Foul& f, double t);
+  void yellow_card(Team t, double now);
   void check_ball(const Truth& truth, double t);
-  void check_stop_speed(const Truth& truth, double t);
-  void check_kicks(const Truth& truth, double t);
-  void track_touches(const Truth& truth);
+  void check_in_play(const Truth& truth, double t);
+  void check_progress(const Truth& truth, double t);
+  void check_team_sizes(const Truth& truth, double t);
+  bool positions_ready(const Truth& truth) const;
+  // Where a free kick for something at p is taken: 0.2 m inside the lines, 1 m from a defense area.
+  model::Vec2 free_kick_spot(model::Vec2 p) const;
+  model::Vec2 penalty_mark(Team attacker) const;
+  bool can_place(Team t) const;
+  Situation situation(double t) const;
+  bool game_time_runs() const;
   // The team whose goal is at +x (or -x).
   Team defender_of(bool positive_x) const;
   Command kickoff_of(Team t) const;
   Command free_kick_of(Team t) const;
-  TeamStats& stats_mut(Team t) { return t == Team::Yellow ? yellow_ : blue_; }
+  Command penalty_of(Team t) const;
+  Command placement_of(Team t) const;
+  Command command_of(Restart r, Team t) const;
+  Side& side(Team t) { return t == Team::Yellow ? yellow_ : blue_; }
+  const Side& side(Team t) const { return t == Team::Yellow ? yellow_ : blue_; }
 
   Settings s_;
   double t_start_;
   double t_ = 0;
 
   Stage stage_ = ssl::Referee::NORMAL_FIRST_HALF_PRE;
-  double stage_start_ = 0;
+  double stage_game_s_ = 0;  // s of game time played in this stage
   Command command_ = ssl::Referee::HALT;
   std::optional<Command> next_command_;
   std::uint32_t counter_ = 0;
@@ -158,30 +169,45 @@ class Match {
 
   Step step_ = Step::None;
   double step_at_ = 0;
+  Restart restart_ = Restart::Kickoff;
   Team restart_team_ = Team::Unknown;
   model::Vec2 restart_spot_;
+  Team placing_ = Team::Unknown;
+  double placement_start_ = 0;
+  model::Vec2 placement_from_;         // where the ball lay when the placement began
+  std::uint32_t force_starts_ = 0;     // the teams place for a force start in turn
+  bool tried_other_placer_ = false;
   int placement_tries_ = 0;
   std::optional<model::Vec2> designated_;
   std::vector<Teleport> teleports_;
 
+  // The ball's way into play.
+  bool in_play_ = false;
+  std::optional<model::Vec2> set_piece_ball_;  // where it lay when the set piece's command came
+  Team set_piece_team_ = Team::Unknown;
+  Restart set_piece_ = Restart::Kickoff;
+  std::optional<std::pair<Team, int>> kicker_;  // who brought it into play, until another touch
+  Restart play_origin_ = Restart::ForceStart;   // how the current play began, and by whom
+  Team play_origin_team_ = Team::Unknown;
+  bool origin_team_only_ = true;                // only that team touched the ball since
+  model::Vec2 progress_ball_;                   // where the ball was when it last moved
+  double progress_t_ = 0;
+
   std::vector<ssl::GameEvent> events_;
   std::uint64_t event_id_ = 0;
   std::map<std::string, std::uint32_t> event_counts_;
-  std::set<std::pair<Team, int>> too_fast_reported_;
+  AutoRef auto_ref_;
+  MatchStats stats_;
+  Side blue_, yellow_;
 
   // Ground truth as last seen.
   bool have_truth_ = false;
   Truth last_;
   double last_truth_t_ = 0;
   std::optional<std::pair<model::Vec2, double>> last_inside_;  // ball centre in the field, and z
-  std::optional<std::pair<Team, int>> pending_kick_;           // a kick not yet received
   model::Vec2 kick_location_;
   double first_t_sim_ = 0;
   std::uint64_t truth_samples_ = 0;
-
-  TeamStats blue_, yellow_;
-  std::uint32_t unknown_kicks_ = 0;
-  double unknown_possession_s_ = 0;
 };
 
 }  // namespace tiki::gc
