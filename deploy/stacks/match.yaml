@@ -46,8 +46,8 @@ processes:
   - name: yellow-passsearch
     program: tiki-passsearch
     args: ["--domain=2", "--threads=1", "--directions=64", "--speeds=16"]
-  - name: yellow-decision
-    program: tiki-decision
+  - name: yellow-decision  # the baseline decider: tiki's opponent in the rig
+    program: tiki-decision-baseline
     args: ["--domain=2"]
   - name: yellow-skills
     program: tiki-skills
