@@ -1,6 +1,7 @@
 // The kinds whose full skill is still to come, each doing the nearest simple thing and saying so:
 // INTERCEPT goes to model/'s SBIP point; DRIBBLE_TO takes the ball there slowly (PLACE_BALL is
-// the same carry, then releases the ball and backs off as the rules ask: a full skill);
+// the same carry, pulling the ball back where there is no room behind it, then releases it and
+// backs off as the rules ask: a full skill);
 // MARK stands off the opponent; DEFEND and DRAG go to their point.
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,8 @@ constexpr double kAtFront = 0.02;      // m beyond reach: the ball is at the dri
 constexpr double kLost = 0.06;         // m beyond reach: the ball got away
 constexpr double kStill = 0.05;        // m/s: a placed ball and its robot at rest
 constexpr double kSlowDown = 1.0;      // 1/s: the placing speed per metre still to go
+constexpr double kPullGrip = 0.03;     // m past touching the robot drives onto a ball it will pull
+constexpr double kWallRoom = 0.05;     // m a robot keeps from the walls when lining up behind
 
 Step to_point(Vec2 t, const Scene& sc, const char* note) {
   Step st;
@@ -57,7 +60,14 @@ Step intercept(const Scene& sc) {
 Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
   const Settings& s = sc.s;
   const Vec2 b = sc.ball(), p = sc.pos();
-  const Vec2 u = (t - b).norm() > 1e-6 ? (t - b).unit() : (b - p).unit();
+  const Vec2 to_t = (t - b).norm() > 1e-6 ? (t - b).unit() : (b - p).unit();
+  // The robot's front faces u while it carries: towards t (pushing) or, when there is no room
+  // behind the ball (at a wall), back from t (pulling it with the dribbler). Kept once on the ball.
+  const auto floor = sc.field.playing_area().grown(sc.field.boundary - s.robot.radius - kWallRoom);
+  const bool on_ball = phase == tiki_msg_SKILL_DRIBBLING || phase == tiki_msg_SKILL_ALIGNING;
+  const bool pull = on_ball ? std::cos(sc.robot.orientation - to_t.angle()) < 0
+                            : !floor.contains(b - to_t * (sc.reach() + s.kick_approach));
+  const Vec2 u = pull ? -to_t : to_t;
   Step st;
   st.simplified = !place;
   st.note = place ? "" : "dribble_to: carries the ball, the 1 m limit not kept yet";
@@ -78,7 +88,7 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
       phase = tiki_msg_SKILL_DONE;
     }
     if (phase == tiki_msg_SKILL_DONE) {
-      const Vec2 back = (p - b).norm() > 1e-6 ? (p - b).unit() : -u;
+      const Vec2 back = (p - b).norm() > 1e-6 ? (p - b).unit() : -to_t;
       st.phase = phase;
       st.drive.target = b + back * (sc.reach() + s.place_clearance);
       st.drive.heading = (-back).angle();
@@ -91,7 +101,9 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
     st.stop = true;
     return st;
   }
-  if (gap < kAtFront && u.dot(b - p) > 0) phase = tiki_msg_SKILL_DRIBBLING;
+  // Pulling needs the ball held (the dribbler's contact), pushing only the ball at the front.
+  const bool held = pull ? sc.robot.has_ball || gap < 0.0 : gap < kAtFront;
+  if (held && u.dot(b - p) > 0) phase = tiki_msg_SKILL_DRIBBLING;
   if (phase == tiki_msg_SKILL_DRIBBLING && gap > kLost) phase = tiki_msg_SKILL_GOING;
   const Vec2 behind = b - u * (sc.reach() + s.kick_approach);
   if (phase == tiki_msg_SKILL_GOING && model::distance(p, behind) < kThere + 0.02) {
@@ -99,12 +111,12 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
   }
   st.phase = phase;
   if (phase == tiki_msg_SKILL_DRIBBLING) {
-    st.drive.target = t - u * sc.reach();
+    st.drive.target = t - u * sc.reach();  // the ball's centre at t
     // Slower on the last centimetres, so the ball stops where it should.
     st.drive.max_speed = place ? std::min(s.dribble_speed, kSlowDown * model::distance(b, t) + 0.1)
                                : s.dribble_speed;
   } else if (phase == tiki_msg_SKILL_ALIGNING) {
-    st.drive.target = b - u * sc.reach();
+    st.drive.target = b - u * (sc.reach() - (pull ? kPullGrip : 0.0));
     st.drive.max_speed = s.dribble_speed;
   } else {
     st.drive.target = behind;

@@ -183,10 +183,13 @@ TEST(SkillsSim, KeeperGuardsOnTheBallGoalLineInsideOurArea) {
 }
 
 TEST(SkillsSim, PlacementEndsWithinTheRulesAndBacksOff) {
-  for (const Vec2 target : {Vec2{2.5, -1.0}, Vec2{-1.5, 2.0}}) {
+  // Pushed from behind, and pulled back from against the wall (no room behind the ball).
+  const std::pair<Vec2, Vec2> cases[] = {{{1.0, 1.0}, {2.5, -1.0}}, {{1.0, 1.0}, {-1.5, 2.0}},
+                                         {{-2.8, 4.72}, {-2.2, 3.3}}, {{5.0, -4.7}, {3.8, -3.2}}};
+  for (const auto& [ball, target] : cases) {
     SimLoop loop;
     loop.world().add_robot(sim::Team::Blue, 4, {-1.0, 0.0}, 0.0);
-    place_ball(loop.world(), {1.0, 1.0});
+    place_ball(loop.world(), ball);
     double placed_at = -1;
     loop.run(15.0, [&](skills::FrameCommands& f, double now) {
       f.set_intent(intent(4, tiki_msg_INTENT_PLACE_BALL, target.x, target.y, now));
