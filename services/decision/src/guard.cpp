@@ -15,6 +15,7 @@ using model::Vec2;
 namespace {
 
 constexpr int kRounds = 3;
+constexpr double kKeeperWatch = 0.2;  // m beyond the ball's circle where a keeper stops guarding
 
 bool finite(const tiki_msg_RobotIntent& in) {
   for (double v : {in.target.x, in.target.y, in.target_orientation, in.max_speed, in.keep_off_radius,
@@ -71,6 +72,12 @@ void guard(const Frame& f, Intents& intents, int special) {
         in.avoid_ball = true;
         in.keep_off_radius = std::max(in.keep_off_radius, kKeepOff);
       }
+    }
+    // The keeper's own skill does not keep off the ball: near it, it steps out of the circle.
+    if (keep_ball && !free && keeper && in.kind == tiki_msg_INTENT_KEEP_GOAL &&
+        model::distance(pos, b) < kBallClear + kKeeperWatch) {
+      in = f.intent(*r, tiki_msg_INTENT_GO_TO);
+      in.target = msg(out_of_circle(pos, b, kBallClear + kKeeperWatch));
     }
     if (in.kind == tiki_msg_INTENT_GO_TO) {
       Vec2 t = vec(in.target);

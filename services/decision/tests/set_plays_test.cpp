@@ -36,7 +36,11 @@ class SetPlays : public ::testing::TestWithParam<const char*> {
   // Every robot but `except` keeps the rules' distance to the ball in what it is told.
   static void keeps_off(const decision::Intents& v, Vec2 ball, int except = -1) {
     for (const auto& i : v) {
-      if (i.robot_id == except || i.kind == tiki_msg_INTENT_KEEP_GOAL || i.kind == tiki_msg_INTENT_STOP) continue;
+      if (i.robot_id == except || i.kind == tiki_msg_INTENT_STOP) continue;
+      if (i.kind == tiki_msg_INTENT_KEEP_GOAL) {  // on the ball-goal line, far from the ball here
+        EXPECT_EQ(i.robot_id, 0);
+        continue;
+      }
       EXPECT_EQ(i.kind, tiki_msg_INTENT_GO_TO) << "robot " << int(i.robot_id);
       EXPECT_TRUE(i.avoid_ball) << "robot " << int(i.robot_id);
       EXPECT_GE(i.keep_off_radius, kStopDistance) << "robot " << int(i.robot_id);
@@ -59,7 +63,8 @@ TEST_P(SetPlays, HaltAndTimeoutsStopEveryone) {
 }
 
 TEST_P(SetPlays, StopKeepsHalfAMetreAtWalkingSpeedOutOfTheDefenseAreas) {
-  for (const Vec2 ball : {Vec2{1.0, 0.5}, Vec2{-3.9, 0.3}, Vec2{3.8, -1.0}, Vec2{0.62, 0.3}}) {
+  for (const Vec2 ball : {Vec2{1.0, 0.5}, Vec2{-3.9, 0.3}, Vec2{3.8, -1.0}, Vec2{0.62, 0.3},
+                          Vec2{-5.3, 0.2}}) {  // the last next to our keeper
     Scene sc(ball);
     auto d = make();
     const auto v = sc.decide(d);
