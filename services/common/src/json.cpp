@@ -72,6 +72,18 @@ json pass(const tiki_msg_PassCandidate& p) {
           {"score", p.score}};
 }
 
+json rect(const tiki_msg_Rect& r) { return {{"min", vec(r.min)}, {"max", vec(r.max)}}; }
+
+json run_zone(const tiki_msg_RunZone& z) {
+  return {{"index", z.index},         {"area", rect(z.area)}, {"nx", z.nx},
+          {"ny", z.ny},               {"step", z.step},       {"best", vec(z.best)},
+          {"best_score", z.best_score}, {"scores", list(z.scores, [](float f) { return f; })}};
+}
+
+json role(const tiki_msg_RoleAssignment& r) {
+  return {{"robot_id", r.robot_id}, {"role", name_of(r.role)}, {"zone", r.zone}, {"target", vec(r.target)}};
+}
+
 }  // namespace
 
 const char* name_of(tiki_msg_TeamColor v) {
@@ -107,6 +119,15 @@ const char* name_of(tiki_msg_IntentKind v) {
 }
 const char* name_of(tiki_msg_MarkMode v) {
   static const char* const n[] = {"pass", "shot"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_Role v) {
+  static const char* const n[] = {"none",     "keeper",  "attacker", "receiver",
+                                  "runner",   "defender", "marker",  "off"};
+  return pick(n, v);
+}
+const char* name_of(tiki_msg_AttackChoice v) {
+  static const char* const n[] = {"none", "shoot", "pass", "keep"};
   return pick(n, v);
 }
 const char* name_of(tiki_msg_SkillPhase v) {
@@ -236,6 +257,57 @@ json to_json(const tiki_msg_PassMap& m) {
           {"best_flat", m.has_best_flat ? pass(m.best_flat) : json(nullptr)},
           {"best_chip", m.has_best_chip ? pass(m.best_chip) : json(nullptr)},
           {"feasible", list(m.feasible, pass)}};
+}
+
+json to_json(const tiki_msg_ShotMap& m) {
+  return {{"shard", m.shard},
+          {"shard_count", m.shard_count},
+          {"frame_id", m.frame_id},
+          {"t_state", m.t_state},
+          {"t_capture", m.t_capture},
+          {"compute_time", m.compute_time},
+          {"backend", text(m.backend)},
+          {"origin", vec(m.origin)},
+          {"kick_speed", m.kick_speed},
+          {"rays", m.rays},
+          {"ray_first", m.ray_first},
+          {"ray_margin", list(m.ray_margin, [](double d) { return d; })}};
+}
+
+json to_json(const tiki_msg_RunMap& m) {
+  return {{"shard", m.shard},
+          {"shard_count", m.shard_count},
+          {"frame_id", m.frame_id},
+          {"t_state", m.t_state},
+          {"t_capture", m.t_capture},
+          {"compute_time", m.compute_time},
+          {"backend", text(m.backend)},
+          {"ball", vec(m.ball)},
+          {"zones", list(m.zones, run_zone)}};
+}
+
+json to_json(const tiki_msg_DecisionDebug& m) {
+  return {{"decider", text(m.decider)},
+          {"frame_id", m.frame_id},
+          {"t_capture", m.t_capture},
+          {"t_decided", m.t_decided},
+          {"phase", text(m.phase)},
+          {"roles", list(m.roles, role)},
+          {"choice", name_of(m.choice)},
+          {"reason", text(m.reason)},
+          {"shot", m.has_shot ? json{{"target", vec(m.shot_target)},
+                                     {"open_angle", m.shot_open_angle},
+                                     {"margin", m.shot_margin}}
+                              : json(nullptr)},
+          {"pass", m.has_pass ? pass(m.pass) : json(nullptr)},
+          {"pass_held_frames", m.pass_held_frames},
+          {"kick_wait", m.kick_wait},
+          {"zones", list(m.zones, rect)},
+          {"zone_best", list(m.zone_best, vec)},
+          {"pass_map_fresh", m.pass_map_fresh},
+          {"shot_map_fresh", m.shot_map_fresh},
+          {"run_map_fresh", m.run_map_fresh},
+          {"degraded", m.degraded}};
 }
 
 json to_json(const tiki_msg_RobotIntent& m) {

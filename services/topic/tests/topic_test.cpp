@@ -115,6 +115,56 @@ void fill(tiki_msg_PassMap& m) {
   c.kind = tiki_msg_KICK_CHIP;
   push(m.feasible, c);
 }
+void fill(tiki_msg_ShotMap& m) {
+  m.shard = 0;
+  m.shard_count = 2;
+  m.frame_id = 78;
+  set_str(m.backend, "cpu");
+  m.origin = {1.0, -0.5};
+  m.kick_speed = 6.0;
+  m.rays = 32;
+  m.ray_first = 16;
+  push(m.ray_margin, 0.25);
+  push(m.ray_margin, -1e9);
+}
+void fill(tiki_msg_RunMap& m) {
+  m.shard = 1;
+  m.shard_count = 2;
+  m.frame_id = 79;
+  m.ball = {0.5, 0.5};
+  tiki_msg_RunZone z{};
+  z.index = 2;
+  z.area = {{1.0, 0.0}, {3.0, 2.0}};
+  z.nx = 2;
+  z.ny = 1;
+  z.step = 0.1;
+  z.best = {1.5, 0.5};
+  z.best_score = 0.75;
+  push(z.scores, 0.5F);
+  push(z.scores, 0.75F);
+  push(m.zones, z);
+}
+void fill(tiki_msg_DecisionDebug& m) {
+  set_str(m.decider, "decision");
+  m.frame_id = 80;
+  set_str(m.phase, "running");
+  tiki_msg_RoleAssignment r{};
+  r.robot_id = 4;
+  r.role = tiki_msg_ROLE_RUNNER;
+  r.zone = 3;
+  r.target = {2.0, -1.0};
+  push(m.roles, r);
+  m.choice = tiki_msg_CHOICE_PASS;
+  set_str(m.reason, "best flat pass, score 0.8");
+  m.has_pass = true;
+  m.pass.kind = tiki_msg_KICK_FLAT;
+  m.pass.receiver_id = 4;
+  m.pass_held_frames = 3;
+  push(m.zones, tiki_msg_Rect{{1.0, 0.0}, {3.0, 2.0}});
+  push(m.zone_best, tiki_msg_Vec2{1.5, 0.5});
+  m.pass_map_fresh = true;
+  m.degraded = 2;
+}
 void fill(tiki_msg_RobotIntent& m) {
   m.robot_id = 5;
   m.kind = tiki_msg_INTENT_KICK;

@@ -8,8 +8,10 @@
 extern "C" {
 #include "common.h"
 #include "control.h"
+#include "decision.h"
 #include "game.h"
 #include "pass.h"
+#include "search.h"
 #include "sim.h"
 #include "system.h"
 #include "vision.h"
@@ -62,6 +64,12 @@ inline constexpr Topic<tiki_msg_WorldState> world_state{
     "world/state", &tiki_msg_WorldState_desc, stream()};
 inline constexpr Topic<tiki_msg_PassMap> pass_map{
     "pass/map", &tiki_msg_PassMap_desc, stream()};  // keyed by shard
+inline constexpr Topic<tiki_msg_ShotMap> shot_map{
+    "shot/map", &tiki_msg_ShotMap_desc, stream()};  // keyed by shard
+inline constexpr Topic<tiki_msg_RunMap> run_map{
+    "run/map", &tiki_msg_RunMap_desc, stream()};    // keyed by shard
+inline constexpr Topic<tiki_msg_DecisionDebug> decision_debug{
+    "decision/debug", &tiki_msg_DecisionDebug_desc, stream()};
 // Exclusive ownership: the strongest decider owns each robot's intent. Liveliness is asserted by
 // writing, so a decider that dies or stops writing for lease_s loses its robots to the standby.
 inline constexpr Topic<tiki_msg_RobotIntent> decision_intent{
@@ -88,7 +96,8 @@ inline constexpr Topic<tiki_msg_SimTruth> sim_truth{
 
 // Every topic, for tools that handle them all (tiki-topic, the recorder, the viewer).
 inline constexpr auto all = std::make_tuple(vision_frame, vision_geometry, game_referee, world_state,
-                                            pass_map, decision_intent, skills_state, control_command,
+                                            pass_map, shot_map, run_map, decision_intent,
+                                            decision_debug, skills_state, control_command,
                                             radio_feedback, system_status, system_parameter,
                                             sim_truth);
 

@@ -12,6 +12,9 @@ nlohmann::json to_json(const tiki_msg_FieldGeometry& m);
 nlohmann::json to_json(const tiki_msg_RefereeState& m);
 nlohmann::json to_json(const tiki_msg_WorldState& m);
 nlohmann::json to_json(const tiki_msg_PassMap& m);
+nlohmann::json to_json(const tiki_msg_ShotMap& m);
+nlohmann::json to_json(const tiki_msg_RunMap& m);
+nlohmann::json to_json(const tiki_msg_DecisionDebug& m);
 nlohmann::json to_json(const tiki_msg_RobotIntent& m);
 nlohmann::json to_json(const tiki_msg_SkillState& m);
 nlohmann::json to_json(const tiki_msg_RobotCommand& m);
@@ -27,6 +30,8 @@ const char* name_of(tiki_msg_GameStage v);
 const char* name_of(tiki_msg_KickKind v);
 const char* name_of(tiki_msg_IntentKind v);
 const char* name_of(tiki_msg_MarkMode v);
+const char* name_of(tiki_msg_Role v);
+const char* name_of(tiki_msg_AttackChoice v);
 const char* name_of(tiki_msg_SkillPhase v);
 const char* name_of(tiki_msg_ServiceState v);
 

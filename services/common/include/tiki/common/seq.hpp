@@ -30,6 +30,8 @@ void push(Seq& s, const E& e) {
   if (s._length == s._maximum || s._buffer == nullptr) {
     const std::uint32_t cap = std::max<std::uint32_t>(4, s._maximum * 2);
     auto* b = static_cast<E*>(dds_realloc(s._buffer, cap * sizeof(E)));
+    // Zeroed spare room: the sample's free walks nested sequences of every allocated element.
+    std::memset(static_cast<void*>(b + s._maximum), 0, (cap - s._maximum) * sizeof(E));
     s._buffer = b;
     s._maximum = cap;
     s._release = true;
