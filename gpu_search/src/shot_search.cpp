@@ -59,6 +59,16 @@ ShotResult finish_shot(const ShotInput& in, const shot_run::ShotScene& sc, const
 
 }  // namespace detail
 
+ShotResult shot_from_rays(const ShotInput& in, const std::vector<double>& ray_margin) {
+  if (ray_margin.empty()) return {};
+  ShotInput whole = in;
+  whole.rays = static_cast<int>(ray_margin.size());
+  whole.theirs.clear();  // the margins already hold what the opponents do
+  detail::HostShot hs;
+  detail::make_shot_scene(whole, hs);
+  return detail::finish_shot(whole, hs.scene, ray_margin.data());
+}
+
 ShotResult shot_search(const ShotInput& in) {
   detail::HostShot hs;
   detail::make_shot_scene(in, hs);

@@ -45,6 +45,19 @@ TEST(ShotSearch, KeeperInTheMiddleLeavesACorner) {
   EXPECT_GE(outside.open_angle, r.open_angle);
 }
 
+// Rays searched in parts (the shards of shot/map) and put together give the same result.
+TEST(ShotSearch, FromRaysSearchedElsewhereAsFromTheWholeSearch) {
+  auto in = shot_from({3.0, 0.5});
+  in.theirs.push_back({0, {5.8, 0.0}, {0, 0}, true});
+  const auto whole = shot_search(in);
+  const auto again = shot_from_rays(in, whole.ray_margin);
+  EXPECT_EQ(again.found, whole.found);
+  EXPECT_EQ(again.target.y, whole.target.y);
+  EXPECT_EQ(again.open_angle, whole.open_angle);
+  EXPECT_EQ(again.margin, whole.margin);
+  EXPECT_FALSE(shot_from_rays(in, {}).found);
+}
+
 TEST(ShotSearch, AWallClosesTheGoalAndASlowBallIsNoShot) {
   auto in = shot_from({2.0, 0.0});
   for (int i = 0; i < 5; ++i) in.theirs.push_back({i, {2.6, -0.4 + 0.2 * i}, {0, 0}, false});

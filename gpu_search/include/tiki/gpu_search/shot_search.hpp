@@ -32,4 +32,9 @@ struct ShotResult {
 // Throws std::invalid_argument on input no world state can hold (as Backend::search).
 ShotResult shot_search(const ShotInput& in);
 
+// The result from rays searched elsewhere (the shards of shot/map, put together): ray_margin holds
+// every ray's margin across the mouth; in gives the origin, the field and the threshold (its
+// opponents and ray count are not used).
+ShotResult shot_from_rays(const ShotInput& in, const std::vector<double>& ray_margin);
+
 }  // namespace tiki::gpu_search
