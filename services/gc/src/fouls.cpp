@@ -22,6 +22,9 @@ double distance_to_rect(Vec2 p, const model::RectT<double>& r) {
 
 bool stopped(R::Command c) { return c == R::STOP; }
 
+// m/s a robot must drive into another for a push (slower is leaning on it).
+constexpr double kPushSpeed = 0.1;
+
 // The opponents' kickoff or free kick before the ball is in play.
 bool set_piece_waiting(const Situation& g) {
   if (g.in_play || g.set_piece == Team::Unknown) return false;
@@ -336,13 +339,20 @@ void AutoRef::check_contacts(const Truth& now, const Situation& g, std::vector<F
         still[key] = {b.pos, y.pos};
         continue;
       }
-      still[key] = known->second;
-      // A push: one robot driven back from where the contact began while the other follows it.
+      // A push: one robot drives on into the other, which goes back; the way is counted from where
+      // that began (robots that touch while driving side by side or apart push nobody).
       const Vec2 n = (y.pos - b.pos).unit();  // blue towards yellow
+      const bool blue_drives = b.vel.dot(n) > kPushSpeed && y.vel.dot(n) > 0;
+      const bool yellow_drives = -y.vel.dot(n) > kPushSpeed && -b.vel.dot(n) > 0;
+      if (!blue_drives && !yellow_drives) {
+        still[key] = {b.pos, y.pos};
+        continue;
+      }
+      still[key] = known->second;
       const double yellow_back = (y.pos - known->second.second).dot(n);
       const double blue_back = -(b.pos - known->second.first).dot(n);
-      const bool yellow_pushed = yellow_back > rules::kPushDistance && blue_back < 0;
-      const bool blue_pushed = blue_back > rules::kPushDistance && yellow_back < 0;
+      const bool yellow_pushed = blue_drives && yellow_back > rules::kPushDistance;
+      const bool blue_pushed = yellow_drives && blue_back > rules::kPushDistance;
       if (!yellow_pushed && !blue_pushed) continue;
       const Team by = yellow_pushed ? Team::Blue : Team::Yellow;
       const Bot violator = yellow_pushed ? key.first : key.second;

@@ -229,7 +229,8 @@ void Match::do_step(double t) {
       break;
     }
     case Step::AfterStop:
-      if (restart_ == Restart::Kickoff || restart_ == Restart::Penalty || !can_place(placing_)) {
+      if (restart_ == Restart::Kickoff || restart_ == Restart::Penalty || !can_place(placing_) ||
+          (have_truth_ && !placeable(last_.ball))) {
         if (!teleported(Step::AfterStop, t)) break;
         begin_restart(t);
       } else if (have_truth_ && model::distance(last_.ball, restart_spot_) <= s_.placement_tolerance &&
@@ -243,11 +244,13 @@ void Match::do_step(double t) {
       begin_restart(t);
       break;
     case Step::Prepared: {
-      const bool ready = !have_truth_ || positions_ready(last_);
+      std::string why;
+      const bool ready = !have_truth_ || positions_ready(last_, &why);
       if (!ready && t - command_time_ < s_.prepare_timeout_s) {
         schedule(Step::Prepared, t + 0.1);
         break;
       }
+      if (!ready) spdlog::warn("{}: going on after {:.0f} s, {}", R::Command_Name(command_), t - command_time_, why);
       // A half begins with its kickoff's NORMAL_START (its stage time runs from here).
       if (stage_ == R::NORMAL_FIRST_HALF_PRE) set_stage(R::NORMAL_FIRST_HALF, t);
       else if (stage_ == R::NORMAL_SECOND_HALF_PRE) set_stage(R::NORMAL_SECOND_HALF, t);
@@ -573,16 +576,20 @@ void Match::check_team_sizes(const Truth& truth, double t) {
   }
 }
 
-bool Match::positions_ready(const Truth& truth) const {
+bool Match::positions_ready(const Truth& truth, std::string* why) const {
+  auto no = [&](const TruthRobot& b, const char* what) {
+    if (why != nullptr) *why = std::string(name_of(b.team)) + " " + std::to_string(b.id) + " " + what;
+    return false;
+  };
   const Team attacker = restart_team_;
   const double r = s_.robot.radius;
   if (restart_ == Restart::Kickoff) {
     bool kicker_seen = false;
     for (const auto& b : truth.robots) {
       const bool positive = defender_of(true) == b.team;  // this team's half is +x
-      if ((positive ? b.pos.x : -b.pos.x) < -r) return false;
+      if ((positive ? b.pos.x : -b.pos.x) < -r) return no(b, "is in the other half");
       if (b.pos.norm() < 0.5 + r) {
-        if (b.team != attacker || kicker_seen) return false;
+        if (b.team != attacker || kicker_seen) return no(b, "is in the centre circle");
         kicker_seen = true;
       }
     }
@@ -604,10 +611,12 @@ bool Match::positions_ready(const Truth& truth) const {
     for (const auto& b : truth.robots) {
       if (&b.pos == kicker) continue;
       if (b.team == other(attacker) && b.id == keeper) {
-        if (std::abs(b.pos.x - goal_x) > r + 0.05) return false;  // on its goal line
+        if (std::abs(b.pos.x - goal_x) > r + 0.05) return no(b, "(the keeper) is off its goal line");
         continue;
       }
-      if ((b.pos.x - mark.x) * toward > -rules::kPenaltyBehindDistance) return false;
+      if ((b.pos.x - mark.x) * toward > -rules::kPenaltyBehindDistance) {
+        return no(b, "is not 1 m behind the penalty mark");
+      }
     }
     return true;
   }
@@ -630,6 +639,16 @@ Vec2 Match::free_kick_spot(Vec2 p) const {
     }
   }
   return {std::clamp(p.x, -x_max, x_max), std::clamp(p.y, -y_max, y_max)};
+}
+
+// The rules leave a ball behind the goal to the referee; a ball in a defense area is one too (the
+// placing team may not enter the other's area, and only the keeper its own).
+bool Match::placeable(Vec2 ball) const {
+  const double hl = s_.field.half_length();
+  if (std::abs(ball.x) > hl && std::abs(ball.y) < 0.5 * s_.field.goal_width + rules::kLineDistance) {
+    return false;
+  }
+  return !s_.field.our_defense_area().contains(ball) && !s_.field.their_defense_area().contains(ball);
 }
 
 Vec2 Match::penalty_mark(Team attacker) const {

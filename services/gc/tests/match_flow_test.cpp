@@ -211,3 +211,18 @@ TEST(MatchFlow, ADefenderTouchingInItsAreaGivesAPenaltyFromTheMarkWithTenSeconds
   EXPECT_EQ(events_of(rig, E::PENALTY_KICK_FAILED).size(), 1u);
   EXPECT_EQ(rig.match.next_command(), R::DIRECT_FREE_YELLOW);
 }
+
+TEST(MatchFlow, ABallKeptInADefenseAreaIsAFreeKickTheRigPlacesOutsideTheArea) {
+  Rig rig(placing());
+  ASSERT_TRUE(rig.until_command(R::NORMAL_START, 20));
+  rig.truth.ball = {-5.2, 0.3};  // in blue's area, at rest
+  rig.kick(Team::Blue, 0, {0, 1}, 0.01);
+  rig.truth.ball_vel = {};
+  ASSERT_TRUE(rig.until_command(R::STOP, 6));
+  EXPECT_EQ(events_of(rig, E::KEEPER_HELD_BALL).size(), 1u);
+  // Yellow's free kick 1 m from blue's area; nobody may place from inside it: the rig does.
+  const std::size_t teleports = rig.teleports.size();
+  ASSERT_TRUE(rig.until_command(R::DIRECT_FREE_YELLOW, 5));
+  ASSERT_EQ(rig.teleports.size(), teleports + 1);
+  EXPECT_NEAR(rig.teleports.back().pos.x, -6.0 + 1.8 + 1.0, 1e-9);
+}

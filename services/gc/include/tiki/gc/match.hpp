@@ -137,10 +137,13 @@ class Match {
   void check_in_play(const Truth& truth, double t);
   void check_progress(const Truth& truth, double t);
   void check_team_sizes(const Truth& truth, double t);
-  bool positions_ready(const Truth& truth) const;
+  // The kickoff's or penalty's positions are taken (why: who is not in place).
+  bool positions_ready(const Truth& truth, std::string* why = nullptr) const;
   // Where a free kick for something at p is taken: 0.2 m inside the lines, 1 m from a defense area.
   model::Vec2 free_kick_spot(model::Vec2 p) const;
   model::Vec2 penalty_mark(Team attacker) const;
+  // The teams may place a ball lying here (else the referee, the rig, does).
+  bool placeable(model::Vec2 ball) const;
   bool can_place(Team t) const;
   Situation situation(double t) const;
   bool game_time_runs() const;
