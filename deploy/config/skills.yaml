@@ -9,6 +9,7 @@ defense_margin: 0.2  # m: kept between a robot's body and their defense area (th
 kick_approach: 0.2  # m: behind the ball, where a kick lines up (live)
 align_tolerance: 0.02  # rad: heading error on the kick line at which the kicker arms (live)
 kick_push_speed: 0.5  # m/s: speed onto the ball while the kicker is armed (live)
+kick_speed_margin: 0.7  # m/s: a kick stays this far below the rules' ball speed limit (the robot's own speed adds to it)
 dribble_speed: 0.5  # m/s: speed with the ball at the dribbler (live)
 place_clearance: 0.12  # m: between a placed ball and the robot's front once it backed off (the rules ask 0.05) (live)
 place_backoff_speed: 0.3  # m/s: backing off a placed ball (live)

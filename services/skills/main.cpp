@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
            "heading error on the kick line at which the kicker arms", true);
   cfg.bind("kick_push_speed", s.kick_push_speed, "m/s",
            "speed onto the ball while the kicker is armed", true);
+  cfg.bind("kick_speed_margin", s.kick_speed_margin, "m/s",
+           "a kick stays this far below the rules' ball speed limit (the robot's own speed adds to it)");
   cfg.bind("dribble_speed", s.dribble_speed, "m/s", "speed with the ball at the dribbler", true);
   cfg.bind("place_clearance", s.place_clearance, "m",
            "between a placed ball and the robot's front once it backed off (the rules ask 0.05)", true);

@@ -15,12 +15,13 @@ const tiki_msg_RobotState* Scene::opponent(int id) const {
 }
 
 double kick_speed_for(const tiki_msg_RobotIntent& in, model::Vec2 ball, const Settings& s) {
-  if (in.kick_speed > 0) return std::min(in.kick_speed, s.ball.max_speed);
+  const double most = std::max(0.0, s.ball.max_speed - s.kick_speed_margin);
+  if (in.kick_speed > 0) return std::min(in.kick_speed, most);
   if (in.kick_kind == tiki_msg_KICK_CHIP) {
     const double d = model::distance(ball, model::Vec2{in.target.x, in.target.y});
-    return model::chip_speed(s.ball, d, s.robot.chip_elevation, 0.0, s.ball.max_speed).speed;
+    return model::chip_speed(s.ball, d, s.robot.chip_elevation, 0.0, most).speed;
   }
-  return s.ball.max_speed;
+  return most;
 }
 
 void RobotSkill::enter(tiki_msg_IntentKind kind, tiki_msg_SkillPhase phase, double now) {

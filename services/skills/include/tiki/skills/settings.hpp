@@ -23,6 +23,8 @@ struct Settings {
   double align_tolerance = 0.02;     // rad: heading error at which the kicker arms
   double line_tolerance = 0.015;     // m off the kick line at which the kicker arms
   double kick_push_speed = 0.5;      // m/s onto the ball while the kicker is armed
+  double kick_speed_margin = 0.7;    // m/s a kick stays below the rules' limit (the robot's own
+                                     // speed onto the ball adds to it)
   double dribble_speed = 0.5;        // m/s with the ball at the dribbler
   // m between the placed ball and the robot's front after a placement: the rules'
   // kPlacementRobotDistance plus a margin for the ball's and the robot's tracking
