@@ -1,7 +1,7 @@
 # gpu_search/: the paper's DPPS (pass search) with a serial reference, an exact CPU backend and the
 # GPU backend (CUDA where nvcc is found; its stages emulated on the host always); make_backend picks.
 add_library(tiki_gpu_search STATIC src/backend.cpp src/check_input.cpp src/scoring.cpp src/reference.cpp src/cpu_backend.cpp
-            src/shot_search.cpp src/running_points.cpp
+            src/shot_search.cpp src/running_points.cpp src/zones.cpp
             src/gpu/dpps_host.cpp src/gpu/emulated_backend.cpp)
 target_include_directories(tiki_gpu_search PUBLIC include)
 target_link_libraries(tiki_gpu_search PUBLIC tiki::model PRIVATE spdlog::spdlog Threads::Threads)
@@ -27,7 +27,7 @@ add_library(tiki::gpu_search ALIAS tiki_gpu_search)
 tiki_test(gpu_search_test SOURCES tests/pass_search_test.cpp LIBS tiki::gpu_search TIMEOUT 900)
 tiki_test(gpu_search_gpu_test SOURCES tests/gpu_emulated_test.cpp tests/shot_run_gpu_test.cpp LIBS tiki::gpu_search
           TIMEOUT 600)
-tiki_test(gpu_search_shot_test SOURCES tests/shot_search_test.cpp tests/running_points_test.cpp
+tiki_test(gpu_search_shot_test SOURCES tests/shot_search_test.cpp tests/running_points_test.cpp tests/zones_test.cpp
           LIBS tiki::gpu_search)
 
 # Speed: a program, not a test.

@@ -1,5 +1,6 @@
 // What every search refuses before it starts: numbers no world state or configuration can hold
 // (a robot at NaN would intercept every pass; a NaN origin or zone sizes the tables from garbage).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -93,6 +94,10 @@ void check_input(const ShotInput& in) {
   check_ball(in.ball);
   check_field(in.field);
   if (in.rays > kMaxGrid || !std::isfinite(in.margin_threshold)) bad("shot rays or margin");
+  const int rays = std::max(1, in.rays);
+  if (in.ray_first < 0 || in.ray_first >= rays || in.ray_count < -1 || in.ray_count == 0 ||
+      (in.ray_count > 0 && in.ray_count > rays - in.ray_first))
+    bad("shot ray block (ray_first, ray_count) outside the rays");
 }
 
 void check_input(const RunInput& in) {

@@ -245,8 +245,8 @@ class CpuBackend final : public Backend {
   // functions as the free functions' loops, so the same answers.
   ShotResult shot_search(const ShotInput& in) override {
     detail::make_shot_scene(in, shot_);
-    values_.resize(static_cast<std::size_t>(shot_.scene.rays));
-    on_pool(shot_.scene.rays, 4,
+    values_.resize(static_cast<std::size_t>(shot_.scene.count));
+    on_pool(shot_.scene.count, 4,
             [&](int i) { values_[static_cast<std::size_t>(i)] = shot_run::shot_ray_item(shot_.scene, i); });
     return detail::finish_shot(in, shot_.scene, values_.data());
   }

@@ -26,13 +26,15 @@ void make_shot_scene(const ShotInput& in, HostShot& hs) {
   sc.their = in.their_params;
   sc.field = in.field;
   sc.rays = std::max(1, in.rays);
+  sc.first = in.ray_first;
+  sc.count = in.ray_count < 0 ? sc.rays - sc.first : in.ray_count;
   sc.opps = hs.opps.data();
   sc.n_opps = static_cast<int>(hs.opps.size());
 }
 
 ShotResult finish_shot(const ShotInput& in, const shot_run::ShotScene& sc, const double* margins) {
   ShotResult out;
-  const int n = sc.rays;
+  const int n = sc.count;
   out.ray_margin.assign(margins, margins + n);
   // The widest run of safe rays; its middle is the target.
   int best_from = -1, best_len = 0;
@@ -48,11 +50,11 @@ ShotResult finish_shot(const ShotInput& in, const shot_run::ShotScene& sc, const
   }
   if (best_from < 0) return out;
   out.found = true;
-  const Vec2 a = shot_run::shot_target(sc, best_from) - in.origin;
-  const Vec2 b = shot_run::shot_target(sc, best_from + best_len - 1) - in.origin;
+  const Vec2 a = shot_run::shot_target(sc, sc.first + best_from) - in.origin;
+  const Vec2 b = shot_run::shot_target(sc, sc.first + best_from + best_len - 1) - in.origin;
   out.open_angle = std::abs(std::remainder(b.angle() - a.angle(), 2 * M_PI));
   const int mid = best_from + best_len / 2;
-  out.target = shot_run::shot_target(sc, mid);
+  out.target = shot_run::shot_target(sc, sc.first + mid);
   out.margin = margins[mid];
   return out;
 }
@@ -63,6 +65,8 @@ ShotResult shot_from_rays(const ShotInput& in, const std::vector<double>& ray_ma
   if (ray_margin.empty()) return {};
   ShotInput whole = in;
   whole.rays = static_cast<int>(ray_margin.size());
+  whole.ray_first = 0;
+  whole.ray_count = -1;
   whole.theirs.clear();  // the margins already hold what the opponents do
   detail::HostShot hs;
   detail::make_shot_scene(whole, hs);
@@ -72,8 +76,8 @@ ShotResult shot_from_rays(const ShotInput& in, const std::vector<double>& ray_ma
 ShotResult shot_search(const ShotInput& in) {
   detail::HostShot hs;
   detail::make_shot_scene(in, hs);
-  std::vector<double> margins(static_cast<std::size_t>(hs.scene.rays));
-  for (int i = 0; i < hs.scene.rays; ++i) margins[static_cast<std::size_t>(i)] = shot_run::shot_ray_item(hs.scene, i);
+  std::vector<double> margins(static_cast<std::size_t>(hs.scene.count));
+  for (int i = 0; i < hs.scene.count; ++i) margins[static_cast<std::size_t>(i)] = shot_run::shot_ray_item(hs.scene, i);
   return detail::finish_shot(in, hs.scene, margins.data());
 }
 

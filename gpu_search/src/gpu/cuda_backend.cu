@@ -249,7 +249,7 @@ struct CudaDpps::Impl {
     shot_run::ShotScene sc = host;
     sc.opps = upload(up_sr_opps, sr_opps, host.opps, static_cast<std::size_t>(host.n_opps),
                      "cudaMallocHost shot opponents", "cudaMalloc shot opponents", "upload shot opponents");
-    return values<ShotRay>(sc, sc.rays, "shot rays");
+    return values<ShotRay>(sc, sc.count, "shot rays");
   }
 
   const double* run_scores(const shot_run::RunScene& host) {

@@ -31,7 +31,7 @@ class CudaDpps {
   // the candidates, the bests and, when want_cells, the cells. Throws std::runtime_error naming
   // the failed CUDA call.
   DppsDownload run(const dpps::Scene& scene, bool want_cells);
-  // shot_ray_item for every ray: scene.rays margins. run_item for every grid point: scene.points
+  // shot_ray_item for every searched ray: scene.count margins. run_item for every grid point: scene.points
   // scores, zone after zone. The scenes' pointers in host memory; what comes back stays valid
   // until the next call; errors as run's.
   const double* shot_margins(const shot_run::ShotScene& scene);

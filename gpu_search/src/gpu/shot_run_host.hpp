@@ -17,7 +17,8 @@ struct HostShot {
   shot_run::ShotScene scene{};
 };
 void make_shot_scene(const ShotInput& in, HostShot& hs);
-// The widest run of safe rays, its middle and open angle, from the scene.rays margins.
+// The widest run of safe rays, its middle and open angle, from the scene.count margins
+// (rays scene.first on).
 ShotResult finish_shot(const ShotInput& in, const shot_run::ShotScene& sc, const double* margins);
 
 struct HostRun {

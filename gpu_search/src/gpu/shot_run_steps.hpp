@@ -48,7 +48,9 @@ struct ShotScene {
   model::BallParams ball;
   model::RobotParams their;
   model::Field field;
-  int rays;  // at least 1
+  int rays;   // across the whole mouth, at least 1
+  int first;  // the items are rays first .. first + count - 1 (a shard's block)
+  int count;
   const Opponent* opps;
   int n_opps;
 };
@@ -61,10 +63,10 @@ TIKI_HD inline Vec2 shot_target(const ShotScene& sc, int i) {
   return {x, y};
 }
 
-// First opponent minus the ball over the line (s); -kNever when the ball stops short, kNever when
-// nobody gets there.
+// Item i, ray first + i: first opponent minus the ball over the line (s); -kNever when the ball
+// stops short, kNever when nobody gets there.
 TIKI_HD inline double shot_ray_item(const ShotScene& sc, int i) {
-  const Vec2 d = shot_target(sc, i) - sc.origin;
+  const Vec2 d = shot_target(sc, sc.first + i) - sc.origin;
   const model::FlatBall ball = model::FlatBall::kick(sc.ball, sc.origin, sc.kick_speed, d.angle());
   // The whole ball over the line: its centre a radius beyond it.
   const double t_goal = ball.time_at_distance(d.norm() + sc.ball.radius);

@@ -18,6 +18,10 @@ struct ShotInput {
   model::RobotParams their_params;
   model::Field field;
   int rays = 32;                   // across the goal mouth, post to post
+  // The rays searched: ray_first .. ray_first + ray_count - 1 of them (a shard's contiguous block;
+  // ray_count -1: to the last ray). The result then speaks of those rays only.
+  int ray_first = 0;
+  int ray_count = -1;
   double margin_threshold = 0.0;   // s: a ray is safe when the ball is at the line this much earlier
 };
 
@@ -26,7 +30,8 @@ struct ShotResult {
   Vec2 target;                     // m, on their goal line: the middle of the widest safe run
   double margin = 0;               // s, first opponent minus ball at the goal line, on that ray
   double open_angle = 0;           // rad, as seen from the origin, of the widest safe run
-  std::vector<double> ray_margin;  // s per ray (-1e9: the ball stops short; 1e9: nobody gets there)
+  std::vector<double> ray_margin;  // s per searched ray, from ray_first on (-1e9: the ball stops
+                                   // short; 1e9: nobody gets there)
 };
 
 // Throws std::invalid_argument on input no world state can hold (as Backend::search).
