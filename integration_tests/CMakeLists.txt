@@ -6,6 +6,14 @@ target_compile_definitions(skeleton_test PRIVATE
 add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-skills tiki-radio)
 
+# A whole match to its end (two one-minute halves): POST_GAME and a table that adds up.
+tiki_test(match_rig_test NETNS TIMEOUT 900 SOURCES match_rig_test.cpp LIBS tiki::common)
+target_compile_definitions(match_rig_test PRIVATE
+  TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
+add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-referee tiki-worldmodel
+                 tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio)
+
 # Garbage and a second sender on the vision and referee groups: one source, one field, quiet logs.
 tiki_test(vision_flood_test NETNS TIMEOUT 60 SOURCES vision_flood_test.cpp LIBS tiki::common tiki::proto)
 target_compile_definitions(vision_flood_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

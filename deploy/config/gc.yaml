@@ -30,6 +30,8 @@ yellow_goalkeeper: 0  # id: yellow goalkeeper's robot id
 max_allowed_bots: 11  # -: robots allowed per team
 timeouts: 4  # -: timeouts per team
 timeout_time_s: 300  # s: timeout time per team
+timeout_length_s: 60  # s: how long a team's timeout lasts (at most its time left)
+timeout_requests: ""  # team:s,...: timeouts the teams ask for, by the match's clock (e.g. blue:60,yellow:200); empty: none
 field_length_m: 12  # m: goal line to goal line
 field_width_m: 9  # m: touch line to touch line
 goal_width_m: 1.8  # m: between the goal posts

@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   cfg.bind("max_allowed_bots", m.max_allowed_bots, "-", "robots allowed per team");
   cfg.bind("timeouts", m.timeouts, "-", "timeouts per team");
   cfg.bind("timeout_time_s", m.timeout_time_s, "s", "timeout time per team");
+  cfg.bind("timeout_length_s", m.timeout_length_s, "s", "how long a team's timeout lasts (at most its time left)");
+  cfg.bind("timeout_requests", s.timeout_requests, "team:s,...",
+           "timeouts the teams ask for, by the match's clock (e.g. blue:60,yellow:200); empty: none");
   // The field and the rules.
   cfg.bind("field_length_m", m.field.length, "m", "goal line to goal line");
   cfg.bind("field_width_m", m.field.width, "m", "touch line to touch line");

@@ -49,6 +49,32 @@ Team team_named(const std::string& text, const char* parameter) {
   throw ConfigError(std::string(parameter) + " must be blue or yellow, not '" + text + "'");
 }
 
+std::vector<TimeoutRequest> timeout_requests_from(const std::string& text, const char* parameter) {
+  std::vector<TimeoutRequest> out;
+  std::size_t from = 0;
+  while (from < text.size()) {
+    const std::size_t end = std::min(text.find(',', from), text.size());
+    const std::string item = text.substr(from, end - from);
+    const std::size_t colon = item.find(':');
+    if (colon == std::string::npos) {
+      throw ConfigError(std::string(parameter) + ": '" + item + "' is not team:seconds");
+    }
+    std::size_t used = 0;
+    double at = -1;
+    try {
+      at = std::stod(item.substr(colon + 1), &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size() - colon - 1 || !(at >= 0)) {
+      throw ConfigError(std::string(parameter) + ": '" + item + "' has no time in seconds >= 0");
+    }
+    out.push_back({team_named(item.substr(0, colon), parameter), at});
+    from = end + 1;
+  }
+  return out;
+}
+
 GameController::GameController(const ControllerSettings& settings, const Physics& physics,
                                std::string sim_name, Outputs outputs, Clock clock)
     : settings_(settings),
@@ -56,8 +82,10 @@ GameController::GameController(const ControllerSettings& settings, const Physics
       out_(std::move(outputs)),
       clock_(std::move(clock)),
       match_(match_settings(settings, physics), clock_.steady()),
+      bad_control_("gc simulator " + sim_name_),
       match_t_(clock_.steady()),
-      bad_control_("gc simulator " + sim_name_) {}
+      match_start_(match_t_),
+      timeouts_(timeout_requests_from(settings.timeout_requests, "timeout_requests")) {}
 
 void GameController::on_truth(const tiki_msg_SimTruth& sample) {
   std::string why;
@@ -98,6 +126,10 @@ void GameController::on_sim_response(std::span<const std::uint8_t> bytes, const 
 void GameController::update() {
   // Before the simulator speaks the match's opening HALT runs on this host's clock.
   if (last_t_sim_ < 0) match_t_ = std::max(match_t_, clock_.steady());
+  while (!timeouts_.empty() && match_t_ - match_start_ >= timeouts_.front().at_s) {
+    match_.request_timeout(timeouts_.front().team);
+    timeouts_.erase(timeouts_.begin());
+  }
   match_.update(match_t_);
   flush();
 }

@@ -71,6 +71,11 @@ Match::Match(Settings settings, double t_start)
   }
   if (s_.first_kickoff == Team::Unknown) throw std::invalid_argument("first kickoff: blue or yellow");
   if (s_.max_events == 0) s_.max_events = 1;
+  if (!(s_.timeout_length_s > 0)) throw std::invalid_argument("timeout_length_s must be > 0");
+  for (Side* sd : {&blue_, &yellow_}) {
+    sd->timeouts_left = std::max(0, s_.timeouts);
+    sd->timeout_time_left = std::max(0.0, s_.timeout_time_s);
+  }
   next_command_ = R::STOP;
   schedule(Step::FirstStop, t_start + s_.halt_s);
 }
@@ -90,6 +95,9 @@ Match::Command Match::penalty_of(Team t) const {
 }
 Match::Command Match::placement_of(Team t) const {
   return t == Team::Yellow ? R::BALL_PLACEMENT_YELLOW : R::BALL_PLACEMENT_BLUE;
+}
+Match::Command Match::timeout_of(Team t) const {
+  return t == Team::Yellow ? R::TIMEOUT_YELLOW : R::TIMEOUT_BLUE;
 }
 Match::Command Match::command_of(Restart r, Team t) const {
   switch (r) {
@@ -136,7 +144,35 @@ void Match::set_stage(Stage s, double t) {
 bool Match::game_time_runs() const {
   if (stage_ == R::NORMAL_HALF_TIME) return true;
   if (stage_ != R::NORMAL_FIRST_HALF && stage_ != R::NORMAL_SECOND_HALF) return false;
-  return command_ != R::HALT && command_ != R::STOP && !placing(command_);
+  return command_ != R::HALT && command_ != R::STOP && !placing(command_) &&
+         command_ != R::TIMEOUT_BLUE && command_ != R::TIMEOUT_YELLOW;
+}
+
+void Match::request_timeout(Team t) {
+  if (t == Team::Unknown) return;
+  Side& sd = side(t);
+  if (sd.timeouts_left <= 0 || sd.timeout_time_left <= 0) {
+    spdlog::warn("{} asked for a timeout but has none left", name_of(t));
+    return;
+  }
+  sd.timeout_asked = true;
+  spdlog::info("{} asked for a timeout: it begins at the next stoppage", name_of(t));
+}
+
+// A timeout is taken in a stoppage; the clock stands, the team's timeout time runs; then HALT and
+// STOP, and the restart that was due goes on.
+bool Match::begin_timeout(double t) {
+  for (Team team : {Team::Blue, Team::Yellow}) {
+    Side& sd = side(team);
+    if (!sd.timeout_asked) continue;
+    sd.timeout_asked = false;
+    --sd.timeouts_left;
+    in_timeout_ = team;
+    set_command(timeout_of(team), t);
+    schedule(Step::TimeoutEnd, t + std::min(s_.timeout_length_s, sd.timeout_time_left));
+    return true;
+  }
+  return false;
 }
 
 double Match::stage_time_left() const {
@@ -150,6 +186,10 @@ double Match::stage_time_left() const {
 void Match::update(double t) {
   const double dt = std::max(0.0, t - t_);
   t_ = std::max(t_, t);
+  if (in_timeout_ != Team::Unknown) {
+    Side& sd = side(in_timeout_);
+    sd.timeout_time_left = std::max(0.0, sd.timeout_time_left - dt);
+  }
   if (game_time_runs()) {
     stage_game_s_ += dt;
     if (stage_ != R::NORMAL_HALF_TIME) {
@@ -229,6 +269,7 @@ void Match::do_step(double t) {
       break;
     }
     case Step::AfterStop:
+      if (begin_timeout(t)) break;
       if (restart_ == Restart::Kickoff || restart_ == Restart::Penalty || !can_place(placing_) ||
           (have_truth_ && !placeable(last_.ball))) {
         if (!teleported(Step::AfterStop, t)) break;
@@ -260,6 +301,15 @@ void Match::do_step(double t) {
       set_piece_ = restart_;
       break;
     }
+    case Step::TimeoutEnd:
+      in_timeout_ = Team::Unknown;
+      set_command(R::HALT, t, R::STOP);
+      schedule(Step::TimeoutHalt, t + s_.halt_s);
+      break;
+    case Step::TimeoutHalt:
+      set_command(R::STOP, t, command_of(restart_, restart_team_));
+      schedule(Step::AfterStop, t + s_.stop_s);
+      break;
     case Step::SecondHalf:
       set_stage(R::NORMAL_SECOND_HALF_PRE, t);
       next_command_ = R::STOP;  // still HALT, as during the break
@@ -753,8 +803,8 @@ ssl::Referee Match::referee(double t, std::optional<double> wall) const {
     info->set_red_cards(0);
     info->set_yellow_cards(sd.cards);
     for (double left : sd.card_left) info->add_yellow_card_times(static_cast<std::uint32_t>(us(left)));
-    info->set_timeouts(static_cast<std::uint32_t>(std::max(0, s_.timeouts)));
-    info->set_timeout_time(static_cast<std::uint32_t>(us(s_.timeout_time_s)));
+    info->set_timeouts(static_cast<std::uint32_t>(sd.timeouts_left));
+    info->set_timeout_time(static_cast<std::uint32_t>(us(sd.timeout_time_left)));
     info->set_goalkeeper(static_cast<std::uint32_t>(blue ? s_.blue_goalkeeper : s_.yellow_goalkeeper));
     info->set_foul_counter(sd.fouls);
     info->set_ball_placement_failures(static_cast<std::uint32_t>(sd.placement_failures));

@@ -169,3 +169,25 @@ TEST(GameController, TheStageClockFollowsTheSimulatorsTime) {
   rig.advance(5.0);
   EXPECT_NEAR(rig.gc->match().stage_time_left(), left, 1e-9);
 }
+
+TEST(GameController, TimeoutRequestsAreReadAndBadOnesRefused) {
+  const auto r = timeout_requests_from("blue:60,yellow:200.5", "timeout_requests");
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].team, Team::Blue);
+  EXPECT_EQ(r[0].at_s, 60);
+  EXPECT_EQ(r[1].team, Team::Yellow);
+  EXPECT_EQ(r[1].at_s, 200.5);
+  EXPECT_TRUE(timeout_requests_from("", "timeout_requests").empty());
+  for (const char* bad : {"blue", "green:5", "blue:-1", "blue:5s", "yellow:"}) {
+    EXPECT_THROW(timeout_requests_from(bad, "timeout_requests"), ConfigError) << bad;
+  }
+  // Asked for at 2 s of the match's clock: the next stoppage is a timeout.
+  ControllerSettings s;
+  s.timeout_requests = "yellow:2";
+  s.match.halt_s = 0.5;
+  Rig rig(s);
+  rig.advance(3);
+  EXPECT_EQ(rig.gc->match().command(), ssl::Referee::STOP);  // the kickoff's STOP, asked too late
+  rig.advance(1);
+  EXPECT_EQ(rig.gc->match().command(), ssl::Referee::TIMEOUT_YELLOW);
+}

@@ -226,3 +226,23 @@ TEST(MatchFlow, ABallKeptInADefenseAreaIsAFreeKickTheRigPlacesOutsideTheArea) {
   ASSERT_EQ(rig.teleports.size(), teleports + 1);
   EXPECT_NEAR(rig.teleports.back().pos.x, -6.0 + 1.8 + 1.0, 1e-9);
 }
+
+TEST(MatchFlow, ATimeoutBeginsAtTheNextStoppageStopsTheClockAndTheRestartFollows) {
+  Settings s = Rig::fast();
+  s.timeout_length_s = 20;
+  Rig rig(s);
+  ASSERT_TRUE(rig.until_command(R::NORMAL_START, 20));
+  rig.match.request_timeout(Team::Yellow);
+  rig.run_for(1);
+  EXPECT_EQ(rig.match.command(), R::NORMAL_START);  // not while the ball is in play
+  const double left = rig.match.stage_time_left();
+  ball_out_by_yellow(rig);
+  ASSERT_TRUE(rig.until_command(R::TIMEOUT_YELLOW, 4));
+  EXPECT_EQ(rig.packet().yellow().timeouts(), 3u);
+  const double t0 = rig.elapsed();
+  ASSERT_TRUE(rig.until_command(R::HALT, 21));
+  EXPECT_NEAR(rig.elapsed() - t0, 20, 0.011);
+  EXPECT_NEAR(rig.packet().yellow().timeout_time(), 280e6, 1e5);
+  ASSERT_TRUE(rig.until_command(R::DIRECT_FREE_BLUE, 6));
+  EXPECT_NEAR(rig.match.stage_time_left(), left, 0.2);  // the clock stood through it all
+}

@@ -11,6 +11,7 @@
 #include <set>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "tiki/common/bad_input.hpp"
 #include "tiki/common/clock.hpp"
@@ -41,10 +42,20 @@ struct ControllerSettings {
   double truth_timeout_s = 1.0;   // no sim/truth for this long: degraded
   double duration_s = 0.0;        // stop after this long; 0: run until stopped
   std::string summary_path;       // the summary (JSON) is written here at the end; empty: not
+  // Timeouts the teams ask for, "team:seconds" after the start by the match's clock, comma-separated
+  // (e.g. "blue:60,yellow:200"); each begins at the next stoppage.
+  std::string timeout_requests;
 };
 
 // blue or yellow; throws ConfigError naming the parameter otherwise.
 Team team_named(const std::string& text, const char* parameter);
+
+struct TimeoutRequest {
+  Team team;
+  double at_s;  // after the start, by the match's clock
+};
+// "blue:60,yellow:200"; throws ConfigError naming the parameter on anything else.
+std::vector<TimeoutRequest> timeout_requests_from(const std::string& text, const char* parameter);
 
 // The two clocks: wall (the packets' timestamps) and steady (timeouts and the match until the
 // simulator speaks; never jumps).
@@ -104,6 +115,8 @@ class GameController {
   double last_truth_ = -1;        // steady s
   double match_t_;                // s, the match's clock: the simulator's time once it speaks
   double last_t_sim_ = -1;        // s, the last sample's simulated time
+  double match_start_;            // s, the match's clock at the start
+  std::vector<TimeoutRequest> timeouts_;  // not yet asked for, in the order given
 };
 
 }  // namespace tiki::gc

@@ -56,6 +56,7 @@ struct Settings {
   int max_allowed_bots = 11;
   int timeouts = 4;                    // per team
   double timeout_time_s = 300;         // s of timeouts per team
+  double timeout_length_s = 60;        // s a team's timeout lasts (at most its time left)
   std::size_t max_events = 16;         // game events kept in the packet
 };
 
@@ -100,6 +101,8 @@ class Match {
   // The ball is in play (after FORCE_START, or once it moved 0.05 m after a kickoff, free kick or
   // penalty).
   bool running() const { return in_play_; }
+  // The team asks for a timeout: it begins at the next stoppage, when it has timeouts left.
+  void request_timeout(Team t);
   // Robots this team may have on the field now (fewer for each running yellow card).
   int allowed_bots(Team t) const;
   std::uint32_t foul_counter(Team t) const { return side(t).fouls; }
@@ -110,13 +113,18 @@ class Match {
  private:
   // What the game goes on with after a stoppage.
   enum class Restart { Kickoff, FreeKick, Penalty, ForceStart };
-  enum class Step { None, FirstStop, AfterStop, AfterPlacement, Prepared, SecondHalf };
+  enum class Step {
+    None, FirstStop, AfterStop, AfterPlacement, Prepared, SecondHalf, TimeoutEnd, TimeoutHalt
+  };
   struct Side {
     std::uint32_t fouls = 0;
     std::uint32_t cards = 0;              // yellow cards so far
     std::vector<double> card_left;        // s of game time left on each running card
     int placement_failures = 0;           // in a row, this half
     double too_many_since = -1;           // s, more robots than allowed since then
+    int timeouts_left = 0;
+    double timeout_time_left = 0;         // s
+    bool timeout_asked = false;
   };
 
   void set_command(Command c, double t, std::optional<Command> next = std::nullopt);
@@ -153,6 +161,9 @@ class Match {
   Command free_kick_of(Team t) const;
   Command penalty_of(Team t) const;
   Command placement_of(Team t) const;
+  Command timeout_of(Team t) const;
+  // A team that asked for a timeout takes it now, in a stoppage; true when one began.
+  bool begin_timeout(double t);
   Command command_of(Restart r, Team t) const;
   Side& side(Team t) { return t == Team::Yellow ? yellow_ : blue_; }
   const Side& side(Team t) const { return t == Team::Yellow ? yellow_ : blue_; }
@@ -178,6 +189,7 @@ class Match {
   Team placing_ = Team::Unknown;
   double placement_start_ = 0;
   model::Vec2 placement_from_;         // where the ball lay when the placement began
+  Team in_timeout_ = Team::Unknown;    // whose timeout runs
   std::uint32_t force_starts_ = 0;     // the teams place for a force start in turn
   bool tried_other_placer_ = false;
   int placement_tries_ = 0;

@@ -1,0 +1,86 @@
+// The whole rig plays a match to its end, in a private network namespace: the match stack (tiki-sim,
+// tiki-gc, two teams: tiki-decision against tiki-decision-baseline) with two one-minute halves. What
+// a user checks: the game controller reaches POST_GAME on its own (no set piece stalls it), both
+// teams kicked the ball, and the summary's possession rates add up to the share of time the ball
+// was in play (every instant of play goes to the team that reaches the ball first).
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "files.hpp"
+#include "proc.hpp"
+#include "tiki/common/dds.hpp"
+#include "tiki/common/loop.hpp"
+
+using namespace tiki;
+
+namespace {
+
+// The match stack with the game controller's halves shortened (its other args kept).
+std::string short_match_stack(const std::string& dir) {
+  std::ifstream in(TIKI_MATCH_STACK);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const std::string gc_args = R"(args: ["--summary={log_dir}/summary.json")";
+  const auto at = s.find(gc_args);
+  if (at == std::string::npos) return "";
+  s.insert(at + gc_args.size(), R"(, "--half_s=60", "--half_time_s=10", "--stop_s=1.5")");
+  const std::string path = dir + "/match-short.yaml";
+  std::ofstream(path) << s;
+  return path;
+}
+
+}  // namespace
+
+TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
+  test::TempDir dir;
+  const std::string stack = short_match_stack(dir.path);
+  ASSERT_FALSE(stack.empty()) << "the match stack's gc line changed: " << TIKI_MATCH_STACK;
+  test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", stack, "--duration", "0", "--log_dir",
+                     dir.path},
+                    true);
+
+  // Blue's view of the referee (its tiki-referee on domain 1).
+  dds::Participant d1(1);
+  dds::Reader<tiki_msg_RefereeState> referee(d1, topics::game_referee);
+  Loop loop(d1);
+  tiki_msg_GameStage stage = tiki_msg_STAGE_UNKNOWN;
+  std::uint32_t commands = 0;
+  loop.on_data(referee, [&](std::vector<dds::Sample<tiki_msg_RefereeState>>& samples) {
+    for (auto& s : samples) {
+      if (!s.valid()) continue;
+      stage = s->stage;
+      commands = s->command_counter;
+    }
+  });
+  ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_FIRST_HALF; }, 60))
+      << launch.output();
+  ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_SECOND_HALF; }, 400))
+      << "stage " << stage << " after " << commands << " commands";
+  ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_POST_GAME; }, 400))
+      << "stage " << stage << " after " << commands << " commands";
+  RecordProperty("commands", static_cast<int>(commands));
+
+  launch.signal(SIGINT);
+  const auto exit_status = launch.wait_exit(20);
+  ASSERT_TRUE(exit_status.has_value()) << launch.output();
+  std::ifstream summary_file(dir.path + "/summary.json");
+  ASSERT_TRUE(summary_file) << "no summary in " << dir.path;
+  const auto j = nlohmann::json::parse(summary_file);
+  EXPECT_EQ(j["stage"], "POST_GAME");
+  EXPECT_GT(j["teams"]["blue"]["kicks"].get<int>(), 0);
+  EXPECT_GT(j["teams"]["yellow"]["kicks"].get<int>(), 0);
+  const double match_s = j["match_s"].get<double>(), in_play_s = j["in_play_s"].get<double>();
+  EXPECT_GT(match_s, 120.0);  // two halves of game time, and the stoppages in them
+  EXPECT_GT(in_play_s, 10.0);
+  const double rates = j["possession"]["blue"].get<double>() + j["possession"]["yellow"].get<double>();
+  EXPECT_NEAR(rates, in_play_s / match_s, 0.01) << j.dump(2);
+  RecordProperty("in_play_share_pct", static_cast<int>(100 * in_play_s / match_s));
+  RecordProperty("goals", j["goals"].get<int>());
+}
