@@ -28,6 +28,7 @@ tiki_test(gpu_search_test SOURCES tests/pass_search_test.cpp LIBS tiki::gpu_sear
 tiki_test(gpu_search_gpu_test SOURCES tests/gpu_emulated_test.cpp tests/shot_run_gpu_test.cpp LIBS tiki::gpu_search
           TIMEOUT 600)
 tiki_test(gpu_search_shot_test SOURCES tests/shot_search_test.cpp tests/running_points_test.cpp tests/zones_test.cpp
+          tests/scoring_test.cpp
           LIBS tiki::gpu_search)
 
 # Speed: a program, not a test.

@@ -75,8 +75,11 @@ TIKI_HD Features features_at(const model::Field& f, const Positions& opps, int n
   out.time = t;
   out.shot_angle = open_goal_angle(f, point, opps, n_opps, r) / kPi;
   out.goal_distance = to_goal.norm() / std::hypot(f.length, f.width);
+  // Refraction: the angle at the receiver between where the ball comes from (-ball_dir) and the
+  // shot, i.e. how far the receiver turns to redirect it: 0 straight back, pi from its back (the
+  // ball's own deflection, ball_dir against the shot, would favour a ball that cannot be kicked).
   const double n = to_goal.norm();
-  const double c = n > 0 ? model::clamp(ball_dir.dot(to_goal) / n, -1.0, 1.0) : 1.0;
+  const double c = n > 0 ? model::clamp(-ball_dir.dot(to_goal) / n, -1.0, 1.0) : 1.0;
   out.refraction = std::acos(c) / kPi;
   out.margin = model::min_of(opp_t - t, margin_cap);
   return out;

@@ -57,7 +57,9 @@ struct Grid {
 struct Weights {
   double time = 1.0;           // per s of teammate interception time
   double shot_angle = 1.0;     // per (open angle / pi)
-  double goal_distance = 1.0;  // per (distance to their goal centre / field diagonal)
+  // per (distance to their goal centre / field diagonal): 2 so that a pass that gains ground beats
+  // a back pass, which the refraction (small from nearer their goal) no longer holds back
+  double goal_distance = 2.0;
   double refraction = 0.5;     // per (refraction angle / pi)
   double margin = 1.0;         // per s of margin (capped at margin_cap)
 };
@@ -96,7 +98,8 @@ struct Features {
   double time = 0;           // s, teammate interception time
   double shot_angle = 0;     // largest open angle at the receiving point into their goal / pi
   double goal_distance = 0;  // distance receiving point to their goal centre / field diagonal
-  double refraction = 0;     // angle between the ball's travel and the shot to the goal / pi
+  double refraction = 0;     // angle at the receiver between the incoming ball's line (back to
+                             // the passer) and the shot to the goal / pi: 0 straight back, 1 from behind
   double margin = 0;         // s, first opponent minus first teammate, capped at margin_cap
 };
 
