@@ -40,13 +40,44 @@ Vec2 exit_spot(const model::Field& field, Vec2 from, std::size_t index) {
 
 Decider::Decider(Settings s, std::unique_ptr<Play> play) : s_(std::move(s)), play_(std::move(play)) {}
 
+namespace {
+
+tiki_msg_Role role_of_intent(tiki_msg_IntentKind k) {
+  switch (k) {
+    case tiki_msg_INTENT_KEEP_GOAL: return tiki_msg_ROLE_KEEPER;
+    case tiki_msg_INTENT_KICK: case tiki_msg_INTENT_DRIBBLE_TO: case tiki_msg_INTENT_INTERCEPT:
+    case tiki_msg_INTENT_PLACE_BALL: return tiki_msg_ROLE_ATTACKER;
+    case tiki_msg_INTENT_RECEIVE: return tiki_msg_ROLE_RECEIVER;
+    case tiki_msg_INTENT_DEFEND: return tiki_msg_ROLE_DEFENDER;
+    case tiki_msg_INTENT_MARK: return tiki_msg_ROLE_MARKER;
+    default: return tiki_msg_ROLE_NONE;
+  }
+}
+
+}  // namespace
+
 Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
                         const tiki_msg_PassCandidate* best_pass, double now) {
+  return decide(world, referee, best_pass, nullptr, now);
+}
+
+Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
+                        const Maps& maps, double now) {
+  const tiki_msg_PassCandidate* best = maps.pass && maps.pass->best_flat   ? &*maps.pass->best_flat
+                                       : maps.pass && maps.pass->best_chip ? &*maps.pass->best_chip
+                                                                           : nullptr;
+  return decide(world, referee, best, &maps, now);
+}
+
+Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
+                        const tiki_msg_PassCandidate* best_pass, const Maps* maps, double now) {
   Intents out;
   const auto ours = view(world.ours);
   game_ = tracker_.update(world, referee, s_.play_without_referee);
+  debug_ = Debug{};
+  debug_.phase = name(game_.phase);
   if (ours.empty()) return out;
-  Frame f{world, game_, s_, best_pass, now, {}, nullptr};
+  Frame f{world, game_, s_, best_pass, now, {}, nullptr, maps};
 
   // The players: the keeper first, then those nearest the field's middle stay; the rest (the
   // referee's allowed number exceeded: a card) go off by the halfway line.
@@ -83,6 +114,7 @@ Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_Referee
   std::sort(f.players.begin() + (f.keeper != nullptr ? 1 : 0), f.players.end(),
             [](auto* a, auto* b) { return a->id < b->id; });
 
+  play_->observe(f);
   int special = -1;
   if (game_.phase == Phase::Running) {
     out = play_->running(f);
@@ -100,6 +132,14 @@ Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_Referee
     in.avoid_ball = game_.phase != Phase::Running;
     if (game_.phase == Phase::Stopped) in.max_speed = kStopSpeed;
     out.push_back(in);
+  }
+
+  if (const Debug* d = play_->debug()) debug_ = *d;
+  debug_.phase = name(game_.phase);
+  for (const auto& in : out) {
+    if (debug_.role_of(in.robot_id) != nullptr) continue;
+    const bool off = std::any_of(leaving.begin(), leaving.end(), [&](auto* r) { return r->id == in.robot_id; });
+    debug_.roles.push_back({in.robot_id, off ? tiki_msg_ROLE_OFF : role_of_intent(in.kind), 0, vec(in.target)});
   }
   return out;
 }

@@ -34,6 +34,7 @@ tiki_msg_RobotIntent kick(const Frame& f, const Robot& r, const Kick& k) {
   in.target = msg(k.target);
   in.kick_kind = k.kind == tiki_msg_KICK_CHIP ? tiki_msg_KICK_CHIP : tiki_msg_KICK_FLAT;
   in.kick_speed = k.speed;
+  in.kick_not_before = k.not_before;
   return in;
 }
 
@@ -135,6 +136,18 @@ Intents set_play(const Frame& f, const Play& play, GameTracker& tracker, int& pl
         const Kick aim = play.set_piece_kick(f);
         out.push_back(g.phase == Phase::OurKickoffPrepare ? wait_behind(f, *k, aim.target)
                                                           : kick(f, *k, aim));
+        // Our free kick's receiver runs to the pass point (a kickoff's stays in our half).
+        if (g.phase == Phase::OurFreeKick && aim.receiver >= 0 && aim.receiver != k->id) {
+          const auto it = std::find_if(others.begin(), others.end(),
+                                       [&](const Robot* r) { return r->id == aim.receiver; });
+          if (it != others.end()) {
+            tiki_msg_RobotIntent in = f.intent(**it, tiki_msg_INTENT_RECEIVE);
+            in.target = msg(aim.target);
+            in.ball_arrival_time = aim.ball_arrival;
+            out.push_back(in);
+            others.erase(it);
+          }
+        }
       }
       formation();
       break;

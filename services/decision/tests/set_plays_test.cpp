@@ -8,6 +8,7 @@
 
 #include "scene.hpp"
 #include "tiki/decision/baseline.hpp"
+#include "tiki/decision/paper_play.hpp"
 #include "tiki/decision/simple_play.hpp"
 
 using namespace tiki;
@@ -30,8 +31,10 @@ class SetPlays : public ::testing::TestWithParam<const char*> {
  protected:
   decision::Decider make() {
     decision::Settings s;
-    return std::string(GetParam()) == "baseline" ? decision::baseline_decider(s)
-                                                 : decision::simple_decider(s);
+    const std::string kind = GetParam();
+    return kind == "baseline" ? decision::baseline_decider(s)
+           : kind == "paper"  ? decision::paper_decider(s, {}, {})
+                              : decision::simple_decider(s);
   }
   // Every robot but `except` keeps the rules' distance to the ball in what it is told.
   static void keeps_off(const decision::Intents& v, Vec2 ball, int except = -1) {
@@ -117,7 +120,9 @@ TEST_P(SetPlays, OurFreeKickOneKickerThatLeavesTheBallAfterIt) {
   EXPECT_EQ(k.kind, tiki_msg_INTENT_GO_TO);
   EXPECT_TRUE(k.avoid_ball);
   EXPECT_GE(model::distance(target(k), sc.ball()), 0.5);
-  EXPECT_EQ(count(v, tiki_msg_INTENT_KICK), 1) << "another robot goes for the ball";
+  // Another robot plays the ball (kicks it, or keeps it: the paper's play with nothing open).
+  EXPECT_EQ(count(v, tiki_msg_INTENT_KICK) + count(v, tiki_msg_INTENT_DRIBBLE_TO), 1)
+      << "another robot goes for the ball";
   // Once an opponent touched it, the kicker may play it again.
   sc.world->ball.last_touched_by = -2;
   sc.decide(d);
@@ -277,4 +282,4 @@ TEST_P(SetPlays, IntentsAreFiniteInEveryState) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(BothDeciders, SetPlays, ::testing::Values("simple", "baseline"));
+INSTANTIATE_TEST_SUITE_P(BothDeciders, SetPlays, ::testing::Values("simple", "baseline", "paper"));

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "tiki/decision/debug.hpp"
 #include "tiki/decision/game_state.hpp"
+#include "tiki/decision/maps.hpp"
 #include "tiki/idl/topics.hpp"
 #include "tiki/model/field.hpp"
 
@@ -27,6 +29,9 @@ struct Kick {
   model::Vec2 target;
   tiki_msg_KickKind kind = tiki_msg_KICK_FLAT;
   double speed = 0;  // m/s; 0: the skill's choice (flat at the limit)
+  double not_before = 0;       // s: the earliest kick (the free kick's timing); 0: at once
+  int receiver = -1;           // our robot the ball goes to (a pass), -1: none (a shot)
+  double ball_arrival = 0;     // s: when the ball should reach the receiver at target
 };
 
 // One frame as every play sees it.
@@ -38,6 +43,7 @@ struct Frame {
   double now;
   std::vector<const tiki_msg_RobotState*> players;  // ours on the field this frame, keeper too
   const tiki_msg_RobotState* keeper = nullptr;      // among the players, null when not there
+  const Maps* maps = nullptr;                       // the searches' maps, when the process has them
 
   model::Vec2 ball() const { return {world.ball.pos.x, world.ball.pos.y}; }
   // An intent of this kind for robot r, stamped with the frame and the decider's name.
@@ -50,6 +56,8 @@ struct Frame {
 class Play {
  public:
   virtual ~Play() = default;
+  // Called first in every frame, whatever the phase (a play's per-frame analysis).
+  virtual void observe(const Frame&) {}
   // One intent per player while the ball is in play. game.no_touch (if >= 0) took the set piece
   // and must not touch the ball before another robot did (the guard holds it off anyway).
   virtual Intents running(const Frame& f) = 0;
@@ -57,6 +65,8 @@ class Play {
   virtual std::vector<model::Vec2> formation(const Frame& f, std::size_t n) const = 0;
   // Where the kicker of our kickoff or free kick sends the ball.
   virtual Kick set_piece_kick(const Frame& f) const = 0;
+  // What the play decided this frame (roles, choice, maps), null when it keeps no account.
+  virtual const Debug* debug() const { return nullptr; }
 };
 
 class Decider {
@@ -65,8 +75,14 @@ class Decider {
   // Intents for every robot of ours in the world state (players and those sent off).
   Intents decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
                  const tiki_msg_PassCandidate* best_pass, double now);
+  // The same with every map the process has (the pass map's best flat, else chip, as best_pass).
+  Intents decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
+                 const Maps& maps, double now);
   Settings& settings() { return s_; }
   const GameState& game() const { return game_; }
+  // The last decision's account: the play's, with every robot's role (from its intent where the
+  // play gave none) and the phase.
+  const Debug& debug() const { return debug_; }
 
  private:
   Settings s_;
@@ -74,6 +90,10 @@ class Decider {
   GameTracker tracker_;
   GameState game_;
   int placer_ = -1;  // our ball placement's robot, kept while it is a player
+  Debug debug_;
+
+  Intents decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
+                 const tiki_msg_PassCandidate* best_pass, const Maps* maps, double now);
 };
 
 // The set play for a phase other than Running: one intent per player. `placer`: the robot
