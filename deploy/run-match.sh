@@ -1,17 +1,30 @@
 #!/usr/bin/env bash
-# The main job: builds tiki and runs a simulated match with the whole stack (tiki-sim plus a blue and
-# a yellow team, every process on DDS) inside a private network namespace. Ctrl-C stops it.
-#   deploy/run-match.sh [SECONDS]     (default 120; 0 runs until Ctrl-C)
+# The main job: builds tiki and runs a simulated match with the whole stack (tiki-sim, tiki-gc, the
+# blue team on tiki-decision and the yellow team on tiki-decision-baseline, every process on DDS)
+# inside a private network namespace, to the end of the match; then prints the match's table.
+#   deploy/run-match.sh [HALF_SECONDS]   (default 300: Division A's two halves of 5 minutes of game
+#                                         time, which the stoppages and the break make 25 minutes
+#                                         or more; 60 plays two one-minute halves)
+# Ctrl-C stops it early (the summary is still written).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-seconds=${1:-120}
+half=${1:-300}
+if ! [[ "$half" =~ ^[0-9]+$ ]] || [ "$half" -lt 1 ]; then
+  echo "usage: $0 [HALF_SECONDS]  (a whole number of seconds, default 300)" >&2
+  exit 2
+fi
 "$root/deploy/build.sh"
 logs="$root/build/logs/match"
-rm -f "$logs/summary.json"
-"$root/deploy/netns-run.sh" "$root/build/bin/tiki-launch" "$root/deploy/stacks/match.yaml" \
-  --duration "$seconds" --log_dir "$logs"
+mkdir -p "$logs"
+rm -f "$logs/summary.json" "$logs/summary.txt"
+# The match stack with this half's length (and a break of at most 5 minutes).
+break_s=$(( half < 300 ? (half / 6 > 10 ? half / 6 : 10) : 300 ))
+stack="$logs/match-stack.yaml"
+sed "s|\"--summary={log_dir}/summary.json\"|&, \"--half_s=$half\", \"--half_time_s=$break_s\"|" \
+  "$root/deploy/stacks/match.yaml" > "$stack"
+grep -q -- "--half_s=$half" "$stack" || { echo "run-match: the match stack's gc line changed" >&2; exit 1; }
+"$root/deploy/netns-run.sh" "$root/build/bin/tiki-launch" "$stack" --duration 0 --log_dir "$logs"
 if [ -f "$logs/summary.json" ]; then
-  echo "match summary ($logs/summary.json):"
-  cat "$logs/summary.json"
-  echo
+  echo "match summary: $logs/summary.json"
+  cat "$logs/summary.txt"
 fi

@@ -1,10 +1,11 @@
 // The whole rig plays a match to its end, in a private network namespace: the match stack (tiki-sim,
 // tiki-gc, two teams: tiki-decision against tiki-decision-baseline) with two one-minute halves. What
-// a user checks: the game controller reaches POST_GAME on its own (no set piece stalls it), both
+// a user checks: the game controller reaches POST_GAME on its own (no set piece stalls it) and the
+// stack stops with the match, both
 // teams kicked the ball, and the summary's possession rates add up to the share of time the ball
 // was in play (every instant of play goes to the team that reaches the ball first).
 #include <gtest/gtest.h>
-#include <signal.h>
+#include <sys/wait.h>
 
 #include <fstream>
 #include <sstream>
@@ -67,9 +68,10 @@ TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
       << "stage " << stage << " after " << commands << " commands";
   RecordProperty("commands", static_cast<int>(commands));
 
-  launch.signal(SIGINT);
-  const auto exit_status = launch.wait_exit(20);
+  // The match over, the game controller ends and the stack stops with it.
+  const auto exit_status = launch.wait_exit(30);
   ASSERT_TRUE(exit_status.has_value()) << launch.output();
+  EXPECT_TRUE(WIFEXITED(*exit_status) && WEXITSTATUS(*exit_status) == 0) << launch.output();
   std::ifstream summary_file(dir.path + "/summary.json");
   ASSERT_TRUE(summary_file) << "no summary in " << dir.path;
   const auto j = nlohmann::json::parse(summary_file);

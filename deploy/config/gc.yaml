@@ -43,6 +43,7 @@ placement_attempts: 5  # -: repeated teleports before the restart goes ahead any
 stop_speed_max_mps: 1.5  # m/s: robot speed limit in STOP
 kick_speed_max_mps: 6.5  # m/s: ball speed limit
 duration: 0  # s: stop after this long; 0: run until SIGINT/SIGTERM
+end_with_match: false  # -: exit (code 0) once the match is over (POST_GAME)
 summary: ""  # path: write the match summary (JSON) here on exit
 domain: 0  # -: DDS domain id of our team's stack
 # instance: gc  # -: instance name, unique per process (a standby needs its own)

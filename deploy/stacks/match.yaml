@@ -1,6 +1,7 @@
 # A whole simulated match on one host: tiki-sim stands in for the field and tiki-gc for the game
 # controller (both on domain 0); the blue and yellow stacks run on DDS domains 1 and 2, as
-# independent as two teams at a venue. tiki-gc writes the match summary when the stack stops.
+# independent as two teams at a venue. tiki-gc writes the match summary at the end of the match,
+# and the stack stops with it.
 # Sixteen processes share this machine with 11 robots a side (Division A), every loop at its rate:
 # each pass search runs one thread on a lighter grid than the paper's (deploy/config/passsearch.yaml
 # holds the full one, for a team's GPU box).
@@ -11,7 +12,8 @@ processes:
     args: ["--robots_per_team=11"]  # Division A
   - name: gc
     program: tiki-gc
-    args: ["--summary={log_dir}/summary.json"]
+    args: ["--summary={log_dir}/summary.json", "--end_with_match=true"]
+    ends_stack: true  # the match over, the stack stops
   # --- blue team, DDS domain 1 ------------------------------------------------------------
   - name: blue-vision
     program: tiki-vision

@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
   cfg.bind("kick_speed_max_mps", m.kick_speed_max, "m/s", "ball speed limit");
   // The run.
   cfg.bind("duration", s.duration_s, "s", "stop after this long; 0: run until SIGINT/SIGTERM");
+  cfg.bind("end_with_match", s.end_with_match, "-", "exit (code 0) once the match is over (POST_GAME)");
   cfg.bind("summary", s.summary_path, "path", "write the match summary (JSON) here on exit");
 
   return run_service(cfg, argc, argv, [&](Service& svc) {
@@ -101,6 +102,13 @@ int main(int argc, char** argv) {
     svc.loop().every(gc::GameController::kUpdatePeriodS, [&] { gc.update(); });
     svc.loop().every(1.0 / s.rate_hz, [&] { gc.send_referee(); });
     svc.loop().every(gc::GameController::kHealthPeriodS, [&] { svc.set_degraded(gc.check_health()); });
+    if (s.end_with_match) {
+      svc.loop().every(gc::GameController::kHealthPeriodS, [&] {
+        if (gc.match().stage() != ssl::Referee::POST_GAME) return;
+        spdlog::info("the match is over: stopping");
+        svc.loop().stop();
+      });
+    }
     if (s.duration_s > 0) {
       svc.loop().after(s.duration_s, [&] {
         spdlog::info("--duration {} s reached: stopping", s.duration_s);

@@ -136,6 +136,11 @@ int main(int argc, char** argv) {
         }
       }
       sup.tick(now);
+      if (sup.finished()) {
+        spdlog::info("stopping the stack: a process that ends it finished");
+        svc.loop().stop();
+        return;
+      }
       std::string unhealthy;
       for (const auto& row : sup.rows(now)) {
         if (row.state == "dead" || row.state == "silent") {

@@ -171,12 +171,19 @@ std::string GameController::check_health() {
 void GameController::finish() {
   const auto summary = match_.summary(match_t_);
   std::string written = "not written (no --summary)";
+  const std::string table = table_text(summary);
   if (!settings_.summary_path.empty()) {
     std::ofstream out(settings_.summary_path);
     out << summary.dump(2) << "\n";
-    written = out ? "written to " + settings_.summary_path
+    // The table beside it: summary.json -> summary.txt.
+    std::string text_path = settings_.summary_path;
+    const auto dot = text_path.rfind('.');
+    text_path = (dot == std::string::npos ? text_path : text_path.substr(0, dot)) + ".txt";
+    std::ofstream(text_path) << table;
+    written = out ? "written to " + settings_.summary_path + " and " + text_path
                   : "NOT written: cannot write " + settings_.summary_path;
   }
+  spdlog::info("{}", table);
   spdlog::info("match summary: blue {} : {} yellow, {} shots, {} of {} passes, {} fouls, possession "
                "blue {:.0f}% yellow {:.0f}%, {:.1f} s, {}; {}",
                summary["score"]["blue"].get<int>(), summary["score"]["yellow"].get<int>(),

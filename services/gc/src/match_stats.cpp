@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "tiki/model/ball_flat.hpp"
@@ -136,6 +137,38 @@ nlohmann::json MatchStats::json() const {
           {"in_play_share", match_s_ > 0 ? in_play_s_ / match_s_ : 0.0},
           {"blue", side(Team::Blue)},
           {"yellow", side(Team::Yellow)}};
+}
+
+std::string table_text(const nlohmann::json& j) {
+  auto num = [&](const char* team, const char* key) { return j["teams"][team][key].get<double>(); };
+  auto row = [&](const char* label, const char* key, const char* unit = "") {
+    char line[128];
+    std::snprintf(line, sizeof line, "  %-24s %10.0f%s %10.0f%s\n", label, num("blue", key), unit,
+                  num("yellow", key), unit);
+    return std::string(line);
+  };
+  auto goals_by = [&](const char* label, const char* kind) {
+    char line[128];
+    std::snprintf(line, sizeof line, "  %-24s %10d  %10d\n", label,
+                  j["teams"]["blue"]["goals_by"][kind].get<int>(),
+                  j["teams"]["yellow"]["goals_by"][kind].get<int>());
+    return std::string(line);
+  };
+  char head[256];
+  std::snprintf(head, sizeof head,
+                "match table (%s, %.0f s of match, ball in play %.0f%%)\n  %-24s %11s %11s\n",
+                j["stage"].get<std::string>().c_str(), j["match_s"].get<double>(),
+                j["match_s"].get<double>() > 0 ? 100 * j["in_play_s"].get<double>() / j["match_s"].get<double>() : 0.0,
+                "", j["teams"]["blue"]["name"].get<std::string>().c_str(),
+                j["teams"]["yellow"]["name"].get<std::string>().c_str());
+  char possession[128];
+  std::snprintf(possession, sizeof possession, "  %-24s %10.1f%% %10.1f%%\n", "possession",
+                100 * num("blue", "possession"), 100 * num("yellow", "possession"));
+  return std::string(head) + possession + row("goals", "goals") + goals_by("  by regular play", "regular") +
+         goals_by("  by free kick", "free_kick") + goals_by("  by penalty", "penalty") +
+         row("shots", "shots") + row("passes tried", "passes_tried") +
+         row("passes completed", "passes_completed") + row("kicks", "kicks") + row("fouls", "fouls") +
+         row("yellow cards", "yellow_cards");
 }
 
 }  // namespace tiki::gc

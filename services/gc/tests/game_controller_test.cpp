@@ -119,6 +119,16 @@ TEST(GameController, FinishWritesTheSummary) {
   EXPECT_EQ(summary["score"]["blue"], 0);
   EXPECT_EQ(summary["score"]["yellow"], 0);
   std::remove(s.summary_path.c_str());
+  // The table beside it, for a person: both teams' names and the paper's rows.
+  const std::string text_path = s.summary_path.substr(0, s.summary_path.size() - 5) + ".txt";
+  std::ifstream text_in(text_path);
+  ASSERT_TRUE(text_in) << "no table at " << text_path;
+  const std::string table((std::istreambuf_iterator<char>(text_in)), std::istreambuf_iterator<char>());
+  for (const char* row : {"tiki blue", "tiki yellow", "possession", "by free kick", "passes completed",
+                          "shots", "fouls", "yellow cards"}) {
+    EXPECT_NE(table.find(row), std::string::npos) << row << " missing in\n" << table;
+  }
+  std::remove(text_path.c_str());
 }
 
 TEST(GameController, SettingsItCannotRunWithAreConfigErrors) {

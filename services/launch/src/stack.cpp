@@ -74,9 +74,12 @@ ProcessSpec parse_process(const std::string& origin, const YAML::Node& node, std
       }
     } else if (key == "restart") {
       p.restart = boolean(origin, v, where + ".restart");
+    } else if (key == "ends_stack") {
+      p.ends_stack = boolean(origin, v, where + ".ends_stack");
     } else {
       fail(origin, kv.first,
-           fmt::format("{}: unknown key '{}' (known: name, program, args, env, restart)", where, key));
+           fmt::format("{}: unknown key '{}' (known: name, program, args, env, restart, ends_stack)",
+                       where, key));
     }
   }
   if (!has_name) fail(origin, node, where + ": missing 'name'");

@@ -185,6 +185,12 @@ void Supervisor::exited(Proc& p, int wait_status, double now) {
     spdlog::info("{} {}", who, how);
     return;
   }
+  if (s.ends_stack && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0) {
+    p.phase = Phase::Dead;
+    finished_ = true;
+    spdlog::info("{} {}: its work is done, the stack ends", who, how);
+    return;
+  }
   if (!s.restart) {
     p.phase = Phase::Dead;
     spdlog::warn("{} {}; not restarted (restart: false)", who, how);

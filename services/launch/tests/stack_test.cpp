@@ -94,6 +94,7 @@ processes:
     env: {CUDA_VISIBLE_DEVICES: "1"}
   - name: recorder
     program: ./tools/recorder
+    ends_stack: true
 )");
   EXPECT_EQ(s.name, "match");
   ASSERT_EQ(s.processes.size(), 3u);
@@ -103,6 +104,8 @@ processes:
   EXPECT_TRUE(s.processes[0].restart);
   EXPECT_EQ(s.processes[0].domain, 1u);
   EXPECT_FALSE(s.processes[1].restart);
+  EXPECT_FALSE(s.processes[1].ends_stack);
+  EXPECT_TRUE(s.processes[2].ends_stack);
   EXPECT_EQ(s.processes[1].domain, 2u);
   EXPECT_EQ(s.processes[1].env.at("CUDA_VISIBLE_DEVICES"), "1");
   EXPECT_EQ(s.processes[2].domain, 0u);
@@ -120,7 +123,8 @@ TEST(StackFile, ErrorsNameTheProblemAndTheLine) {
   EXPECT_EQ(error_of("name: s\n"), "test.yaml:1: missing 'processes' (a list)");
   EXPECT_EQ(error_of("name: s\nprocesses: []\n"), "test.yaml:2: 'processes' must be a non-empty list");
   EXPECT_EQ(error_of("name: s\nprocesses:\n  - {name: a, program: x, restrat: false}\n"),
-            "test.yaml:3: processes[0]: unknown key 'restrat' (known: name, program, args, env, restart)");
+            "test.yaml:3: processes[0]: unknown key 'restrat' (known: name, program, args, env, restart, "
+            "ends_stack)");
   EXPECT_EQ(error_of("name: s\nprocesses:\n  - {name: a, program: x, restart: maybe}\n"),
             "test.yaml:3: processes[0].restart must be true or false, not 'maybe'");
   EXPECT_EQ(error_of("name: s\nprocesses:\n  - {name: a, program: x, args: --domain=1}\n"),
@@ -295,6 +299,27 @@ TEST(Supervisor, NoRestartWhenAskedAndSigkillAfterTheGrace) {
       << log.text();
   // The group went with it: no sleep of ours is left (once init has reaped it).
   EXPECT_TRUE(tick_until(sup, [&] { return ::kill(-pid, 0) != 0; }, 5));
+}
+
+TEST(Supervisor, AProcessThatEndsTheStackFinishesItOnlyByANormalExit) {
+  TempDir dir;
+  LogCapture log;
+  Stack s = sh_stack({{"crash", "exit 3"}});
+  s.processes[0].ends_stack = true;
+  Supervisor crash(s, dir.path, BackoffPolicy{0.05, 0.2, 10.0});
+  crash.start_all(steady_s());
+  ASSERT_TRUE(tick_until(crash, [&] { return crash.total_restarts() > 0; }, 5));  // restarted
+  EXPECT_FALSE(crash.finished());
+  crash.stop_all(1.0);
+
+  Stack done = sh_stack({{"match", "exit 0"}});
+  done.processes[0].ends_stack = true;
+  Supervisor sup(done, dir.path);
+  sup.start_all(steady_s());
+  ASSERT_TRUE(tick_until(sup, [&] { return sup.finished(); }, 5));
+  EXPECT_EQ(sup.total_restarts(), 0);
+  EXPECT_NE(log.text().find("its work is done, the stack ends"), std::string::npos);
+  sup.stop_all(1.0);
 }
 
 TEST(Supervisor, EnvironmentIsPassed) {

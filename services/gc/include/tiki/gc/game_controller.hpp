@@ -41,6 +41,7 @@ struct ControllerSettings {
   double rate_hz = 10.0;          // Referee packets per second
   double truth_timeout_s = 1.0;   // no sim/truth for this long: degraded
   double duration_s = 0.0;        // stop after this long; 0: run until stopped
+  bool end_with_match = false;    // stop once the match is over (POST_GAME)
   std::string summary_path;       // the summary (JSON) is written here at the end; empty: not
   // Timeouts the teams ask for, "team:seconds" after the start by the match's clock, comma-separated
   // (e.g. "blue:60,yellow:200"); each begins at the next stoppage.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -76,5 +77,8 @@ class MatchStats {
   };
   std::optional<Pending> pending_;  // a pass in flight
 };
+
+// The paper's Table 1 as a readable table, from a match summary (Match::summary's JSON).
+std::string table_text(const nlohmann::json& summary);
 
 }  // namespace tiki::gc

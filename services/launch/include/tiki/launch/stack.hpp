@@ -23,6 +23,7 @@ struct ProcessSpec {
   std::vector<std::string> args;            // without --instance (the launcher adds it)
   std::map<std::string, std::string> env;   // added to the launcher's environment
   bool restart = true;
+  bool ends_stack = false;                  // its normal end (exit code 0) stops the whole stack
   std::uint32_t domain = 0;                 // from its --domain flag (default 0)
   std::string path;                         // the executable, once resolved (resolve_programs)
 };

@@ -80,6 +80,8 @@ class Supervisor {
   // The status table: a summary line, a header and one line per process.
   std::string table(double now) const;
   int total_restarts() const;
+  // A process marked ends_stack finished normally: the stack's work is done.
+  bool finished() const { return finished_; }
   std::size_t healthy(double now) const;  // processes that run and report (not silent, not dead)
   const Stack& stack() const { return stack_; }
   std::string log_file(const std::string& name) const;
@@ -109,6 +111,7 @@ class Supervisor {
   double silent_after_s_;
   std::string host_;
   bool stopping_ = false;
+  bool finished_ = false;
   std::vector<Proc> procs_;
 };
 
