@@ -21,7 +21,7 @@ Vec2 fallback_spot(const Ctx& c, int index) {
   const double hl = field.half_length(), hw = field.half_width();
   const bool deep = index >= 2;  // III and IV: near their goal
   const double x = std::clamp(c.ball.x + (deep ? 2.5 : 0.8), -hl * 0.5, hl - field.defense_depth - 0.5);
-  const double y = (index % 2 == 1 ? 1.0 : -1.0) * (deep ? 0.3 : 0.6) * hw;
+  const double y = (index % 2 == 0 ? 1.0 : -1.0) * (deep ? 0.3 : 0.6) * hw;  // I and III on the left (+y)
   return {x, y};
 }
 
