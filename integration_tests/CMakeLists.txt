@@ -13,6 +13,9 @@ target_compile_definitions(match_rig_test PRIVATE
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
 add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio)
+# Sixteen processes with 22 robots fill both cores: alone, so that it neither slows the timed tests
+# nor is slowed by them.
+set_tests_properties(match_rig_test PROPERTIES RUN_SERIAL TRUE)
 
 # Garbage and a second sender on the vision and referee groups: one source, one field, quiet logs.
 tiki_test(vision_flood_test NETNS TIMEOUT 60 SOURCES vision_flood_test.cpp LIBS tiki::common tiki::proto)
