@@ -17,6 +17,11 @@ add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-re
 # nor is slowed by them.
 set_tests_properties(match_rig_test PROPERTIES RUN_SERIAL TRUE)
 
+# A stronger decider takes the robots over and gives them back (exclusive ownership).
+tiki_test(decider_takeover_test NETNS TIMEOUT 120 SOURCES decider_takeover_test.cpp LIBS tiki::common)
+target_compile_definitions(decider_takeover_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(decider_takeover_test tiki-decision tiki-decision-baseline)
+
 # Garbage and a second sender on the vision and referee groups: one source, one field, quiet logs.
 tiki_test(vision_flood_test NETNS TIMEOUT 60 SOURCES vision_flood_test.cpp LIBS tiki::common tiki::proto)
 target_compile_definitions(vision_flood_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

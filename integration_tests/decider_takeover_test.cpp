@@ -1,0 +1,108 @@
+// A decider is swappable while the stack runs, in a private network namespace: tiki-decision owns
+// the robots' intents; tiki-decision-baseline started with a higher ownership strength takes them
+// over within 100 ms of its first decision; stopped, the first one has them back. The world states
+// come from the test (a built scene at 100 Hz), so nothing but the two deciders runs.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include "proc.hpp"
+#include "tiki/common/clock.hpp"
+#include "tiki/common/dds.hpp"
+#include "tiki/common/loop.hpp"
+#include "tiki/common/seq.hpp"
+
+using namespace tiki;
+
+namespace {
+
+constexpr int kDomain = 7;
+
+test::Proc decider(const std::string& program, const std::string& instance, int strength) {
+  return test::Proc({std::string(TIKI_BIN_DIR) + "/" + program, "--domain=" + std::to_string(kDomain),
+                     "--instance=" + instance, "--strength=" + std::to_string(strength),
+                     "--play_without_referee=true"},
+                    true);
+}
+
+void fill_scene(tiki_msg_WorldState& w) {
+  w.our_color = tiki_msg_TEAM_BLUE;
+  w.ball.pos = {1.0, 0.5};
+  w.ball.visible = true;
+  for (int id = 0; id < 3; ++id) {
+    tiki_msg_RobotState r{};
+    r.id = static_cast<std::uint8_t>(id);
+    r.pos = {-3.0 + id, -1.0 + id};
+    r.visible = true;
+    r.confidence = 1;
+    push(w.ours, r);
+  }
+  tiki_msg_RobotState t{};
+  t.id = 0;
+  t.pos = {4.0, 0.0};
+  t.visible = true;
+  t.confidence = 1;
+  push(w.theirs, t);
+}
+
+}  // namespace
+
+TEST(DeciderTakeover, AStrongerDeciderTakesOverWithin100msAndGivesBackWhenStopped) {
+  dds::Participant p(kDomain);
+  dds::Writer<tiki_msg_WorldState> world(p, topics::world_state);
+  dds::Reader<tiki_msg_RobotIntent> intents(p, topics::decision_intent);
+  dds::Reader<tiki_msg_DecisionDebug> debug(p, topics::decision_debug);
+  Loop loop(p);
+
+  dds::Sample<tiki_msg_WorldState> w(topics::world_state.descriptor);
+  fill_scene(*w);
+  loop.every(0.01, [&] {
+    ++w->frame_id;
+    w->t_capture = w->t_state = now_s();
+    world.write(*w);
+  });
+  std::map<std::string, double> first_intent, last_intent;  // by decider: when they arrived (host s)
+  std::map<std::string, double> first_decided;              // by decider: its first decision (host s)
+  loop.on_data(intents, [&](std::vector<dds::Sample<tiki_msg_RobotIntent>>& samples) {
+    for (auto& s : samples) {
+      if (!s.valid()) continue;
+      const std::string who = str(s->decider);
+      first_intent.emplace(who, now_s());
+      last_intent[who] = now_s();
+    }
+  });
+  loop.on_data(debug, [&](std::vector<dds::Sample<tiki_msg_DecisionDebug>>& samples) {
+    for (auto& s : samples) {
+      if (s.valid()) first_decided.emplace(str(s->decider), s->t_decided);
+    }
+  });
+
+  auto primary = decider("tiki-decision", "primary", 10);
+  ASSERT_TRUE(loop.run_until([&] { return first_intent.count("primary") != 0; }, 20)) << primary.output();
+
+  auto stronger = decider("tiki-decision-baseline", "stronger", 20);
+  ASSERT_TRUE(loop.run_until(
+      [&] { return first_intent.count("stronger") != 0 && first_decided.count("stronger") != 0; }, 20))
+      << stronger.output();
+  const double takeover = first_intent["stronger"] - first_decided["stronger"];
+  RecordProperty("takeover_ms", static_cast<int>(takeover * 1000));
+  EXPECT_LT(takeover, 0.1) << "its first decision, then its first intent to arrive";
+  // From then on the robots are the stronger decider's: the primary's intents no longer arrive.
+  const double owned_at = now_s();
+  loop.run_until([] { return false; }, 0.5);
+  EXPECT_LT(last_intent["primary"], owned_at) << "the primary's intents still arrived";
+
+  // Stopped (SIGTERM: it leaves cleanly), the primary has the robots back at once.
+  stronger.signal(SIGTERM);
+  ASSERT_TRUE(stronger.wait_exit(10).has_value());
+  const double stopped_at = now_s();
+  ASSERT_TRUE(loop.run_until([&] { return last_intent["primary"] > stopped_at; }, 5));
+  const double back = last_intent["primary"] - stopped_at;
+  RecordProperty("give_back_ms", static_cast<int>(back * 1000));
+  EXPECT_LT(back, 0.1);
+  primary.signal(SIGTERM);
+  EXPECT_TRUE(primary.wait_exit(10).has_value());
+}
