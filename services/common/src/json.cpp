@@ -245,45 +245,46 @@ json to_json(const tiki_msg_WorldState& m) {
           {"theirs", list(m.theirs, robot_state)}};
 }
 
-json to_json(const tiki_msg_PassMap& m) {
+namespace {
+
+// What every search shard's answer carries (pass/map, shot/map, run/map).
+template <class Map>
+json shard_header(const Map& m) {
   return {{"shard", m.shard},
           {"shard_count", m.shard_count},
           {"frame_id", m.frame_id},
           {"t_state", m.t_state},
           {"t_capture", m.t_capture},
           {"compute_time", m.compute_time},
-          {"backend", text(m.backend)},
-          {"kick_origin", vec(m.kick_origin)},
-          {"best_flat", m.has_best_flat ? pass(m.best_flat) : json(nullptr)},
-          {"best_chip", m.has_best_chip ? pass(m.best_chip) : json(nullptr)},
-          {"feasible", list(m.feasible, pass)}};
+          {"backend", text(m.backend)}};
+}
+
+}  // namespace
+
+json to_json(const tiki_msg_PassMap& m) {
+  json j = shard_header(m);
+  j["kick_origin"] = vec(m.kick_origin);
+  j["best_flat"] = m.has_best_flat ? pass(m.best_flat) : json(nullptr);
+  j["best_chip"] = m.has_best_chip ? pass(m.best_chip) : json(nullptr);
+  j["feasible"] = list(m.feasible, pass);
+  return j;
 }
 
 json to_json(const tiki_msg_ShotMap& m) {
-  return {{"shard", m.shard},
-          {"shard_count", m.shard_count},
-          {"frame_id", m.frame_id},
-          {"t_state", m.t_state},
-          {"t_capture", m.t_capture},
-          {"compute_time", m.compute_time},
-          {"backend", text(m.backend)},
-          {"origin", vec(m.origin)},
-          {"kick_speed", m.kick_speed},
-          {"rays", m.rays},
-          {"ray_first", m.ray_first},
-          {"ray_margin", list(m.ray_margin, [](double d) { return d; })}};
+  json j = shard_header(m);
+  j["origin"] = vec(m.origin);
+  j["kick_speed"] = m.kick_speed;
+  j["rays"] = m.rays;
+  j["ray_first"] = m.ray_first;
+  j["ray_margin"] = list(m.ray_margin, [](double d) { return d; });
+  return j;
 }
 
 json to_json(const tiki_msg_RunMap& m) {
-  return {{"shard", m.shard},
-          {"shard_count", m.shard_count},
-          {"frame_id", m.frame_id},
-          {"t_state", m.t_state},
-          {"t_capture", m.t_capture},
-          {"compute_time", m.compute_time},
-          {"backend", text(m.backend)},
-          {"ball", vec(m.ball)},
-          {"zones", list(m.zones, run_zone)}};
+  json j = shard_header(m);
+  j["ball"] = vec(m.ball);
+  j["zones"] = list(m.zones, run_zone);
+  return j;
 }
 
 json to_json(const tiki_msg_DecisionDebug& m) {

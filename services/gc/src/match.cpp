@@ -228,14 +228,7 @@ void Match::update(double t) {
     set_vec(e.mutable_no_progress_in_game()->mutable_location(), *set_piece_ball_);
     e.mutable_no_progress_in_game()->set_time(static_cast<float>(t_ - command_time_));
     raise(std::move(e), t_, true);
-    set_piece_ball_.reset();
-    designated_.reset();
-    set_command(R::FORCE_START, t_);
-    in_play_ = true;
-    play_origin_ = Restart::ForceStart;
-    play_origin_team_ = Team::Unknown;
-    progress_t_ = t_;
-    progress_ball_ = last_.ball;
+    force_start(t_);
   }
   // A penalty must be scored in its time; after that the defenders get a free kick.
   if (set_piece_ == Restart::Penalty && (set_piece_ball_ || play_origin_ == Restart::Penalty) &&
@@ -362,15 +355,21 @@ void Match::begin_restart(double t) {
       designated_ = restart_spot_;
       return;
     case Restart::ForceStart:
-      designated_.reset();
-      set_command(R::FORCE_START, t);
-      in_play_ = true;
-      play_origin_ = Restart::ForceStart;
-      play_origin_team_ = Team::Unknown;
-      progress_t_ = t;
-      progress_ball_ = last_.ball;
+      force_start(t);
       return;
   }
+}
+
+// Both teams may play the ball, in play at once.
+void Match::force_start(double t) {
+  set_piece_ball_.reset();
+  designated_.reset();
+  set_command(R::FORCE_START, t);
+  in_play_ = true;
+  play_origin_ = Restart::ForceStart;
+  play_origin_team_ = Team::Unknown;
+  progress_t_ = t;
+  progress_ball_ = last_.ball;
 }
 
 void Match::start_placement(Team team, double t) {

@@ -20,6 +20,17 @@ void ball_out_by_yellow(Rig& rig) {
   rig.truth.ball_vel = {};
 }
 
+// Yellow 1 rams the blue keeper three times (4 m/s, apart again in between): three fouls.
+void three_crashes(Rig& rig) {
+  for (int k = 0; k < 3; ++k) {
+    rig.truth.robots[3].pos = {-5.0, 0};
+    rig.truth.robots[3].vel = {-4.0, 0};
+    rig.run_until([&] { return rig.truth.robots[3].pos.x < -5.5; }, 1);
+    rig.truth.robots[3].vel = {};
+    rig.run_for(0.1);
+  }
+}
+
 Settings placing() {
   Settings s = Rig::fast();
   s.blue_can_place = s.yellow_can_place = true;
@@ -141,14 +152,7 @@ TEST(MatchFlow, EveryThirdFoulIsAYellowCardAndARobotTooManyIsAFoulAfterTenSecond
   ASSERT_TRUE(rig.until_command(R::NORMAL_START, 20));
   rig.truth.ball = {0, 2};
   rig.kick(Team::Blue, 1, {0, 1}, 0.5);
-  // Yellow 1 rams the blue keeper three times (4 m/s, apart again in between).
-  for (int k = 0; k < 3; ++k) {
-    rig.truth.robots[3].pos = {-5.0, 0};
-    rig.truth.robots[3].vel = {-4.0, 0};
-    rig.run_until([&] { return rig.truth.robots[3].pos.x < -5.5; }, 1);
-    rig.truth.robots[3].vel = {};
-    rig.run_for(0.1);
-  }
+  three_crashes(rig);
   EXPECT_EQ(rig.match.event_counts().at("BOT_CRASH_UNIQUE"), 3u);
   EXPECT_EQ(rig.match.event_counts().at("MULTIPLE_FOULS"), 1u);
   auto p = rig.packet();
@@ -166,13 +170,7 @@ TEST(MatchFlow, EveryThirdFoulIsAYellowCardAndARobotTooManyIsAFoulAfterTenSecond
   ASSERT_TRUE(few.until_command(R::NORMAL_START, 20));
   few.truth.ball = {0, 2};
   few.kick(Team::Blue, 1, {0, 1}, 0.5);
-  for (int k = 0; k < 3; ++k) {
-    few.truth.robots[3].pos = {-5.0, 0};
-    few.truth.robots[3].vel = {-4.0, 0};
-    few.run_until([&] { return few.truth.robots[3].pos.x < -5.5; }, 1);
-    few.truth.robots[3].vel = {};
-    few.run_for(0.1);
-  }
+  three_crashes(few);
   EXPECT_EQ(few.match.allowed_bots(Team::Yellow), 1);
   few.truth.robots[3].pos = {-3, 0};  // out of blue's defense area
   few.run_for(9.5);

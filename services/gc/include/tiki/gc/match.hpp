@@ -134,6 +134,7 @@ class Match {
   // Stop the game; it goes on with this restart for this team at this spot.
   void stoppage(Restart r, Team team, model::Vec2 spot, double t);
   void begin_restart(double t);       // after the placement: the restart's command
+  void force_start(double t);
   void start_placement(Team team, double t);
   void check_placement(double t);
   bool teleported(Step retry, double t);
