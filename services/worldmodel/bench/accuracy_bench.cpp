@@ -1,6 +1,7 @@
 // worldmodel_bench: the world model's accuracy against the simulator's ground truth.
-// tiki-sim's world and cameras (4 cameras, 2 mm position noise) produce SSL-Vision packets; they reach
-// tiki-vision's decoder one frame (1/60 s) after capture, stamped with a Unix-like clock, and the
+// tiki-sim's world and cameras (4 cameras, 2 mm position noise) produce SSL-Vision packets; they are
+// sent one frame (1/60 s) after capture (t_sent stamped then, on a Unix-like clock) and reach
+// tiki-vision's decoder at once, and the
 // world model predicts to the moment of publishing. Compared with the truth at that moment: ball
 // position and velocity while it rolls, robot positions and velocities, and how many frames a kick
 // takes to be detected. Prints the figures next to the targets (issue: 15 mm, 0.15 m/s, 10 mm,
@@ -116,11 +117,13 @@ int main() {
       kicker->command.kick_speed = 0;
     }
 
-    // Send this frame; deliver the one sent a frame ago.
+    // Captured now; the camera's processing takes a frame, so it is sent (and stamped, as
+    // SSL-Vision stamps t_sent) a frame later and arrives at once: a sender on our clock whose
+    // latency is its own, which the vision's clock model keeps.
     Pending p{{}, kEpoch + world.time() + kFrame, world.time()};
     for (auto& w : cameras.frame(world)) {
       w.mutable_detection()->set_t_capture(kEpoch + world.time());
-      w.mutable_detection()->set_t_sent(kEpoch + world.time());
+      w.mutable_detection()->set_t_sent(kEpoch + world.time() + kFrame);
       p.bytes.push_back(w.SerializeAsString());
     }
     in_flight.push_back(std::move(p));
