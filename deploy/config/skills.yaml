@@ -13,6 +13,11 @@ kick_speed_margin: 0.7  # m/s: a kick stays this far below the rules' ball speed
 dribble_speed: 0.5  # m/s: speed with the ball at the dribbler (live)
 place_clearance: 0.12  # m: between a placed ball and the robot's front once it backed off (the rules ask 0.05) (live)
 place_backoff_speed: 0.3  # m/s: backing off a placed ball (live)
+plan_horizon: 1.5  # s: motion rolled out and checked against every robot's predicted position (live)
+plan_step: 0.05  # s: between two checks of a rolled-out way (live)
+robot_margin: 0.06  # m: kept between two robots' bodies on a planned way (live)
+speed_margin: 0.06  # s: the margin between robots grows by this times their relative speed (live)
+crash_margin: 0.5  # m/s: the closing speed on another robot at contact stays this far below the rules' crash speed (live)
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: skills  # -: instance name, unique per process (a standby needs its own)

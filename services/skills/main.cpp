@@ -31,6 +31,14 @@ int main(int argc, char** argv) {
   cfg.bind("place_clearance", s.place_clearance, "m",
            "between a placed ball and the robot's front once it backed off (the rules ask 0.05)", true);
   cfg.bind("place_backoff_speed", s.place_backoff_speed, "m/s", "backing off a placed ball", true);
+  cfg.bind("plan_horizon", s.plan_horizon, "s",
+           "motion rolled out and checked against every robot's predicted position", true);
+  cfg.bind("plan_step", s.plan_step, "s", "between two checks of a rolled-out way", true);
+  cfg.bind("robot_margin", s.robot_margin, "m", "kept between two robots' bodies on a planned way", true);
+  cfg.bind("speed_margin", s.speed_margin, "s",
+           "the margin between robots grows by this times their relative speed", true);
+  cfg.bind("crash_margin", s.crash_margin, "m/s",
+           "the closing speed on another robot at contact stays this far below the rules' crash speed", true);
   auto& physics = tiki::add_physics_param(cfg);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     const tiki::Physics phys = tiki::load_physics(physics());

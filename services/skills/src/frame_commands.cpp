@@ -33,6 +33,7 @@ tiki_msg_RobotCommand FrameCommands::safe(tiki_msg_RobotCommand c) {
 FrameCommands::Out FrameCommands::on_world(const tiki_msg_WorldState& world, double now) {
   Out out;
   const bool world_stale = now - world.t_capture > s_.world_timeout;
+  motion_.see(world, now);
   for (const auto& r : view(world.ours)) {
     if (r.id >= model::kMaxRobotsPerTeam) continue;
     PerRobot& pr = robots_[r.id];

@@ -67,6 +67,7 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
     case tiki_msg_SKILL_KICKING:
       st.drive.target = b + u * kThrough;
       st.drive.max_speed = s.kick_push_speed;
+      st.drive.at_ball = true;
       st.drive.dribbler = 1.0;
       st.drive.kick = in.kick_kind == tiki_msg_KICK_CHIP ? tiki_msg_KICK_CHIP : tiki_msg_KICK_FLAT;
       st.drive.kick_speed = speed;

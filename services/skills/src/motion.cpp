@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tiki/common/vec.hpp"
+#include "tiki/skills/crash.hpp"
 #include "tiki/skills/path.hpp"
 
 namespace tiki::skills {
@@ -31,22 +32,31 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   k.our_area = !d.keeper;
   const Vec2 pos = vec(robot.pos);
   const Vec2 target = legal_target(d.target, k);
-  const Vec2 way = next_waypoint(pos, target, k);
-  const double rest = model::distance(pos, way) + model::distance(way, target);
-
   const double top = s_.robot.max_speed;
   const double vmax = d.max_speed > 0 ? std::min(d.max_speed, top) : top;
+
+  PlanRequest req;
+  req.id = robot.id;
+  req.pos = pos;
+  req.vel = vec(robot.vel);
+  if (!std::isfinite(req.vel.x) || !std::isfinite(req.vel.y)) req.vel = last;
+  req.target = target;
+  req.vmax = vmax;
+  req.robots = !d.at_ball;
+  req.keepout = k;
+  const std::size_t slot = robot.id % model::kMaxRobotsPerTeam;
+  plans_[slot] = planner_.plan(req, obstacles_, paths_[slot]);
+  const Vec2 way = plans_[slot].way;
+  const double rest = model::distance(pos, way) + model::distance(way, target);
+
   // Fast enough to be there soon, slow enough to brake in time over the rest of the way.
-  double speed = 0;
-  if (rest > s_.position_tolerance) {
-    speed = std::min({vmax, std::sqrt(2 * s_.robot.max_brake * rest), 4.0 * rest + 0.05});
-  }
-  Vec2 want = (way - pos).unit() * speed;
+  Vec2 want = (way - pos).unit() * approach_speed(rest, vmax, s_);
   const Vec2 dv = want - last;
   const double max_dv = s_.robot.max_accel * std::clamp(dt, 0.0, 0.1);
   if (dv.norm() > max_dv && want.norm() > last.norm()) {
     want = last + dv.unit() * max_dv;  // accelerate within limits; braking is never held back
   }
+  want = crash_limit(robot.id, pos, want, vmax, obstacles_, s_);
   last = want;
 
   const double err = model::wrap_angle(d.heading - robot.orientation);

@@ -110,6 +110,7 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
     phase = tiki_msg_SKILL_ALIGNING;
   }
   st.phase = phase;
+  st.drive.at_ball = phase != tiki_msg_SKILL_GOING;
   if (phase == tiki_msg_SKILL_DRIBBLING) {
     st.drive.target = t - u * sc.reach();  // the ball's centre at t
     // Slower on the last centimetres, so the ball stops where it should.

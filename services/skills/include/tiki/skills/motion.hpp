@@ -1,6 +1,9 @@
-// From a drive goal to a velocity command: head for the next waypoint round the ball and the
-// defense areas (path.hpp), fast enough to be there soon and slow enough to brake in time over
-// the rest of the way; turn to the asked heading; all in the robot's frame. Re-planned each frame.
+// From a drive goal to a velocity command: head for the next waypoint round the robots
+// (planner.hpp), the ball and the defense areas (path.hpp), fast enough to be there soon and slow
+// enough to brake in time over the rest of the way; then hold the closing speed on every robot
+// nearby within the rules (crash.hpp); turn to the asked heading; all in the robot's frame.
+// Re-planned each frame: see() the world state first, then drive() each robot of ours in turn
+// (each plans among the paths of those planned before it this frame, and the last frame's).
 #pragma once
 
 #include <array>
@@ -8,6 +11,8 @@
 #include "tiki/idl/topics.hpp"
 #include "tiki/model/field.hpp"
 #include "tiki/model/vec2.hpp"
+#include "tiki/skills/obstacles.hpp"
+#include "tiki/skills/planner.hpp"
 #include "tiki/skills/settings.hpp"
 
 namespace tiki::skills {
@@ -19,6 +24,9 @@ struct Drive {
   double max_speed = 0;      // m/s; 0: the robot's limit
   double keep_off = 0;       // m, robot centre to ball centre on the way; 0: may touch the ball
   bool keeper = false;       // may enter our defense area
+  // On the ball (kicking, dribbling): slow, so robots beside it are not planned round (the crash
+  // limit still holds); the rules allow such contact.
+  bool at_ball = false;
   double dribbler = 0;       // 0..1
   tiki_msg_KickKind kick = tiki_msg_KICK_NONE;
   double kick_speed = 0;     // m/s, arms the kicker when > 0
@@ -26,16 +34,29 @@ struct Drive {
 
 class Motion {
  public:
-  explicit Motion(const Settings& s) : s_(s) {}
+  explicit Motion(const Settings& s) : s_(s), planner_(s) {}
+  // The robots to keep off this frame (none before the first call).
+  void see(const tiki_msg_WorldState& world, double now) { obstacles_.see(world, now, paths_); }
   tiki_msg_RobotCommand drive(const tiki_msg_RobotState& robot, const Drive& d, model::Vec2 ball,
                               const model::Field& field, double now, double dt);
   // A full stop.
   static tiki_msg_RobotCommand stop(std::uint8_t id, double now);
   // Forgets a robot's last velocity (after a stop).
-  void reset(std::uint8_t id) { last_vel_[id % model::kMaxRobotsPerTeam] = {}; }
+  void reset(std::uint8_t id) {
+    last_vel_[id % model::kMaxRobotsPerTeam] = {};
+    paths_[id % model::kMaxRobotsPerTeam].t0 = -1;
+    planner_.reset(id);
+  }
+  // The newest plan of a robot (its way, whether it is clear, how many candidates it took).
+  const PlanResult& plan(std::uint8_t id) const { return plans_[id % model::kMaxRobotsPerTeam]; }
+  const Obstacles& obstacles() const { return obstacles_; }
 
  private:
   const Settings& s_;
+  Planner planner_;
+  Obstacles obstacles_;
+  std::array<PlannedPath, model::kMaxRobotsPerTeam> paths_{};
+  std::array<PlanResult, model::kMaxRobotsPerTeam> plans_{};
   std::array<model::Vec2, model::kMaxRobotsPerTeam> last_vel_{};  // field frame, per robot
 };
 

@@ -30,6 +30,12 @@ struct Settings {
   // kPlacementRobotDistance plus a margin for the ball's and the robot's tracking
   double place_clearance = 0.12;
   double place_backoff_speed = 0.3;  // m/s backing off a placed ball (not to drag it along)
+  // Path planning among robots (planner.hpp) and the crash limit (crash.hpp).
+  double plan_horizon = 1.5;  // s of motion rolled out and checked against the robots
+  double plan_step = 0.05;    // s between the checks
+  double robot_margin = 0.06; // m kept between two robots' bodies on a planned way
+  double speed_margin = 0.06; // s: that margin grows by this times the relative speed
+  double crash_margin = 0.5;  // m/s the closing speed at contact stays below the rules' crash speed
 };
 
 static_assert(Settings{}.place_clearance > model::rules::kPlacementRobotDistance);
