@@ -46,15 +46,7 @@ inline model::Vec2 out_of_stadium(model::Vec2 p, model::Vec2 a, model::Vec2 b, d
 }
 
 // Out of rectangle r through its nearest side.
-inline model::Vec2 out_of_rect(model::Vec2 p, const model::RectT<double>& r) {
-  if (!r.contains(p)) return p;
-  const double dl = p.x - r.min.x, dr = r.max.x - p.x, db = p.y - r.min.y, dt = r.max.y - p.y;
-  const double m = std::min({dl, dr, db, dt});
-  if (m == dl) return {r.min.x - 1e-3, p.y};
-  if (m == dr) return {r.max.x + 1e-3, p.y};
-  if (m == db) return {p.x, r.min.y - 1e-3};
-  return {p.x, r.max.y + 1e-3};
-}
+inline model::Vec2 out_of_rect(model::Vec2 p, const model::RectT<double>& r) { return r.out_of(p); }
 
 // On the floor inside the field lines' surroundings, where a robot fits.
 inline model::Vec2 on_floor(model::Vec2 p, const model::Field& f) {

@@ -23,16 +23,6 @@ bool crosses(const Rect& r, Vec2 a, Vec2 b) {
   return r.clip(a, d / len, len, s0, s1) && s1 - s0 > 1e-6;
 }
 
-// The nearest point on r's boundary from p inside it (out through the nearest side).
-Vec2 out_of(const Rect& r, Vec2 p) {
-  const double dl = p.x - r.min.x, dr = r.max.x - p.x, db = p.y - r.min.y, dt = r.max.y - p.y;
-  const double m = std::min({dl, dr, db, dt});
-  if (m == dl) return {r.min.x - 1e-3, p.y};
-  if (m == dr) return {r.max.x + 1e-3, p.y};
-  if (m == db) return {p.x, r.min.y - 1e-3};
-  return {p.x, r.max.y + 1e-3};
-}
-
 Rect floor_for_centre(const Keepout& k) {
   return k.field.playing_area().grown(k.field.boundary - k.robot_radius);
 }
@@ -65,8 +55,8 @@ Rect their_area_for_centre(const Keepout& k) {
 Vec2 legal_target(Vec2 t, const Keepout& k) {
   const Rect floor = floor_for_centre(k);
   t = {std::clamp(t.x, floor.min.x, floor.max.x), std::clamp(t.y, floor.min.y, floor.max.y)};
-  if (their_area_for_centre(k).contains(t)) t = out_of(their_area_for_centre(k), t);
-  if (k.our_area && our_area_for_centre(k).contains(t)) t = out_of(our_area_for_centre(k), t);
+  if (their_area_for_centre(k).contains(t)) t = their_area_for_centre(k).out_of(t);
+  if (k.our_area && our_area_for_centre(k).contains(t)) t = our_area_for_centre(k).out_of(t);
   if (k.ball_radius > 0 && model::distance(t, k.ball) < k.ball_radius) {
     const Vec2 away = (t - k.ball).norm() > 1e-6 ? (t - k.ball).unit() : Vec2{-1, 0};
     t = k.ball + away * k.ball_radius;
@@ -77,8 +67,8 @@ Vec2 legal_target(Vec2 t, const Keepout& k) {
 Vec2 next_waypoint(Vec2 p, Vec2 t, const Keepout& k) {
   Vec2 w = t;
   const Rect theirs = their_area_for_centre(k), ours = our_area_for_centre(k);
-  if (theirs.contains(p)) return out_of(theirs, p);
-  if (k.our_area && ours.contains(p)) return out_of(ours, p);
+  if (theirs.contains(p)) return theirs.out_of(p);
+  if (k.our_area && ours.contains(p)) return ours.out_of(p);
 
   // Round the ball: head along the tangent on the target's side, past the tangent point.
   const double R = k.ball_radius;

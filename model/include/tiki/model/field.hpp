@@ -15,6 +15,17 @@ struct RectT {
     return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
   }
   TIKI_HD RectT grown(T m) const { return {{min.x - m, min.y - m}, {max.x + m, max.y + m}}; }
+  // A point inside, moved just out through the nearest side (1 mm beyond it); one outside as it is.
+  TIKI_HD Vec2T<T> out_of(Vec2T<T> p) const {
+    if (!contains(p)) return p;
+    const T dl = p.x - min.x, dr = max.x - p.x, db = p.y - min.y, dt = max.y - p.y;
+    const T m = min_of(min_of(dl, dr), min_of(db, dt));
+    const T e = T(1e-3);
+    if (m == dl) return {min.x - e, p.y};
+    if (m == dr) return {max.x + e, p.y};
+    if (m == db) return {p.x, min.y - e};
+    return {p.x, max.y + e};
+  }
   // The part [s0, s1] of the path p + dir * s, s in [0, len], inside the rectangle (slab method).
   // False when the path misses it.
   TIKI_HD bool clip(Vec2T<T> p, Vec2T<T> dir, T len, T& s0, T& s1) const {
