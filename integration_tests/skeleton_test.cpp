@@ -1,13 +1,14 @@
 // The walking skeleton, in a private network namespace: tiki-launch starts the match stack (tiki-sim,
 // tiki-gc and two teams of seven processes on DDS domains 1 and 2). What a user checks:
 //  - every process reports system/status;
-//  - once the game controller starts the game, blue's robot nearest the ball drives to within
-//    0.2 m of it, as the simulator sees it;
+//  - once the game controller starts the game, a blue robot drives to within 0.2 m of the ball,
+//    as the simulator sees it;
 //  - a process killed is noticed (its status goes not-alive) and the launcher restarts it.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -92,21 +93,20 @@ TEST(Skeleton, MatchStackWalksRestartsAndReports) {
   ASSERT_TRUE(loop.run_until(all_running, 60)) << launch.output();
   for (const auto& name : expected) EXPECT_GT(status[name].pid, 0u) << name;
 
-  // Blue's robot nearest the ball, once the scene is seen.
+  // A blue robot goes to the ball once the game starts (blue kicks off), as the simulator sees it;
+  // which one is the decider's choice (the kicker at the kickoff, then whoever is first there).
   ASSERT_TRUE(loop.run_until([&] { return truth.ball && truth.blue.size() >= 2; }, 10));
-  auto dist_to_ball = [&](int id) {
-    const auto& p = truth.blue.at(id);
-    return std::hypot(p.first - truth.ball->first, p.second - truth.ball->second);
+  auto nearest_to_ball = [&] {
+    double best = 1e9;
+    for (const auto& [id, p] : truth.blue) {
+      best = std::min(best, std::hypot(p.first - truth.ball->first, p.second - truth.ball->second));
+    }
+    return best;
   };
-  int nearest = truth.blue.begin()->first;
-  for (const auto& [id, _] : truth.blue) {
-    if (dist_to_ball(id) < dist_to_ball(nearest)) nearest = id;
-  }
-  const double start = dist_to_ball(nearest);
-  RecordProperty("start_distance_mm", static_cast<int>(start * 1000));
+  RecordProperty("start_distance_mm", static_cast<int>(nearest_to_ball() * 1000));
   const double t0 = steady_s();
-  ASSERT_TRUE(loop.run_until([&] { return dist_to_ball(nearest) < 0.2; }, 40))
-      << "robot " << nearest << " still " << dist_to_ball(nearest) << " m from the ball";
+  ASSERT_TRUE(loop.run_until([&] { return nearest_to_ball() < 0.2; }, 40))
+      << "blue's nearest robot still " << nearest_to_ball() << " m from the ball";
   RecordProperty("reach_ms", static_cast<int>((steady_s() - t0) * 1000));
 
   // Kill one process: it is noticed (its status instance goes not-alive) and comes back.
