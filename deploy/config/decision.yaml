@@ -6,7 +6,8 @@ play_without_referee: false  # -: before any referee packet: play (true) or keep
 shot_open_angle: 0.06  # rad: shoot only when the safe part of the goal is this wide
 shot_margin: 0.05  # s: ... and the ball beats every opponent to the goal line by this
 fallback_shot_rays: 16  # -: rays of the decider's own shot search when shot/map is stale
-pass_min_score: -3  # -: a pass must score at least this
+pass_min_score: 0  # -: a pass must score at least this
+pass_min_distance: 1  # m: a shorter pass is no pass (its receiver is at the ball)
 pass_min_margin: 0.15  # s: a pass's receiver must beat the first opponent by this
 chip_margin: 0.2  # -: a chip is taken only when it outscores the best flat pass by this
 receive_buffer: 0.3  # s: the receiver should be in place this long before the ball

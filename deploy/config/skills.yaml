@@ -6,10 +6,10 @@ intent_timeout: 0.5  # s: an intent older than this is not followed: the robot s
 world_timeout: 0.25  # s: a world state captured longer ago than this stops every robot
 stop_distance: 0.5  # m: the rules' distance to the ball when an intent keeps off it without a radius
 defense_margin: 0.2  # m: kept between a robot's body and their defense area (the rules')
-kick_approach: 0.2  # m: behind the ball, where a kick lines up (live)
+kick_approach: 0.12  # m: behind the ball, where a kick lines up (live)
 align_tolerance: 0.02  # rad: heading error on the kick line at which the kicker arms (live)
-kick_push_speed: 0.5  # m/s: speed onto the ball while the kicker is armed (live)
-kick_speed_margin: 0.7  # m/s: a kick stays this far below the rules' ball speed limit (the robot's own speed adds to it)
+kick_push_speed: 0.8  # m/s: speed onto the ball while the kicker is armed (live)
+kick_speed_margin: 0.9  # m/s: a kick stays this far below the rules' ball speed limit (the robot's own speed adds to it)
 dribble_speed: 0.5  # m/s: speed with the ball at the dribbler (live)
 place_clearance: 0.12  # m: between a placed ball and the robot's front once it backed off (the rules ask 0.05) (live)
 place_backoff_speed: 0.3  # m/s: backing off a placed ball (live)

@@ -40,3 +40,24 @@ TEST(Field, PathsThroughRectangles) {
   EXPECT_FALSE(f.segment_enters_goal({5, 2}, {6.5, 2.5}, true));
   EXPECT_FALSE(f.segment_enters_goal({5, 0}, {5.9, 0}, true));
 }
+
+TEST(Field, LeavingADefenseAreaIntoTheField) {
+  const Field f;
+  // A keeper whose team changed halves stands just inside the goal line of their area: it leaves
+  // into the field (over the touch-side edge here, the nearest one facing the field), not behind
+  // the goal.
+  const auto theirs = f.their_defense_area().grown(0.1);
+  const Vec2 out = f.out_of_defense_area(theirs, {5.9, -0.5});
+  EXPECT_LT(out.x, 6.0);
+  EXPECT_FALSE(theirs.contains(out));
+  EXPECT_NEAR(out.y, theirs.min.y - 1e-3, 1e-9);
+  // Near the field-facing side it leaves through that side; from behind the goal line, sideways.
+  EXPECT_NEAR(f.out_of_defense_area(theirs, {4.3, 0.2}).x, theirs.min.x - 1e-3, 1e-9);
+  EXPECT_FALSE(theirs.contains(f.out_of_defense_area(theirs, {6.05, 0.0})));
+  const auto ours = f.our_defense_area();
+  const Vec2 back = f.out_of_defense_area(ours, {-5.95, 0.3});
+  EXPECT_GT(back.x, -6.0);
+  EXPECT_NEAR(back.y, ours.max.y + 1e-3, 1e-9);
+  // Outside: as it is.
+  EXPECT_EQ(f.out_of_defense_area(ours, {0.0, 0.0}).x, 0.0);
+}

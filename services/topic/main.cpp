@@ -233,6 +233,9 @@ int main(int argc, char** argv) {
   o.dds_config = &cfg.add("dds_config", dds::default_config_path(), "path",
                           "Cyclone DDS configuration (the default stays on loopback)");
   auto& log_level = cfg.add("log_level", "warn", "-", "trace, debug, info, warn or error (on stderr)");
+  // The launcher names every process of a stack (a stack may echo a topic into its log).
+  cfg.add("instance", cfg.name(), "-", "instance name in a stack (the launcher's process name)");
+  cfg.per_process("instance");
   o.count = &cfg.add("count", 0, "-", "echo: exit after this many samples; hz: after this many reports; 0: never");
   o.json = &cfg.add("json", false, "-", "echo: one compact JSON object per line; list: a JSON array");
   o.window = &cfg.add("window", 10.0, "s", "hz: the rate is measured over this much of the past");

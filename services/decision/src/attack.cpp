@@ -47,15 +47,15 @@ tiki_msg_RobotIntent kick_at(const Ctx& c, const Robot& r, Vec2 target, tiki_msg
 }
 
 // The held pass still stands: its receiver is on the field, is not the robot at the ball, and a
-// fresh pass map still has a pass to it along nearly the same lane (taken as the new held pass).
-bool still_valid(Ctx& c, const Robot& attacker) {
+// fresh pass map still has a pass to it along nearly the same lane. The held pass itself stays as
+// it was chosen: a kick line and a receive point that moved every frame would never be lined up.
+bool still_valid(const Ctx& c, const Robot& attacker) {
   const Cand& h = *c.st.held;
   if (c.player(h.receiver_id) == nullptr || h.receiver_id == attacker.id) return false;
   if (c.st.pass == nullptr) return false;  // nothing says the lane is open
-  for (const Cand& p : c.st.pass->feasible) {  // best first
+  for (const Cand& p : c.st.pass->feasible) {
     if (p.receiver_id == h.receiver_id && p.kind == h.kind &&
         std::fabs(model::wrap_angle(p.direction - h.direction)) < c.t.lane_tolerance) {
-      c.st.held = p;
       return true;
     }
   }
@@ -104,6 +104,7 @@ std::optional<Cand> best_pass(const Ctx& c, int passer) {
   std::optional<Cand> flat, chip;
   auto take = [&](const Cand& p) {
     if (p.receiver_id == passer || c.player(p.receiver_id) == nullptr) return;
+    if (model::distance(vec(p.receive_point), c.ball) < c.t.pass_min_distance) return;
     if (!std::isfinite(p.receive_point.x) || !std::isfinite(p.receive_point.y) || !std::isfinite(p.score) ||
         !std::isfinite(p.margin) || !std::isfinite(p.kick_speed) || !std::isfinite(p.direction)) {
       return;  // no search sends these: the guard would stop the robots anyway
@@ -224,7 +225,7 @@ void attack(Ctx& c, const Robot& attacker, Intents& out, Debug& dbg) {
   const Vec2 toward = cand ? vec(cand->receive_point) : field.their_goal();
   const Vec2 d = toward - st.keep_from;
   Vec2 target = st.keep_from + (d.norm() > 1e-6 ? d.unit() : Vec2{1, 0}) * c.t.dribble_distance;
-  target = on_floor(out_of_rect(target, field.their_defense_area().grown(rules::kDefenseAreaMargin + 0.15)), field);
+  target = on_floor(field.out_of_defense_area(field.their_defense_area().grown(rules::kDefenseAreaMargin + 0.15), target), field);
   tiki_msg_RobotIntent in = c.f.intent(attacker, tiki_msg_INTENT_DRIBBLE_TO);
   in.target = msg(target);
   out.push_back(in);

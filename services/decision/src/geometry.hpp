@@ -45,9 +45,6 @@ inline model::Vec2 out_of_stadium(model::Vec2 p, model::Vec2 a, model::Vec2 b, d
   return q + away * r;
 }
 
-// Out of rectangle r through its nearest side.
-inline model::Vec2 out_of_rect(model::Vec2 p, const model::RectT<double>& r) { return r.out_of(p); }
-
 // On the floor inside the field lines' surroundings, where a robot fits.
 inline model::Vec2 on_floor(model::Vec2 p, const model::Field& f) {
   const auto a = f.playing_area().grown(std::max(0.0, f.boundary - kRobotRadius - 0.05));

@@ -85,8 +85,8 @@ void guard(const Frame& f, Intents& intents, int special) {
         t = out_of_stadium(pos, b, f.game.target, lane_clear);  // inside the lane: out sideways first
       }
       for (int round = 0; round < kRounds; ++round) {
-        if (!keeper) t = out_of_rect(t, our_area);
-        t = out_of_rect(t, their_area);
+        if (!keeper) t = field.out_of_defense_area(our_area, t);
+        t = field.out_of_defense_area(their_area, t);
         if (kickoff && !free) {
           t.x = std::min(t.x, -(kRobotRadius + kMargin));
           t = out_of_circle(t, {0, 0}, kCentreCircleRadius + kRobotRadius + kMargin);

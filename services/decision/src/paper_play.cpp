@@ -247,6 +247,7 @@ std::function<Decider(Settings)> declare_paper(Config& cfg) {
   cfg.bind("shot_margin", t->shot_margin, "s", "... and the ball beats every opponent to the goal line by this");
   cfg.bind("fallback_shot_rays", t->fallback_shot_rays, "-", "rays of the decider's own shot search when shot/map is stale");
   cfg.bind("pass_min_score", t->pass_min_score, "-", "a pass must score at least this");
+  cfg.bind("pass_min_distance", t->pass_min_distance, "m", "a shorter pass is no pass (its receiver is at the ball)");
   cfg.bind("pass_min_margin", t->pass_min_margin, "s", "a pass's receiver must beat the first opponent by this");
   cfg.bind("chip_margin", t->chip_margin, "-", "a chip is taken only when it outscores the best flat pass by this");
   cfg.bind("receive_buffer", t->receive_buffer, "s", "the receiver should be in place this long before the ball");

@@ -126,7 +126,7 @@ TEST(Attack, ABlockedLaneGetsAChipWhenItScoresHigherByTheMargin) {
   Rig r(kBall, {{-0.25, 0.0}, {2.5, -2.0}, {3.0, 2.0}}, kWall);
   r.rays(-1.0);
   // The flat lane to 3 is blocked (the flat pass found goes to a worse spot); the chip clears it.
-  r.passes({cand(tiki_msg_KICK_FLAT, 2, {2.5, -2.0}, -0.5), cand(tiki_msg_KICK_CHIP, 3, {3.0, 2.0}, 0.0)});
+  r.passes({cand(tiki_msg_KICK_FLAT, 2, {2.5, -2.0}, 0.1), cand(tiki_msg_KICK_CHIP, 3, {3.0, 2.0}, 0.6)});
   auto v = r.decide();
   ASSERT_EQ(of(v, 1).kind, tiki_msg_INTENT_KICK);
   EXPECT_EQ(of(v, 1).kick_kind, tiki_msg_KICK_CHIP);
@@ -134,7 +134,7 @@ TEST(Attack, ABlockedLaneGetsAChipWhenItScoresHigherByTheMargin) {
   // A chip only slightly better than the flat pass: the flat one.
   Rig r2(kBall, {{-0.25, 0.0}, {2.5, -2.0}, {3.0, 2.0}}, kWall);
   r2.rays(-1.0);
-  r2.passes({cand(tiki_msg_KICK_FLAT, 2, {2.5, -2.0}, -0.1), cand(tiki_msg_KICK_CHIP, 3, {3.0, 2.0}, 0.0)});
+  r2.passes({cand(tiki_msg_KICK_FLAT, 2, {2.5, -2.0}, 0.5), cand(tiki_msg_KICK_CHIP, 3, {3.0, 2.0}, 0.6)});
   v = r2.decide();
   EXPECT_EQ(of(v, 1).kick_kind, tiki_msg_KICK_FLAT);
   EXPECT_EQ(of(v, 2).kind, tiki_msg_INTENT_RECEIVE);
@@ -194,6 +194,31 @@ TEST(Attack, APassIsHeldUntilInvalidForSeveralFrames) {
   }
   const auto v = r.decide();
   EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_RECEIVE) << "dropped, the new best taken";
+}
+
+TEST(Attack, ATeammateNextToTheBallGetsNoPass) {
+  Rig r(kBall, {{-0.25, 0.0}, {0.5, 0.3}, {2.5, -2.0}}, kWall);
+  r.rays(-1.0);
+  r.passes({cand(tiki_msg_KICK_FLAT, 2, {0.5, 0.3}, 0.9), cand(tiki_msg_KICK_FLAT, 3, {2.5, -2.0}, 0.4)});
+  const auto v = r.decide();
+  ASSERT_EQ(of(v, 1).kind, tiki_msg_INTENT_KICK);
+  EXPECT_NEAR(target(of(v, 1)).x, 2.5, 1e-9) << "the pass of 0.6 m is left out";
+  EXPECT_EQ(of(v, 3).kind, tiki_msg_INTENT_RECEIVE);
+}
+
+TEST(Attack, TheHeldPassKeepsItsLineWhileTheMapMovesItsPoint) {
+  Rig r(kBall, {{-0.25, 0.0}, {2.5, -2.0}, {-2.0, 2.0}}, kWall);
+  r.rays(-1.0);
+  r.passes({cand(tiki_msg_KICK_FLAT, 2, {2.5, -2.0}, 0.5)});
+  r.decide();
+  // The next maps put the same receiver's best point a little elsewhere, on nearly the same lane.
+  for (const Vec2 at : {Vec2{2.6, -1.9}, Vec2{2.4, -2.1}, Vec2{2.7, -2.0}}) {
+    r.passes({cand(tiki_msg_KICK_FLAT, 2, at, 0.7)});
+    const auto v = r.decide();
+    EXPECT_NEAR(target(of(v, 1)).x, 2.5, 1e-9);
+    EXPECT_NEAR(target(of(v, 1)).y, -2.0, 1e-9);
+    EXPECT_NEAR(target(of(v, 2)).x, 2.5, 1e-9) << "the receiver runs to the point it was given";
+  }
 }
 
 TEST(Attack, TheReceiverRedirectsAtTheGoalWhenTheTurnAllows) {

@@ -1,6 +1,7 @@
 // KICK: round the ball to a point behind it on the line ball -> target without touching it
-// (GOING), line up there (ALIGNING, holding until kick_not_before), move onto the ball with the
-// kicker armed and the dribbler on (KICKING); KICKED once the ball runs away along the line.
+// (GOING), line up there or on the line on the way in (ALIGNING, holding until kick_not_before),
+// move onto the ball with the kicker armed and the dribbler on (KICKING); KICKED once the ball
+// runs away along the line.
 // When it has stopped again, the same intent starts over.
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,8 @@ constexpr double kBehindThere = 0.05;  // m from the point behind the ball: line
 constexpr double kLostLine = 0.15;     // m from it while aligning: start over
 constexpr double kThrough = 0.1;       // m past the ball the kick drives towards
 constexpr double kBallAtRest = 0.3;    // m/s: a kicked ball slower than this has stopped
+constexpr double kRunUp = 0.3;         // m behind the point behind the ball: on the line there,
+                                       // the robot lines up on its way in, without stopping
 }  // namespace
 
 Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase) {
@@ -49,11 +52,13 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
     }
     st.phase = tiki_msg_SKILL_GOING;
   }
-  if (st.phase == tiki_msg_SKILL_GOING && model::distance(p, behind) < kBehindThere) {
+  const bool on_line = std::fabs(off) < s.line_tolerance && along < -sc.reach() &&
+                       along > -(sc.reach() + s.kick_approach + kRunUp);
+  if (st.phase == tiki_msg_SKILL_GOING && (model::distance(p, behind) < kBehindThere || on_line)) {
     st.phase = tiki_msg_SKILL_ALIGNING;
   }
   if (st.phase == tiki_msg_SKILL_ALIGNING) {
-    if (model::distance(p, behind) > kLostLine) {
+    if (model::distance(p, behind) > kLostLine && !on_line) {
       st.phase = tiki_msg_SKILL_GOING;
     } else if (herr < s.align_tolerance && std::fabs(off) < s.line_tolerance &&
                sc.now >= in.kick_not_before) {

@@ -55,8 +55,8 @@ Rect their_area_for_centre(const Keepout& k) {
 Vec2 legal_target(Vec2 t, const Keepout& k) {
   const Rect floor = floor_for_centre(k);
   t = {std::clamp(t.x, floor.min.x, floor.max.x), std::clamp(t.y, floor.min.y, floor.max.y)};
-  if (their_area_for_centre(k).contains(t)) t = their_area_for_centre(k).out_of(t);
-  if (k.our_area && our_area_for_centre(k).contains(t)) t = our_area_for_centre(k).out_of(t);
+  t = k.field.out_of_defense_area(their_area_for_centre(k), t);
+  if (k.our_area) t = k.field.out_of_defense_area(our_area_for_centre(k), t);
   if (k.ball_radius > 0 && model::distance(t, k.ball) < k.ball_radius) {
     const Vec2 away = (t - k.ball).norm() > 1e-6 ? (t - k.ball).unit() : Vec2{-1, 0};
     t = k.ball + away * k.ball_radius;
@@ -67,8 +67,8 @@ Vec2 legal_target(Vec2 t, const Keepout& k) {
 Vec2 next_waypoint(Vec2 p, Vec2 t, const Keepout& k) {
   Vec2 w = t;
   const Rect theirs = their_area_for_centre(k), ours = our_area_for_centre(k);
-  if (theirs.contains(p)) return theirs.out_of(p);
-  if (k.our_area && ours.contains(p)) return ours.out_of(p);
+  if (theirs.contains(p)) return k.field.out_of_defense_area(theirs, p);
+  if (k.our_area && ours.contains(p)) return k.field.out_of_defense_area(ours, p);
 
   // Round the ball: head along the tangent on the target's side, past the tangent point.
   const double R = k.ball_radius;

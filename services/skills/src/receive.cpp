@@ -1,5 +1,7 @@
 // RECEIVE: be at the point, facing the ball, dribbler on (RECEIVING); RECEIVED once the ball is
-// at the front and no longer runs from the robot. A redirect receives too, for now (said so).
+// at the front and no longer runs from the robot. Once the ball rolls towards the point, the
+// robot meets it on its line (the point of the line nearest the one asked): a pass a little off
+// still reaches the dribbler. A redirect receives too, for now (said so).
 #include <cmath>
 
 #include "tiki/skills/skill.hpp"
@@ -10,11 +12,17 @@ namespace {
 constexpr double kThere = 0.03;      // m from the receive point: in place
 constexpr double kAtFront = 0.03;    // m beyond reach: the ball touches the dribbler
 constexpr double kCaught = 1.0;      // m/s: ball speed relative to the robot when it counts as caught
+constexpr double kRolling = 0.5;     // m/s: a ball this fast towards the point is on its way
 }  // namespace
 
 Step receive(const tiki_msg_RobotIntent& in, const Scene& sc) {
   Step st;
-  const model::Vec2 t{in.target.x, in.target.y};
+  model::Vec2 t{in.target.x, in.target.y};
+  const model::Vec2 bv = sc.ball_vel();
+  if (bv.norm() > kRolling && bv.dot(t - sc.ball()) > 0) {
+    const model::Vec2 u = bv.unit();
+    t = sc.ball() + u * u.dot(t - sc.ball());
+  }
   const model::Vec2 to_ball = sc.ball() - sc.pos();
   st.drive.target = t;
   st.drive.heading = to_ball.norm() > 1e-3 ? to_ball.angle() : sc.robot.orientation;

@@ -50,8 +50,10 @@ Step intercept(const Scene& sc) {
   model::SbipLimitsT<double> lim;
   lim.field = sc.field;
   const auto hit = model::sbip(ball, sc.s.ball, r, lim);
-  return to_point(hit.found ? hit.point : ball.stop_point(), sc,
-                  "intercept: goes to the SBIP point, no catch yet");
+  Step st = to_point(hit.found ? hit.point : ball.stop_point(), sc,
+                     "intercept: goes to the SBIP point, dribbler on to hold what it meets");
+  st.drive.dribbler = 1.0;
+  return st;
 }
 
 // Take the ball to t: behind it (seen from t), onto it with the dribbler, then slowly to t.

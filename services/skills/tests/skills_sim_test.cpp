@@ -45,6 +45,7 @@ struct KickResult {
   bool touched_early = false;
   bool kicked_state = false;
   double speed = 0;
+  double kicked_after = -1;  // s of simulated time from the intent to the kick
 };
 KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8.0) {
   SimLoop loop;
@@ -62,7 +63,10 @@ KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8
     }
   }, [&](const sim::World& w) {
     if (w.kicks() == 0 && w.ball().pos.norm() > 1e-3) res.touched_early = true;
-    if (w.kicks() > 0 && kicked_at == 0) kicked_at = w.steps();
+    if (w.kicks() > 0 && kicked_at == 0) {
+      kicked_at = w.steps();
+      res.kicked_after = w.time();
+    }
     if (kicked_at > 0 && w.steps() == kicked_at + 2) {
       res.off_line = std::fabs(model::wrap_angle(w.ball().vel.angle() - target.angle()));
       res.speed = w.ball().vel.norm();
@@ -140,6 +144,10 @@ TEST(SkillsSim, FlatKickFromOneMetreBehindLeavesOnItsLine) {
   EXPECT_FALSE(k.touched_early);
   EXPECT_TRUE(k.kicked_state) << "skills/state says KICKED";
   EXPECT_NEAR(k.speed, 4.0, 0.1);
+  // A pass that takes long to leave is read by the opponents: lined up on the way in and kicked
+  // within 1.2 s of simulated time (stopping behind the ball first took 1.4 s).
+  EXPECT_GT(k.kicked_after, 0.0);
+  EXPECT_LT(k.kicked_after, 1.2) << k.kicked_after;
 }
 
 TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
@@ -220,4 +228,23 @@ TEST(SkillsSim, KeeperGoesToItsGoalLine) {
     f.set_intent(intent(0, tiki_msg_INTENT_GO_TO, spot.x, spot.y, now));
   });
   EXPECT_LT(model::distance(loop.world().robots().front().pos, spot), 0.03);
+}
+
+TEST(SkillsSim, KeeperLeftInTheirAreaWhenTheHalvesSwitchComesHome) {
+  // At half time the teams change sides: the keeper starts the second half deep in what is now
+  // their defense area, a few centimetres from its goal line. It leaves into the field (never
+  // behind their goal, where the nearest way out used to trap it) and reaches our area.
+  SimLoop loop;
+  const model::Field field = loop.world().config().field;
+  loop.world().add_robot(sim::Team::Blue, 0, {field.half_length() - 0.1, -0.5}, 3.1);
+  place_ball(loop.world(), {0.0, 0.0});
+  double deepest = -1e9;
+  loop.run(10.0, [&](skills::FrameCommands& f, double now) {
+    f.set_intent(intent(0, tiki_msg_INTENT_KEEP_GOAL, 0, 0, now));
+  }, [&](const sim::World& w) {
+    deepest = std::max(deepest, w.robots().front().pos.x);
+    return !field.our_defense_area().contains(w.robots().front().pos);
+  });
+  EXPECT_LT(deepest, field.half_length()) << "never behind their goal line";
+  EXPECT_TRUE(field.our_defense_area().contains(loop.world().robots().front().pos));
 }

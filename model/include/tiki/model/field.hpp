@@ -87,6 +87,15 @@ struct FieldT {
     return {x, y};
   }
 
+  // A point inside a defense area (as the caller grew it), moved out into the field: through the
+  // nearest side that faces the field, never over the goal line (a robot there would be trapped
+  // behind the goal). One outside, as it is.
+  TIKI_HD Vec2T<T> out_of_defense_area(RectT<T> area, Vec2T<T> p) const {
+    if (area.min.x + area.max.x > T(0)) area.max.x += length;  // their area: the goal line at +x
+    else area.min.x -= length;
+    return area.out_of(p);
+  }
+
   TIKI_HD bool inside(Vec2T<T> p) const { return playing_area().contains(p); }
   TIKI_HD bool in_defense_area(Vec2T<T> p, T margin = T(0)) const {
     return our_defense_area().grown(margin).contains(p) ||

@@ -23,7 +23,9 @@ struct Tactics {
   double shot_open_angle = 0.06;   // rad: shoot only when the safe run of the goal is this wide
   double shot_margin = 0.05;       // s: ... and the ball beats every opponent to the line by this
   int fallback_shot_rays = 16;     // rays of the decider's own shot search when shot/map is stale
-  double pass_min_score = -3.0;    // a pass must score at least this
+  double pass_min_score = 0.0;     // a pass must score at least this (a pass back towards our
+                                   // goal scores below 0 in the match's scenes)
+  double pass_min_distance = 1.0;  // m: a shorter pass is no pass (the receiver is at the ball)
   double pass_min_margin = 0.15;   // s: ... and its receiver beat the first opponent by this
   double chip_margin = 0.2;        // a chip is taken only when it outscores the best flat by this
   double receive_buffer = 0.3;     // s the receiver should be in place before the ball

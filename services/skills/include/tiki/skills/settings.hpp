@@ -12,19 +12,19 @@ struct Settings {
   model::RobotParams robot;  // ours, from the physics file only (limits, radius, chip elevation)
   model::BallParams ball;    // radius, max_speed (the rules' kick limit)
   double max_angular = 6.0;          // rad/s turn rate limit
-  double angle_gain = 4.0;           // 1/s heading feedback
+  double angle_gain = 8.0;           // 1/s heading feedback (a kick lines up in about 0.4 s)
   double position_tolerance = 0.01;  // m: closer than this counts as there
   double intent_timeout = 0.5;       // s: an older intent is not followed (stop)
   double world_timeout = 0.25;       // s: an older world state (capture time) stops every robot
   double stop_distance = model::rules::kStopBallDistance;  // m from the ball when keeping off it
   double keep_off_margin = 0.05;     // m planned beyond a keep-off radius (tracking error)
   double defense_margin = model::rules::kDefenseAreaMargin;  // m kept from their defense area
-  double kick_approach = 0.2;        // m behind the ball where a kick lines up
+  double kick_approach = 0.12;       // m behind the ball where a kick lines up
   double align_tolerance = 0.02;     // rad: heading error at which the kicker arms
   double line_tolerance = 0.015;     // m off the kick line at which the kicker arms
-  double kick_push_speed = 0.5;      // m/s onto the ball while the kicker is armed
-  double kick_speed_margin = 0.7;    // m/s a kick stays below the rules' limit (the robot's own
-                                     // speed onto the ball adds to it)
+  double kick_push_speed = 0.8;      // m/s onto the ball while the kicker is armed
+  double kick_speed_margin = 0.9;    // m/s a kick stays below the rules' limit (the robot's own
+                                     // speed onto the ball adds to it on a real field)
   double dribble_speed = 0.5;        // m/s with the ball at the dribbler
   // m between the placed ball and the robot's front after a placement: the rules'
   // kPlacementRobotDistance plus a margin for the ball's and the robot's tracking
@@ -39,5 +39,6 @@ struct Settings {
 };
 
 static_assert(Settings{}.place_clearance > model::rules::kPlacementRobotDistance);
+static_assert(Settings{}.kick_speed_margin > Settings{}.kick_push_speed);
 
 }  // namespace tiki::skills
