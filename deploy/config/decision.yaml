@@ -14,7 +14,7 @@ receive_buffer: 0.3  # s: the receiver should be in place this long before the b
 pass_min_speed: 1.5  # m/s: the passing power never kicks softer
 hold_invalid_frames: 6  # -: world states a held pass may look invalid before it is dropped
 lane_tolerance: 0.2  # rad: the pass map still holds the held pass's lane within this
-redirect_max_angle: 1.1  # rad: the receiver redirects at the goal in one touch when the turn is smaller
+redirect_max_angle: 1.1  # rad: the receiver redirects at the goal in one touch when the refraction angle (ball's origin to target, at the receiver) is smaller
 dribble_distance: 0.7  # m: how far a kept ball is taken (the rules allow 1 m)
 keep_max_s: 1.5  # s: keeping the ball this long at the feet: the best kick there is
 role_hysteresis: 0.4  # s: a role's holder keeps it unless another arrives this much sooner

@@ -20,6 +20,8 @@ namespace {
 
 constexpr double kAtBall = 0.35;  // m from the ball: the attacker has it at its feet
 constexpr double kShotSpeed = rules::kMaxBallSpeed - 0.5;  // m/s the decider's own search judges
+constexpr double kAimHold = 0.15;  // m along the goal line the safe target may move before the aim follows
+constexpr double kOpenHold = 0.5;  // of shot_open_angle: a shot under way goes on while this much stays open
 
 gpu_search::ShotInput shot_input(const Ctx& c) {
   gpu_search::ShotInput in;
@@ -124,7 +126,7 @@ bool pass_good(const Ctx& c, const Cand& p) {
 }
 
 double refraction(Vec2 from, Vec2 at, Vec2 to) {
-  const Vec2 a = at - from, b = to - at;
+  const Vec2 a = from - at, b = to - at;
   if (a.norm() < 1e-6 || b.norm() < 1e-6) return 0;
   return std::acos(std::clamp(a.unit().dot(b.unit()), -1.0, 1.0));
 }
@@ -134,7 +136,8 @@ tiki_msg_RobotIntent receive(const Ctx& c, const Robot& r, const Cand& p, double
   const Vec2 at = vec(p.receive_point);
   in.target = p.receive_point;
   in.ball_arrival_time = ball_arrival;
-  // One touch at the goal when the turn is small enough: the goal's half away from their keeper.
+  // One touch at the goal when the ball comes from near enough the goal's side for the front to
+  // meet it (the kicker sends it along the heading): the goal's half away from their keeper.
   const Vec2 from = c.st.in_flight ? at - c.ball_vel : c.ball;
   const model::Field& field = c.f.s.field;
   double keeper_y = 0, nearest = 1e9;
@@ -167,11 +170,17 @@ void attack(Ctx& c, const Robot& attacker, Intents& out, Debug& dbg) {
       st.held_invalid = 0;
     }
   }
+  // Shooting: the aim is held while it stays near the safe target (a kick lines up on a fixed
+  // line), and the shot goes on while part of the open angle stays.
   const PaperPlay::Shot& shot = st.shot;
-  if (shot.ok) {
+  const bool shooting = shot.ok || (st.aim && shot.found && shot.margin >= c.t.shot_margin &&
+                                    shot.open_angle >= kOpenHold * c.t.shot_open_angle);
+  if (!shooting) st.aim.reset();
+  if (shooting) {
+    if (!st.aim || model::distance(*st.aim, shot.target) > kAimHold) st.aim = shot.target;
     st.held.reset();
     st.keeping = false;
-    out.push_back(kick_at(c, attacker, shot.target, tiki_msg_KICK_FLAT, 0));
+    out.push_back(kick_at(c, attacker, *st.aim, tiki_msg_KICK_FLAT, 0));
     dbg.choice = tiki_msg_CHOICE_SHOOT;
     dbg.reason = fmt("shoot: open %.2f rad, margin %.2f s", shot.open_angle, shot.margin);
     return;

@@ -50,7 +50,9 @@ PaperPlay::Shot judge_shot(const Ctx& c);
 // margin); passer's passes to itself left out.
 std::optional<Cand> best_pass(const Ctx& c, int passer);
 bool pass_good(const Ctx& c, const Cand& p);
-// The turn (rad) a receiver at `at` gives a ball coming from `from` to send it to `to`.
+// The paper's refraction angle (rad): at `at`, between where the ball comes from (`from`) and
+// where it is sent (`to`), as the pass search scores it. 0: sent straight back the way it came;
+// a robot kicks only with its front, so only a small angle can be redirected in one touch.
 double refraction(Vec2 from, Vec2 at, Vec2 to);
 // The attacker's intent on a ball it can play, the receiver's when it passes (written into out),
 // the choice recorded in the debug account.

@@ -254,7 +254,7 @@ std::function<Decider(Settings)> declare_paper(Config& cfg) {
   cfg.bind("pass_min_speed", t->pass_min_speed, "m/s", "the passing power never kicks softer");
   cfg.bind("hold_invalid_frames", t->hold_invalid_frames, "-", "world states a held pass may look invalid before it is dropped");
   cfg.bind("lane_tolerance", t->lane_tolerance, "rad", "the pass map still holds the held pass's lane within this");
-  cfg.bind("redirect_max_angle", t->redirect_max_angle, "rad", "the receiver redirects at the goal in one touch when the turn is smaller");
+  cfg.bind("redirect_max_angle", t->redirect_max_angle, "rad", "the receiver redirects at the goal in one touch when the refraction angle (ball's origin to target, at the receiver) is smaller");
   cfg.bind("dribble_distance", t->dribble_distance, "m", "how far a kept ball is taken (the rules allow 1 m)");
   cfg.bind("keep_max_s", t->keep_max_s, "s", "keeping the ball this long at the feet: the best kick there is");
   cfg.bind("role_hysteresis", t->role_hysteresis, "s", "a role's holder keeps it unless another arrives this much sooner");

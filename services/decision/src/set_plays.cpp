@@ -22,6 +22,7 @@ constexpr double kKickerKeepOff = 0.15;    // m, ball centre to the waiting kick
 constexpr double kRowSpacing = 0.4;        // m between robots lined up behind a penalty's ball
 constexpr double kBallAtRest = 0.1;        // m/s
 constexpr double kInsidePost = 0.15;       // m inside a post where a penalty is aimed
+constexpr double kGlanceTurn = 0.785;      // rad the wall turns from facing the ball at most
 
 tiki_msg_RobotIntent go_to(const Frame& f, const Robot& r, Vec2 p) {
   tiki_msg_RobotIntent in = f.intent(r, tiki_msg_INTENT_GO_TO);
@@ -46,6 +47,17 @@ tiki_msg_RobotIntent wait_behind(const Frame& f, const Robot& r, Vec2 at) {
   in.avoid_ball = true;
   in.keep_off_radius = kKickerKeepOff;
   return in;
+}
+
+// The wall's heading: towards the ball, turned towards the field's middle (by at most 45 degrees),
+// so that a free kick at it glances off its front into the field instead of straight back over
+// the line the ball was placed at (a corner's free kick, deflected out, gives them another).
+double glancing_heading(Vec2 at, Vec2 ball) {
+  const Vec2 e = (ball - at).norm() > 1e-6 ? (ball - at).unit() : Vec2{1, 0};
+  const Vec2 c = at.norm() > 1e-6 ? (-at).unit() : e;
+  const Vec2 n = (c + e).norm() > 1e-6 ? c + e : e;  // the front's normal reflecting e's ball into c
+  const double turn = std::clamp(model::wrap_angle(n.angle() - e.angle()), -kGlanceTurn, kGlanceTurn);
+  return e.angle() + turn;
 }
 
 // Spots to robots: each spot in turn takes the nearest robot still free.
@@ -174,7 +186,12 @@ Intents set_play(const Frame& f, const Play& play, GameTracker& tracker, int& pl
       const Vec2 wall = b + (field.our_goal() - b).unit() * kBallClear;
       const Robot* w = f.nearest(wall);
       take(w);
-      if (w != nullptr) out.push_back(go_to(f, *w, wall));
+      if (w != nullptr) {
+        tiki_msg_RobotIntent in = go_to(f, *w, wall);
+        in.face_target = true;
+        in.target_orientation = glancing_heading(wall, b);
+        out.push_back(in);
+      }
       formation();
       break;
     }

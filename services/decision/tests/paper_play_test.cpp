@@ -159,6 +159,27 @@ TEST(Attack, AnOpenGoalGetsAShot) {
   EXPECT_TRUE(r2.d.debug().shot_map_fresh);
 }
 
+TEST(Attack, AShotsAimIsHeldWhileTheGoalStaysOpen) {
+  // Their keeper shuffles: the safe target moves a ray (0.12 m) either way, the aim does not (the
+  // kicker lines up on one line).
+  Rig r({3.5, 0.3}, {{3.25, 0.3}, {0.0, 2.0}}, {{5.9, 0.30}, {0.0, 3.5}});
+  Vec2 first;
+  std::vector<double> searched;
+  for (const double keeper_y : {0.30, 0.50, 0.25}) {
+    r.sc.world->theirs._buffer[0].pos.y = keeper_y;
+    const auto v = r.decide();
+    const auto& k = of(v, 1);
+    ASSERT_EQ(k.kind, tiki_msg_INTENT_KICK);
+    ASSERT_EQ(r.d.debug().choice, tiki_msg_CHOICE_SHOOT);
+    if (searched.empty()) first = target(k);
+    searched.push_back(r.d.debug().shot_target.y);
+    EXPECT_NEAR(target(k).x, first.x, 1e-9);
+    EXPECT_NEAR(target(k).y, first.y, 1e-9);
+  }
+  EXPECT_NE(searched[0], searched[1]) << "the search's target did move";
+  EXPECT_NE(searched[0], searched[2]);
+}
+
 TEST(Attack, AWellCoveredGoalGetsNoShot) {
   Rig r({1.0, 0.0}, {{0.75, 0.0}, {-1.0, 2.0}}, kWall);
   auto v = r.decide();  // the decider's own search
@@ -221,22 +242,26 @@ TEST(Attack, TheHeldPassKeepsItsLineWhileTheMapMovesItsPoint) {
   }
 }
 
-TEST(Attack, TheReceiverRedirectsAtTheGoalWhenTheTurnAllows) {
-  // From the wing to the striker in front of the goal: a small turn.
-  Rig r({3.0, -3.5}, {{2.75, -3.6}, {4.0, -0.5}}, {{5.9, 0.0}, {0.0, 3.0}});
+TEST(Attack, TheReceiverRedirectsAtTheGoalWhenTheBallMeetsItsFront) {
+  // From the wing near their goal line back to the striker: the ball comes from the goal's side
+  // (about 55 degrees from the shot's direction), the striker's front meets it facing the goal.
+  Rig r({5.5, -1.5}, {{5.7, -1.6}, {4.0, -0.5}}, {{5.9, 0.0}, {0.0, 3.0}});
   r.rays(-1.0);
-  r.passes({cand(tiki_msg_KICK_FLAT, 2, {4.0, -0.5}, 0.5, 0.8, {3.0, -3.5})});
+  r.passes({cand(tiki_msg_KICK_FLAT, 2, {4.0, -0.5}, 0.5, 0.8, {5.5, -1.5})});
   const auto v = r.decide();
   const auto& rcv = of(v, 2);
   ASSERT_EQ(rcv.kind, tiki_msg_INTENT_RECEIVE);
   EXPECT_TRUE(rcv.has_redirect);
   EXPECT_NEAR(rcv.redirect_target.x, kField.half_length(), 1e-9);
-  // A pass from in front of the receiver (it would have to turn the ball back): no redirect.
-  Rig r2({5.0, -1.0}, {{5.2, -1.2}, {2.0, 0.0}}, {{5.9, 0.0}, {0.0, 3.0}});
-  r2.rays(-1.0);
-  r2.passes({cand(tiki_msg_KICK_FLAT, 2, {2.0, 0.0}, 0.5, 0.8, {5.0, -1.0})});
-  const auto v2 = r2.decide();
-  EXPECT_FALSE(of(v2, 2).has_redirect);
+  // From the wing level with the striker (the ball would come from its side, 130 degrees off the
+  // goal) or from behind it: it receives first.
+  for (const Vec2 from : {Vec2{3.0, -3.5}, Vec2{1.0, -0.5}}) {
+    Rig r2(from, {{from.x - 0.25, from.y}, {4.0, -0.5}}, {{5.9, 0.0}, {0.0, 3.0}});
+    r2.rays(-1.0);
+    r2.passes({cand(tiki_msg_KICK_FLAT, 2, {4.0, -0.5}, 0.5, 0.8, from)});
+    const auto v2 = r2.decide();
+    EXPECT_FALSE(of(v2, 2).has_redirect) << from.x << ", " << from.y;
+  }
 }
 
 TEST(FreeKick, TheTimingMakesBallAndReceiverArriveTogether) {

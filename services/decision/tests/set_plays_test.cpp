@@ -97,6 +97,32 @@ TEST_P(SetPlays, TheirFreeKickKeepsHalfAMetreAndWallsTheGoal) {
   EXPECT_GE(walls, 1);
 }
 
+TEST_P(SetPlays, TheirCornerFreeKickAtTheWallGlancesIntoTheField) {
+  // The ball 0.2 m from our touch line and goal line: a shot at our goal meets the wall. Facing
+  // the ball square on, the wall would send it straight back over the touch line (and give them
+  // the same free kick again); turned towards the field's middle, it sends it along the field.
+  Scene sc({-5.8, -4.3});
+  auto d = make();
+  sc.command(tiki_msg_CMD_THEIR_DIRECT_FREE);
+  const auto v = sc.decide(d);
+  keeps_off(v, sc.ball());
+  const tiki_msg_RobotIntent* wall = nullptr;
+  for (const auto& i : v) {
+    if (i.kind == tiki_msg_INTENT_GO_TO && model::distance_to_segment(target(i), sc.ball(), kField.our_goal()) < 0.05 &&
+        (wall == nullptr || model::distance(target(i), sc.ball()) < model::distance(target(*wall), sc.ball()))) {
+      wall = &i;  // the one nearest the ball (a defender on the area's line may cover the same shot)
+    }
+  }
+  ASSERT_NE(wall, nullptr);
+  ASSERT_TRUE(wall->face_target);
+  const Vec2 at = target(*wall);
+  const Vec2 n = Vec2::polar(1.0, wall->target_orientation);  // the front's normal
+  EXPECT_GT(n.dot((sc.ball() - at).unit()), std::cos(0.8)) << "still faces the ball";
+  const Vec2 in = (at - sc.ball()).unit();
+  const Vec2 out = in - n * (2 * in.dot(n));  // off the flat front
+  EXPECT_GT(out.y, -0.05) << "not back over the touch line";
+}
+
 TEST_P(SetPlays, OurFreeKickOneKickerThatLeavesTheBallAfterIt) {
   Scene sc({2.0, -1.0});
   auto d = make();

@@ -248,3 +248,42 @@ TEST(SkillsSim, KeeperLeftInTheirAreaWhenTheHalvesSwitchComesHome) {
   EXPECT_LT(deepest, field.half_length()) << "never behind their goal line";
   EXPECT_TRUE(field.our_defense_area().contains(loop.world().robots().front().pos));
 }
+
+TEST(SkillsSim, OneTouchRedirectSendsAPassIntoTheGoal) {
+  // A pass back from near their goal line to a striker in front of the goal, turned in one touch
+  // at the goal (the ball comes 55 degrees off the shot's line, into the striker's front): the
+  // ball never stops at the striker's feet and crosses the goal line between the posts.
+  SimLoop loop;
+  const model::Field field = loop.world().config().field;
+  const Vec2 at{4.0, -0.5}, from{5.5, -1.5};
+  const Vec2 aim{field.half_length(), 0.3};
+  loop.world().add_robot(sim::Team::Blue, 2, {3.8, -0.2}, 0.0);
+  place_ball(loop.world(), from);
+  double goal_y = 1e9, slowest = 1e9;
+  bool passed = false;
+  loop.run(5.0, [&](skills::FrameCommands& f, double now) {
+    if (!passed && loop.world().time() > 1.0) {  // the pass, once the striker had time to get there
+      sim::Ball b;
+      b.pos = from;
+      b.vel = (at - from).unit() * 4.0;
+      loop.world().set_ball(b);
+      passed = true;
+    }
+    auto in = intent(2, tiki_msg_INTENT_RECEIVE, at.x, at.y, now);
+    in.has_redirect = true;
+    in.redirect_target.x = aim.x;
+    in.redirect_target.y = aim.y;
+    f.set_intent(in);
+  }, [&](const sim::World& w) {
+    if (passed && w.kicks() == 0) slowest = std::min(slowest, w.ball().vel.norm());
+    if (w.ball().pos.x >= field.half_length()) {
+      goal_y = w.ball().pos.y;
+      return false;
+    }
+    return true;
+  });
+  EXPECT_EQ(loop.world().kicks(), 1);
+  EXPECT_GT(slowest, 1.0) << "redirected on the run, not stopped first";
+  EXPECT_LT(std::fabs(goal_y), field.goal_width / 2) << "between the posts";
+  EXPECT_NEAR(goal_y, aim.y, 0.15);
+}

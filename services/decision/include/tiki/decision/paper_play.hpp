@@ -32,7 +32,8 @@ struct Tactics {
   double pass_min_speed = 1.5;     // m/s: the passing power never kicks softer
   int hold_invalid_frames = 6;     // frames a held pass may look invalid before it is dropped
   double lane_tolerance = 0.2;     // rad: the pass map still holds the held pass's lane
-  double redirect_max_angle = 1.1; // rad: the receiver redirects (one touch) when the turn is smaller
+  double redirect_max_angle = 1.1; // rad: the receiver redirects (one touch) when the refraction
+                                   // angle is smaller (the ball meets its front)
   double dribble_distance = 0.7;   // m a kept ball is taken (the rules allow 1 m)
   double keep_max_s = 1.5;         // s of keeping before the best kick there is is taken anyway
   double role_hysteresis = 0.4;    // s: a role's holder keeps it unless another arrives this much sooner
@@ -69,6 +70,7 @@ class PaperPlay : public Play {
     Shot shot;
     std::optional<tiki_msg_PassCandidate> best;   // the pass map's best by the chip rule, may fail thresholds
     // Across frames.
+    std::optional<model::Vec2> aim;                // the shot's target while shooting, held while safe
     std::optional<tiki_msg_PassCandidate> held;
     int held_invalid = 0;
     std::uint32_t held_frames = 0;
