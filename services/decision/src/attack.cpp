@@ -20,6 +20,8 @@ namespace {
 
 constexpr double kAtBall = 0.35;  // m from the ball: the attacker has it at its feet
 constexpr double kShotSpeed = rules::kMaxBallSpeed - 0.5;  // m/s the decider's own search judges
+constexpr double kClearX = 0.25;   // of the half length behind the centre line: where the keeper clears to ...
+constexpr double kClearY = 0.6;    // ... and of the half width out towards the ball's wing
 constexpr double kAimHold = 0.15;  // m along the goal line the safe target may move before the aim follows
 constexpr double kOpenHold = 0.5;  // of shot_open_angle: a shot under way goes on while this much stays open
 
@@ -154,6 +156,17 @@ tiki_msg_RobotIntent receive(const Ctx& c, const Robot& r, const Cand& p, double
     in.redirect_target = msg(goal);
   }
   return in;
+}
+
+tiki_msg_RobotIntent clear(const Ctx& c, const Robot& keeper, Debug& dbg) {
+  const model::Field& field = c.f.s.field;
+  const auto cand = best_pass(c, keeper.id);
+  const Vec2 wing{-field.half_length() * kClearX, (c.ball.y >= 0 ? 1.0 : -1.0) * field.half_width() * kClearY};
+  const Vec2 to = cand ? vec(cand->receive_point) : wing;
+  dbg.choice = tiki_msg_CHOICE_PASS;
+  dbg.reason = cand ? fmt("keeper clears: chip to the best pass's point (%.1f, %.1f)", to.x, to.y)
+                    : fmt("keeper clears: chip to the wing (%.1f, %.1f)", to.x, to.y);
+  return kick_at(c, keeper, to, tiki_msg_KICK_CHIP, 0);
 }
 
 void attack(Ctx& c, const Robot& attacker, Intents& out, Debug& dbg) {

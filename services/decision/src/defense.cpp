@@ -24,7 +24,8 @@ std::vector<Vec2> defend_points(const Ctx& c, int n) {
     const double len = d.norm();
     const Vec2 u = len > 1e-6 ? d / len : Vec2{1, 0};
     double s0 = 0, s1 = 0;
-    const bool hit = area.clip(aim, u, std::max(len, 0.01), s0, s1);
+    // Where the ray from the goal towards the ball leaves the area (a ball inside it too).
+    const bool hit = area.clip(aim, u, len + field.length, s0, s1);
     out.push_back(aim + u * (hit ? s1 : field.defense_depth + kRobotRadius));
   }
   return out;

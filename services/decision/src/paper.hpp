@@ -57,6 +57,9 @@ double refraction(Vec2 from, Vec2 at, Vec2 to);
 // The attacker's intent on a ball it can play, the receiver's when it passes (written into out),
 // the choice recorded in the debug account.
 void attack(Ctx& c, const Robot& attacker, Intents& out, Debug& dbg);
+// The keeper's kick of a ball at rest in our defense area: a chip to the best pass's point, else
+// out to the wing on the ball's side.
+tiki_msg_RobotIntent clear(const Ctx& c, const Robot& keeper, Debug& dbg);
 // The receiver of the held pass: to the receive point, a one-touch redirect at the goal when the
 // turn allows.
 tiki_msg_RobotIntent receive(const Ctx& c, const Robot& r, const Cand& p, double ball_arrival);

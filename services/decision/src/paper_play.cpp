@@ -77,8 +77,16 @@ Intents PaperPlay::running(const Frame& f) {
   Ctx c(f, t_, ph_, st_);
   Intents out;
   Debug& dbg = debug_;
+  // A ball at rest in our defense area is the keeper's alone (nobody else may touch it there, and
+  // the keeper may not hold it): it clears it.
+  const bool keeper_ball = f.keeper != nullptr && c.ball_speed < kMoving &&
+                           f.s.field.our_defense_area().contains(c.ball);
   if (f.keeper != nullptr) {
-    out.push_back(f.intent(*f.keeper, tiki_msg_INTENT_KEEP_GOAL));
+    if (keeper_ball) {
+      out.push_back(clear(c, *f.keeper, dbg));
+    } else {
+      out.push_back(f.intent(*f.keeper, tiki_msg_INTENT_KEEP_GOAL));
+    }
     dbg.roles.push_back({f.keeper->id, tiki_msg_ROLE_KEEPER, 0, vec(f.keeper->pos)});
   }
   std::vector<const Robot*> rest;
@@ -107,7 +115,7 @@ Intents PaperPlay::running(const Frame& f) {
     ++st_.held_frames;
     dbg.choice = tiki_msg_CHOICE_PASS;
     dbg.reason = "pass on its way to the receiver";
-  } else {
+  } else if (!keeper_ball) {
     // The attacker: the robot that has the ball first; last frame's keeps it within the hysteresis.
     const Slot at_ball{tiki_msg_ROLE_ATTACKER, 0, c.ball};
     double best = 1e18;

@@ -48,3 +48,18 @@ TEST(Baseline, TwoRobotsBlockTheShotLine) {
   }
   EXPECT_EQ(blockers, 2);
 }
+
+TEST(Baseline, ItsKeeperKicksABallAtRestInOurDefenseAreaAway) {
+  Scene sc({-5.3, -0.6});
+  auto d = decision::baseline_decider({});
+  sc.command(tiki_msg_CMD_FORCE_START);
+  const auto v = sc.decide(d);
+  const model::Field field = model::Field::division_a();
+  EXPECT_EQ(of(v, 0).kind, tiki_msg_INTENT_KICK) << "the keeper, the only one allowed there";
+  int kicks = 0;
+  for (const auto& i : v) {
+    if (i.kind == tiki_msg_INTENT_KICK) ++kicks;
+    if (i.robot_id != 0) EXPECT_FALSE(field.our_defense_area().contains(target(i))) << int(i.robot_id);
+  }
+  EXPECT_EQ(kicks, 1);
+}

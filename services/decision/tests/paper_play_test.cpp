@@ -441,6 +441,24 @@ TEST(Defense, KeeperDefendersAndMarkersWhenTheyHaveTheBall) {
   EXPECT_GE(markers, 1);
 }
 
+TEST(Defense, TheKeeperClearsABallAtRestInOurDefenseArea) {
+  // The ball stopped in our area beside the keeper: only the keeper may play it (and may not hold
+  // it); it chips it out, nobody else is sent in.
+  Rig r({-5.2, 0.8}, {{-3.5, 1.0}, {0.0, 2.5}, {-2.0, -2.0}}, {{5.9, 0.0}, {-3.0, 0.5}});
+  r.rays(-1.0);
+  const auto v = r.decide();
+  const auto& k = of(v, 0);
+  ASSERT_EQ(k.kind, tiki_msg_INTENT_KICK);
+  EXPECT_EQ(k.kick_kind, tiki_msg_KICK_CHIP);
+  EXPECT_FALSE(kField.our_defense_area().contains(target(k))) << "out of our area";
+  EXPECT_GT(target(k).y, 0.0) << "to the ball's wing, not across our goal";
+  for (const auto& i : v) {
+    if (i.robot_id == 0) continue;
+    EXPECT_NE(i.kind, tiki_msg_INTENT_KICK) << int(i.robot_id);
+    EXPECT_FALSE(kField.our_defense_area().contains(target(i))) << int(i.robot_id) << " kind " << int(i.kind) << " at " << target(i).x << ", " << target(i).y;
+  }
+}
+
 TEST(Defense, WeInterceptTheirPassWhenWeGetThereFirst) {
   Rig r({1.0, 0.0}, {{-1.0, -0.5}, {2.0, 3.0}}, {{5.9, 0.0}, {1.2, 0.0}, {-3.0, -1.0}});
   r.sc.world->ball.vel = {-3.0, -0.3};  // their pass towards their robot at (-3, -1)
