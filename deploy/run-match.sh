@@ -17,13 +17,10 @@ fi
 logs="$root/build/logs/match"
 mkdir -p "$logs"
 rm -f "$logs/summary.json" "$logs/summary.txt"
-# The match stack with this half's length (and a break of at most 5 minutes).
+# The match stack, its game controller given this half's length (and a break of at most 5 minutes).
 break_s=$(( half < 300 ? (half / 6 > 10 ? half / 6 : 10) : 300 ))
-stack="$logs/match-stack.yaml"
-sed "s|\"--summary={log_dir}/summary.json\"|&, \"--half_s=$half\", \"--half_time_s=$break_s\"|" \
-  "$root/deploy/stacks/match.yaml" > "$stack"
-grep -q -- "--half_s=$half" "$stack" || { echo "run-match: the match stack's gc line changed" >&2; exit 1; }
-"$root/deploy/netns-run.sh" "$root/build/bin/tiki-launch" "$stack" --duration 0 --log_dir "$logs"
+"$root/deploy/netns-run.sh" "$root/build/bin/tiki-launch" "$root/deploy/stacks/match.yaml" --duration 0 \
+  --log_dir "$logs" --extra_args "gc:--half_s=$half --half_time_s=$break_s"
 if [ -f "$logs/summary.json" ]; then
   echo "match summary: $logs/summary.json"
   cat "$logs/summary.txt"

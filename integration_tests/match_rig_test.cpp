@@ -8,7 +8,6 @@
 #include <sys/wait.h>
 
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -20,31 +19,11 @@
 
 using namespace tiki;
 
-namespace {
-
-// The match stack with the game controller's halves shortened (its other args kept).
-std::string short_match_stack(const std::string& dir) {
-  std::ifstream in(TIKI_MATCH_STACK);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string gc_args = R"(args: ["--summary={log_dir}/summary.json")";
-  const auto at = s.find(gc_args);
-  if (at == std::string::npos) return "";
-  s.insert(at + gc_args.size(), R"(, "--half_s=60", "--half_time_s=10", "--stop_s=1.5")");
-  const std::string path = dir + "/match-short.yaml";
-  std::ofstream(path) << s;
-  return path;
-}
-
-}  // namespace
-
 TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
   test::TempDir dir;
-  const std::string stack = short_match_stack(dir.path);
-  ASSERT_FALSE(stack.empty()) << "the match stack's gc line changed: " << TIKI_MATCH_STACK;
-  test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", stack, "--duration", "0", "--log_dir",
-                     dir.path},
+  // The match stack as run-match.sh runs it, the game controller's halves shortened.
+  test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", TIKI_MATCH_STACK, "--duration", "0", "--log_dir",
+                     dir.path, "--extra_args", "gc:--half_s=60 --half_time_s=10 --stop_s=1.5"},
                     true);
 
   // Blue's view of the referee (its tiki-referee on domain 1).

@@ -81,6 +81,8 @@ int main(int argc, char** argv) {
   auto& duration = cfg.add("duration", 0.0, "s", "stop the stack after this long; 0: run until Ctrl-C");
   auto& grace = cfg.add("stop_grace_s", 3.0, "s",
                         "how long processes get to exit after SIGTERM before SIGKILL");
+  auto& extra_args = cfg.add("extra_args", "", "-",
+                             "arguments added to processes for this run: NAME:ARG ARG...[;NAME:ARG...]");
   if (no_stack) {
     if (help) std::puts("Usage: tiki-launch STACK.yaml [--name=value ...]   (stack format: deploy/stacks/README.md)\n");
     flags.push_back(nullptr);
@@ -104,6 +106,11 @@ int main(int argc, char** argv) {
   return run_service(cfg, static_cast<int>(flags.size()) - 1, flags.data(), [&](Service& svc) {
     if (table_period() <= 0 || duration() < 0 || grace() < 0) {
       throw ConfigError("table_period_s must be > 0, duration and stop_grace_s >= 0");
+    }
+    try {
+      launch::append_args(stack, extra_args());
+    } catch (const launch::StackError& e) {
+      throw ConfigError(e.what());
     }
     const std::string dir = log_dir().empty() ? default_log_dir(self, stack.name) : log_dir();
     fs::create_directories(dir);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tiki/model/ball.hpp"
 #include "tiki/model/field.hpp"
 #include "tiki/model/robot.hpp"
 #include "tiki/model/rules.hpp"
@@ -14,6 +15,7 @@ namespace tiki::decision {
 namespace rules = model::rules;
 
 inline constexpr double kRobotRadius = model::RobotParams{}.radius;  // m
+inline constexpr double kBallRadius = model::BallParams{}.radius;    // m
 inline constexpr double kCentreCircleRadius = 0.5;  // m, the field's (both divisions)
 inline constexpr double kMargin = 0.06;  // m beyond each distance the rules set
 inline constexpr double kStopSpeed = rules::kStopMaxRobotSpeed - 0.3;  // m/s

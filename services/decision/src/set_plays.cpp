@@ -22,7 +22,7 @@ constexpr double kKickerKeepOff = 0.15;    // m, ball centre to the waiting kick
 constexpr double kRowSpacing = 0.4;        // m between robots lined up behind a penalty's ball
 constexpr double kBallAtRest = 0.1;        // m/s
 constexpr double kInsidePost = 0.15;       // m inside a post where a penalty is aimed
-constexpr double kGlanceTurn = 0.785;      // rad the wall turns from facing the ball at most
+constexpr double kGlanceTurn = 0.785;      // rad: the wall's contact normal turns this far from the ball at most
 
 tiki_msg_RobotIntent go_to(const Frame& f, const Robot& r, Vec2 p) {
   tiki_msg_RobotIntent in = f.intent(r, tiki_msg_INTENT_GO_TO);
@@ -49,15 +49,21 @@ tiki_msg_RobotIntent wait_behind(const Frame& f, const Robot& r, Vec2 at) {
   return in;
 }
 
-// The wall's heading: towards the ball, turned towards the field's middle (by at most 45 degrees),
-// so that a free kick at it glances off its front into the field instead of straight back over
-// the line the ball was placed at (a corner's free kick, deflected out, gives them another).
-double glancing_heading(Vec2 at, Vec2 ball) {
-  const Vec2 e = (ball - at).norm() > 1e-6 ? (ball - at).unit() : Vec2{1, 0};
-  const Vec2 c = at.norm() > 1e-6 ? (-at).unit() : e;
-  const Vec2 n = (c + e).norm() > 1e-6 ? c + e : e;  // the front's normal reflecting e's ball into c
-  const double turn = std::clamp(model::wrap_angle(n.angle() - e.angle()), -kGlanceTurn, kGlanceTurn);
-  return e.angle() + turn;
+// The wall: on the line from the ball to our goal, moved sideways so that a kick along that line
+// meets its round body off centre and glances towards the field's middle (kGlanceTurn at most),
+// not straight back over the line the ball was placed at (a corner's free kick, deflected out,
+// gives them another). A ball meeting a circle leaves mirrored about the contact's normal: the
+// normal halfway between where the ball came from and where it should go.
+Vec2 glancing_wall(Vec2 spot, Vec2 ball) {
+  const Vec2 back = (ball - spot).norm() > 1e-6 ? (ball - spot).unit() : Vec2{1, 0};
+  const Vec2 middle = spot.norm() > 1e-6 ? (-spot).unit() : back;
+  // n between back (no deflection: straight back) and the wanted way out; a quarter turn of n
+  // from back sends the ball off at right angles, the most a body this round gives reliably.
+  const double want = model::wrap_angle(middle.angle() - back.angle());
+  const double turn = std::clamp(0.5 * want, -kGlanceTurn, kGlanceTurn);
+  const Vec2 n = Vec2::polar(1.0, back.angle() + turn);  // from the wall's centre to the ball at contact
+  // The ball meets it level with the spot: the centre sideways from the line by reach * sin(turn).
+  return spot - (n - back * std::cos(turn)) * (kRobotRadius + kBallRadius);
 }
 
 // Spots to robots: each spot in turn takes the nearest robot still free.
@@ -186,12 +192,7 @@ Intents set_play(const Frame& f, const Play& play, GameTracker& tracker, int& pl
       const Vec2 wall = b + (field.our_goal() - b).unit() * kBallClear;
       const Robot* w = f.nearest(wall);
       take(w);
-      if (w != nullptr) {
-        tiki_msg_RobotIntent in = go_to(f, *w, wall);
-        in.face_target = true;
-        in.target_orientation = glancing_heading(wall, b);
-        out.push_back(in);
-      }
+      if (w != nullptr) out.push_back(go_to(f, *w, glancing_wall(wall, b)));
       formation();
       break;
     }

@@ -98,29 +98,34 @@ TEST_P(SetPlays, TheirFreeKickKeepsHalfAMetreAndWallsTheGoal) {
 }
 
 TEST_P(SetPlays, TheirCornerFreeKickAtTheWallGlancesIntoTheField) {
-  // The ball 0.2 m from our touch line and goal line: a shot at our goal meets the wall. Facing
-  // the ball square on, the wall would send it straight back over the touch line (and give them
-  // the same free kick again); turned towards the field's middle, it sends it along the field.
+  // The ball 0.2 m from our touch line and goal line: a shot at our goal meets the wall. Met
+  // square on, the wall's round body would send it straight back over the touch line (and give
+  // them the same free kick again); met off centre, it sends it along the field.
   Scene sc({-5.8, -4.3});
   auto d = make();
   sc.command(tiki_msg_CMD_THEIR_DIRECT_FREE);
   const auto v = sc.decide(d);
   keeps_off(v, sc.ball());
+  const double reach = kRobotRadius + 0.0215;  // robot centre to ball centre at contact
+  const Vec2 in = (kField.our_goal() - sc.ball()).unit();  // the shot's way
   const tiki_msg_RobotIntent* wall = nullptr;
+  double along = 0;
   for (const auto& i : v) {
-    if (i.kind == tiki_msg_INTENT_GO_TO && model::distance_to_segment(target(i), sc.ball(), kField.our_goal()) < 0.05 &&
-        (wall == nullptr || model::distance(target(i), sc.ball()) < model::distance(target(*wall), sc.ball()))) {
-      wall = &i;  // the one nearest the ball (a defender on the area's line may cover the same shot)
+    const Vec2 c = target(i);
+    const double s = (c - sc.ball()).dot(in), off = std::fabs(in.cross(c - sc.ball()));
+    if (i.kind == tiki_msg_INTENT_GO_TO && s > 0 && off < reach && (wall == nullptr || s < along)) {
+      wall = &i;  // the first the shot meets
+      along = s;
     }
   }
-  ASSERT_NE(wall, nullptr);
-  ASSERT_TRUE(wall->face_target);
-  const Vec2 at = target(*wall);
-  const Vec2 n = Vec2::polar(1.0, wall->target_orientation);  // the front's normal
-  EXPECT_GT(n.dot((sc.ball() - at).unit()), std::cos(0.8)) << "still faces the ball";
-  const Vec2 in = (at - sc.ball()).unit();
-  const Vec2 out = in - n * (2 * in.dot(n));  // off the flat front
+  ASSERT_NE(wall, nullptr) << "the shot at our goal meets a robot";
+  const Vec2 c = target(*wall);
+  const double off = in.cross(c - sc.ball());
+  const Vec2 contact = sc.ball() + in * (along - std::sqrt(reach * reach - off * off));  // ball centre
+  const Vec2 n = (contact - c).unit();
+  const Vec2 out = in - n * (2 * in.dot(n));
   EXPECT_GT(out.y, -0.05) << "not back over the touch line";
+  EXPECT_GT(out.x, 0.5) << "along the field";
 }
 
 TEST_P(SetPlays, OurFreeKickOneKickerThatLeavesTheBallAfterIt) {

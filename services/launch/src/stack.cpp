@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <optional>
 #include <cstdlib>
@@ -110,6 +111,32 @@ std::set<std::uint32_t> Stack::domains() const {
   std::set<std::uint32_t> d;
   for (const auto& p : processes) d.insert(p.domain);
   return d;
+}
+
+void append_args(Stack& stack, const std::string& spec) {
+  std::stringstream groups(spec);
+  std::string group;
+  while (std::getline(groups, group, ';')) {
+    if (group.find_first_not_of(' ') == std::string::npos) continue;
+    group.erase(0, group.find_first_not_of(' '));
+    const auto colon = group.find(':');
+    const std::string name = group.substr(0, colon);
+    auto p = std::find_if(stack.processes.begin(), stack.processes.end(),
+                          [&](const ProcessSpec& q) { return q.name == name; });
+    if (colon == std::string::npos || p == stack.processes.end()) {
+      throw StackError(fmt::format("extra arguments '{}': no process '{}' in stack {} (NAME:ARG ARG...)",
+                                   group, name, stack.name));
+    }
+    std::stringstream words(group.substr(colon + 1));
+    std::string a;
+    while (words >> a) {
+      if (a == "--instance" || a.rfind("--instance=", 0) == 0) {
+        throw StackError(fmt::format("extra arguments for {}: --instance is the process's name", name));
+      }
+      p->args.push_back(a);
+    }
+    p->domain = domain_of(p->args);
+  }
 }
 
 std::uint32_t domain_of(const std::vector<std::string>& args) {

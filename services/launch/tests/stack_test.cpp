@@ -142,6 +142,25 @@ TEST(StackFile, ErrorsNameTheProblemAndTheLine) {
   EXPECT_EQ(error_of("- just\n- a list\n"), "test.yaml:1: a stack file is a map with 'name' and 'processes'");
 }
 
+TEST(StackFile, ExtraArgumentsFromTheCommandLineGoToTheirProcess) {
+  Stack s = parse_stack("name: s\nprocesses:\n  - {name: gc, program: tiki-gc, args: [--summary=x]}\n"
+                        "  - {name: sim, program: tiki-sim}\n");
+  append_args(s, "gc:--half_s=60 --half_time_s=10; sim:--domain=3");
+  EXPECT_EQ(s.processes[0].args, (std::vector<std::string>{"--summary=x", "--half_s=60", "--half_time_s=10"}));
+  EXPECT_EQ(s.processes[1].args, (std::vector<std::string>{"--domain=3"}));
+  EXPECT_EQ(s.processes[1].domain, 3u);
+  append_args(s, "");  // nothing
+  EXPECT_EQ(s.processes[0].args.size(), 3u);
+  for (const char* bad : {"referee:--x=1", "gc --half_s=1", "gc:--instance=y"}) {
+    try {
+      append_args(s, bad);
+      ADD_FAILURE() << bad;
+    } catch (const StackError& e) {
+      EXPECT_NE(std::string(e.what()).find("extra arguments"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(StackFile, MissingFileAndMissingProgramAreClear) {
   try {
     load_stack("/nonexistent/stack.yaml");

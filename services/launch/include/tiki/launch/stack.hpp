@@ -44,6 +44,12 @@ Stack load_stack(const std::string& path);
 // Throws StackError when the value is not a DDS domain id.
 std::uint32_t domain_of(const std::vector<std::string>& args);
 
+// Adds arguments to processes of the stack from the command line, so that a run can change a
+// process without another copy of the stack file: "NAME:ARG ARG...", several separated by ';'
+// (e.g. "gc:--half_s=60 --half_time_s=10"). Throws StackError for an unknown process or an
+// argument the stack may not set (--instance).
+void append_args(Stack& stack, const std::string& spec);
+
 // Finds each process's executable: an absolute path as it is; a path with a '/' relative to the
 // stack file's folder; a bare name next to tiki-launch (self_dir), else on PATH. Throws StackError
 // naming every program that was not found.
