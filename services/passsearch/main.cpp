@@ -12,6 +12,7 @@
 #include "tiki/common/clock.hpp"
 #include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
+#include "tiki/model/rules.hpp"
 #include "tiki/passsearch/search_io.hpp"
 #include "tiki/passsearch/shot_run_io.hpp"
 
@@ -41,9 +42,11 @@ int main(int argc, char** argv) {
   cfg.bind("w_refraction", w.refraction, "-", "weight of the refraction angle", true);
   cfg.bind("w_margin", w.margin, "1/s", "weight of the time margin", true);
   gs::ShotInput shot;       // the shot search from the ball (shot/map)
+  // Judged a little below the hardest kick tiki-skills gives (the limit less its kick_speed_margin).
+  shot.kick_speed = tiki::model::rules::kMaxBallSpeed - 1.0;
   cfg.bind("shot_rays", shot.rays, "-", "rays across their goal mouth, all shards together (at most 64)", true);
   cfg.bind("shot_speed", shot.kick_speed, "m/s",
-           "the shot's flat kick speed judged (the rule's 6.5 less a margin; at most ball.max_speed)", true);
+           "the shot's flat kick speed judged (at most what the skills kick: the rule's 6.5 less their margin)", true);
   gs::RunInput run;         // the off-the-ball running points (run/map)
   cfg.bind("run_step", run.step, "m",
            "running grid step (the paper's 0.1; coarser where a zone would pass 4096 points)", true);

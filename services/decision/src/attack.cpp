@@ -19,7 +19,7 @@ namespace tiki::decision::paper {
 namespace {
 
 constexpr double kAtBall = 0.35;  // m from the ball: the attacker has it at its feet
-constexpr double kShotSpeed = rules::kMaxBallSpeed - 0.5;  // m/s the decider's own search judges
+constexpr double kShotSpeed = rules::kMaxBallSpeed - 1.0;  // m/s the decider's own search judges (as tiki-passsearch's)
 constexpr double kClearX = 0.25;   // of the half length behind the centre line: where the keeper clears to ...
 constexpr double kClearY = 0.6;    // ... and of the half width out towards the ball's wing
 constexpr double kAimHold = 0.15;  // m along the goal line the safe target may move before the aim follows

@@ -86,7 +86,10 @@ Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_Referee
     if (r.id == game_.goalie) f.keeper = &r;
     else rest.push_back(&r);
   }
+  // Those sent off last frame first (a robot on its way off is not swapped for another that
+  // came nearer the exit meanwhile), then the nearest the exit.
   auto to_exit = [&](const tiki_msg_RobotState* r) {
+    if (std::find(leaving_.begin(), leaving_.end(), r->id) != leaving_.end()) return -1.0;
     const Vec2 p = vec(r->pos);
     return std::fabs(p.x) + std::max(0.0, s_.field.half_width() - std::fabs(p.y));
   };
@@ -110,6 +113,8 @@ Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_Referee
       leaving.push_back(r);
     }
   }
+  leaving_.clear();
+  for (const auto* r : leaving) leaving_.push_back(r->id);
   // In id order (keeper first), so that formation spots do not swap with the sort above.
   std::sort(f.players.begin() + (f.keeper != nullptr ? 1 : 0), f.players.end(),
             [](auto* a, auto* b) { return a->id < b->id; });

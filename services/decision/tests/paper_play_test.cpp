@@ -162,10 +162,10 @@ TEST(Attack, AnOpenGoalGetsAShot) {
 TEST(Attack, AShotsAimIsHeldWhileTheGoalStaysOpen) {
   // Their keeper shuffles: the safe target moves a ray (0.12 m) either way, the aim does not (the
   // kicker lines up on one line).
-  Rig r({3.5, 0.3}, {{3.25, 0.3}, {0.0, 2.0}}, {{5.9, 0.30}, {0.0, 3.5}});
+  Rig r({3.5, 0.3}, {{3.25, 0.3}, {0.0, 2.0}}, {{5.9, 0.40}, {0.0, 3.5}});
   Vec2 first;
   std::vector<double> searched;
-  for (const double keeper_y : {0.30, 0.50, 0.25}) {
+  for (const double keeper_y : {0.40, 0.60, 0.20}) {
     r.sc.world->theirs._buffer[0].pos.y = keeper_y;
     const auto v = r.decide();
     const auto& k = of(v, 1);

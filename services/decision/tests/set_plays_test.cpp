@@ -294,6 +294,29 @@ TEST_P(SetPlays, AYellowCardSendsARobotOffByTheHalfwayLine) {
   }
 }
 
+TEST_P(SetPlays, TheRobotSentOffKeepsGoingWhenAnotherComesNearerTheExit) {
+  Scene sc;
+  sc.ref.ours.max_allowed_bots = 5;
+  auto d = make();
+  sc.command(tiki_msg_CMD_STOP);
+  auto off_robot = [](const decision::Intents& v) {
+    for (const auto& i : v) {
+      if (i.kind == tiki_msg_INTENT_GO_TO && std::fabs(target(i).y) - kRobotRadius > kField.half_width()) return int(i.robot_id);
+    }
+    return -1;
+  };
+  const int first = off_robot(sc.decide(d));
+  ASSERT_GE(first, 1);
+  // Another of ours walks right up to the exit (as a placing robot carrying the ball there would).
+  for (auto& r : view_mut(sc.world->ours)) {
+    if (r.id != first && r.id != 0) {
+      r.pos = {0.0, kField.half_width() - 0.1};
+      break;
+    }
+  }
+  EXPECT_EQ(off_robot(sc.decide(d)), first);
+}
+
 TEST_P(SetPlays, IntentsAreFiniteInEveryState) {
   tiki_msg_PassCandidate pass{};
   pass.receive_point = {std::nan(""), 1.0};

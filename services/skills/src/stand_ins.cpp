@@ -28,6 +28,7 @@ constexpr double kStill = 0.05;        // m/s: a placed ball and its robot at re
 constexpr double kSlowDown = 1.0;      // 1/s: the placing speed per metre still to go
 constexpr double kPullGrip = 0.03;     // m past touching the robot drives onto a ball it will pull
 constexpr double kWallRoom = 0.05;     // m a robot keeps from the walls when lining up behind
+constexpr double kWallOut = 0.1;       // m beyond the robot's reach from a wall a ball there is pulled
 
 Step to_point(Vec2 t, const Scene& sc, const char* note) {
   Step st;
@@ -62,13 +63,22 @@ Step intercept(const Scene& sc) {
 Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
   const Settings& s = sc.s;
   const Vec2 b = sc.ball(), p = sc.pos();
-  const Vec2 to_t = (t - b).norm() > 1e-6 ? (t - b).unit() : (b - p).unit();
-  // The robot's front faces u while it carries: towards t (pushing) or, when there is no room
-  // behind the ball (at a wall), back from t (pulling it with the dribbler). Kept once on the ball.
   const auto floor = sc.field.playing_area().grown(sc.field.boundary - s.robot.radius - kWallRoom);
+  // A ball nearer a wall than the robot reaches round it is first pulled straight out from the
+  // wall (from any other side the robot's front could not meet it); then on to t.
+  const auto room = floor.grown(-sc.reach());
+  const Vec2 aim = room.contains(b) ? t : Vec2{std::clamp(b.x, room.min.x + kWallOut, room.max.x - kWallOut),
+                                               std::clamp(b.y, room.min.y + kWallOut, room.max.y - kWallOut)};
+  const Vec2 to_t = (aim - b).norm() > 1e-6 ? (aim - b).unit() : (b - p).unit();
+  // The robot's front faces u while it carries: towards t (pushing) or, when there is no room
+  // behind the ball (a wall, or a defense area it may not enter), back from t (pulling it with the
+  // dribbler). Kept once on the ball.
+  const Vec2 push_from = b - to_t * (sc.reach() + s.kick_approach);
+  const bool no_room = !floor.contains(push_from) ||
+                       sc.field.our_defense_area().grown(s.robot.radius).contains(push_from) ||
+                       sc.field.their_defense_area().grown(s.robot.radius + s.defense_margin).contains(push_from);
   const bool on_ball = phase == tiki_msg_SKILL_DRIBBLING || phase == tiki_msg_SKILL_ALIGNING;
-  const bool pull = on_ball ? std::cos(sc.robot.orientation - to_t.angle()) < 0
-                            : !floor.contains(b - to_t * (sc.reach() + s.kick_approach));
+  const bool pull = on_ball ? std::cos(sc.robot.orientation - to_t.angle()) < 0 : no_room;
   const Vec2 u = pull ? -to_t : to_t;
   Step st;
   st.simplified = !place;
@@ -114,7 +124,7 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
   st.phase = phase;
   st.drive.at_ball = phase != tiki_msg_SKILL_GOING;
   if (phase == tiki_msg_SKILL_DRIBBLING) {
-    st.drive.target = t - u * sc.reach();  // the ball's centre at t
+    st.drive.target = aim - u * sc.reach();  // the ball's centre at aim
     // Slower on the last centimetres, so the ball stops where it should.
     st.drive.max_speed = place ? std::min(s.dribble_speed, kSlowDown * model::distance(b, t) + 0.1)
                                : s.dribble_speed;

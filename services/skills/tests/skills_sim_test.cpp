@@ -191,9 +191,12 @@ TEST(SkillsSim, KeeperGuardsOnTheBallGoalLineInsideOurArea) {
 }
 
 TEST(SkillsSim, PlacementEndsWithinTheRulesAndBacksOff) {
-  // Pushed from behind, and pulled back from against the wall (no room behind the ball).
+  // Pushed from behind, pulled back from against the touch-line wall, pulled out of the corner
+  // behind our goal line (against the end wall), pulled away from our defense area (the way
+  // behind the ball crosses it).
   const std::pair<Vec2, Vec2> cases[] = {{{1.0, 1.0}, {2.5, -1.0}}, {{1.0, 1.0}, {-1.5, 2.0}},
-                                         {{-2.8, 4.72}, {-2.2, 3.3}}, {{5.0, -4.7}, {3.8, -3.2}}};
+                                         {{-2.8, 4.72}, {-2.2, 3.3}}, {{5.0, -4.7}, {3.8, -3.2}},
+                                         {{-6.28, -2.6}, {-5.8, -4.3}}, {{-4.14, -1.07}, {-3.2, -1.07}}};
   for (const auto& [ball, target] : cases) {
     SimLoop loop;
     loop.world().add_robot(sim::Team::Blue, 4, {-1.0, 0.0}, 0.0);

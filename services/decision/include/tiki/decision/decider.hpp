@@ -90,6 +90,7 @@ class Decider {
   GameTracker tracker_;
   GameState game_;
   int placer_ = -1;  // our ball placement's robot, kept while it is a player
+  std::vector<int> leaving_;  // the robots sent off last frame: they keep going (no swapping)
   Debug debug_;
 
   Intents decide(const tiki_msg_WorldState& world, const tiki_msg_RefereeState* referee,
