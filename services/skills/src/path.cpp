@@ -13,6 +13,9 @@ namespace {
 
 constexpr double kCornerExtra = 0.03;  // m: corners are planned this far beyond an area's edge
 constexpr double kNearCorner = 0.08;   // m: a corner this close has been reached
+// m a field robot keeps from our defense area beyond its body: a millimetre of tracking error
+// there is a penalty (a defender touching the ball partly inside)
+constexpr double kAreaTracking = 0.03;
 
 // The part of segment a-b inside r, longer than a graze.
 bool crosses(const Rect& r, Vec2 a, Vec2 b) {
@@ -47,7 +50,9 @@ bool corner_around(const Rect& r, Vec2 p, Vec2 t, const Keepout& k, Vec2& out) {
 
 }  // namespace
 
-Rect our_area_for_centre(const Keepout& k) { return k.field.our_defense_area().grown(k.robot_radius); }
+Rect our_area_for_centre(const Keepout& k) {
+  return k.field.our_defense_area().grown(k.robot_radius + kAreaTracking);
+}
 Rect their_area_for_centre(const Keepout& k) {
   return k.field.their_defense_area().grown(k.robot_radius + k.their_margin);
 }
