@@ -17,13 +17,19 @@ constexpr double kBehindThere = 0.05;  // m from the point behind the ball: line
 constexpr double kLostLine = 0.15;     // m from it while aligning: start over
 constexpr double kThrough = 0.1;       // m past the ball the kick drives towards
 constexpr double kBallAtRest = 0.3;    // m/s: a kicked ball slower than this has stopped
+constexpr double kLeadSpeed = 2.0;     // m/s: the robot's way to the ball is judged at this speed ...
+constexpr double kMaxLead = 0.6;       // s ... and a rolling ball's place that far ahead at most
 constexpr double kRunUp = 0.3;         // m behind the point behind the ball: on the line there,
                                        // the robot lines up on its way in, without stopping
 }  // namespace
 
 Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase) {
   const Settings& s = sc.s;
-  const Vec2 b = sc.ball(), p = sc.pos(), target{in.target.x, in.target.y};
+  const Vec2 p = sc.pos(), target{in.target.x, in.target.y};
+  // A ball still rolling is kicked where it will be when the robot gets there: the line-up point
+  // moves with it (a ball at rest: where it lies).
+  const double lead = std::min(kMaxLead, model::distance(p, sc.ball()) / kLeadSpeed);
+  const Vec2 b = sc.ball() + sc.ball_vel() * lead;
   const Vec2 u = (target - b).norm() > 1e-6 ? (target - b).unit() : Vec2{1, 0};
   const Vec2 behind = b - u * (sc.reach() + s.kick_approach);
   const double off = u.cross(p - b);     // m off the line

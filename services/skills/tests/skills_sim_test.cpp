@@ -157,6 +157,38 @@ TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
   EXPECT_FALSE(k.touched_early);
 }
 
+TEST(SkillsSim, ARollingBallIsKickedAlongItsLine) {
+  // A loose ball still rolling across the kick's line at 0.6 m/s (slower than a pass): the robot
+  // lines up where the ball will be and the kick leaves on the line to the target.
+  SimLoop loop;
+  loop.world().add_robot(sim::Team::Blue, 1, {-1.0, -0.3}, 0.0);
+  sim::Ball b;
+  b.pos = {0.0, -0.5};
+  b.vel = {0.0, 0.6};
+  loop.world().set_ball(b);
+  const Vec2 target{4.0, 1.0};
+  double off = 1e9, rolling = 0;  // the ball's speed just before the kick
+  std::uint64_t kicked_at = 0;
+  loop.run(6.0, [&](skills::FrameCommands& f, double now) {
+    auto in = intent(1, tiki_msg_INTENT_KICK, target.x, target.y, now);
+    in.kick_kind = tiki_msg_KICK_FLAT;
+    in.kick_speed = 4.0;
+    f.set_intent(in);
+  }, [&](const sim::World& w) {
+    if (w.kicks() == 0) rolling = w.ball().vel.norm();
+    if (w.kicks() > 0 && kicked_at == 0) kicked_at = w.steps();
+    if (kicked_at > 0 && w.steps() == kicked_at + 2) {
+      off = std::fabs(model::wrap_angle(w.ball().vel.angle() - (target - w.ball().pos).angle()));
+      return false;
+    }
+    return true;
+  });
+  ASSERT_GT(kicked_at, 0u) << "kicked within 6 s";
+  EXPECT_LT(off, 3 * kDeg);
+  EXPECT_GT(rolling, 0.1) << "kicked while it still rolled (waiting for it to stop took 2 s)";
+  EXPECT_LT(static_cast<double>(kicked_at) * loop.world().dt(), 1.5);
+}
+
 TEST(SkillsSim, ChipWithoutASpeedLandsNearItsTarget) {
   SimLoop loop;
   loop.world().add_robot(sim::Team::Blue, 1, {-1.0, 0.0}, 0.0);
