@@ -6,7 +6,7 @@ play_without_referee: false  # -: before any referee packet: play (true) or keep
 shot_open_angle: 0.06  # rad: shoot only when the safe part of the goal is this wide
 shot_margin: 0.05  # s: ... and the ball beats every opponent to the goal line by this
 fallback_shot_rays: 16  # -: rays of the decider's own shot search when shot/map is stale
-pass_min_score: 0  # -: a pass must score at least this
+pass_min_score: -8  # -: a pass must score at least this
 pass_min_distance: 1  # m: a shorter pass is no pass (its receiver is at the ball)
 pass_min_margin: 0.15  # s: a pass's receiver must beat the first opponent by this
 chip_margin: 0.2  # -: a chip is taken only when it outscores the best flat pass by this
@@ -16,7 +16,7 @@ hold_invalid_frames: 6  # -: world states a held pass may look invalid before it
 lane_tolerance: 0.2  # rad: the pass map still holds the held pass's lane within this
 redirect_max_angle: 1.1  # rad: the receiver redirects at the goal in one touch when the refraction angle (ball's origin to target, at the receiver) is smaller
 dribble_distance: 0.7  # m: how far a kept ball is taken (the rules allow 1 m)
-keep_max_s: 1.5  # s: keeping the ball this long at the feet: the best kick there is
+keep_max_s: 1  # s: keeping the ball this long at the feet: the best kick there is
 role_hysteresis: 0.4  # s: a role's holder keeps it unless another arrives this much sooner
 runner_hysteresis: 0.05  # -: a runner keeps its point unless the zone's best scores this much more
 mark_gap: 0.35  # m: a marker's distance from its opponent, towards the ball

@@ -49,12 +49,18 @@ int main(int argc, char** argv) {
     tiki::dds::Reader<tiki_msg_WorldState> world(p, tiki::topics::world_state);
     tiki::dds::Reader<tiki_msg_RobotIntent> intents(p, tiki::topics::decision_intent);
     tiki::dds::Reader<tiki_msg_FieldGeometry> geometry(p, tiki::topics::vision_geometry);
+    tiki::dds::Reader<tiki_msg_RefereeState> referee(p, tiki::topics::game_referee);
     tiki::dds::Writer<tiki_msg_RobotCommand> out(p, tiki::topics::control_command);
     tiki::dds::Writer<tiki_msg_SkillState> states(p, tiki::topics::skills_state);
 
     svc.loop().on_data(geometry, [&](auto& samples) {
       for (auto& g : samples) {
         if (g.valid() && g->field_length > 0) frame.set_field(tiki::field_from(*g));
+      }
+    });
+    svc.loop().on_data(referee, [&](auto& samples) {
+      for (auto& r : samples) {
+        if (r.valid()) frame.set_keeper(r->ours.goalie);
       }
     });
     svc.loop().on_data(intents, [&](auto& samples) {

@@ -39,7 +39,7 @@ FrameCommands::Out FrameCommands::on_world(const tiki_msg_WorldState& world, dou
     PerRobot& pr = robots_[r.id];
     const double dt = pr.last_sent > 0 ? now - pr.last_sent : 0.0;
     pr.last_sent = now;
-    const Scene sc{world, r, field_, s_, now};
+    const Scene sc{world, r, field_, s_, now, r.id == keeper_};
     Step st;
     if (world_stale) {
       st = pr.skill.idle(tiki_msg_INTENT_STOP, "world state stale", tiki_msg_SKILL_STOPPED, now);

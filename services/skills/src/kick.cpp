@@ -41,8 +41,8 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
   Step st;
   st.drive.heading = u.angle();
   st.drive.target = behind;
-  // A ball in our defense area is the keeper's: only a decider's keeper is sent to kick it there.
-  st.drive.keeper = sc.field.our_defense_area().contains(b);
+  // A ball in our defense area is the keeper's alone: it may go in to kick it, nobody else.
+  st.drive.keeper = sc.keeper;
   st.phase = phase;
   if (phase == tiki_msg_SKILL_KICKING) {
     const bool left = ball_speed > std::max(s.kick_push_speed + 0.2, 0.5 * speed) &&

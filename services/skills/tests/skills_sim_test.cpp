@@ -322,3 +322,29 @@ TEST(SkillsSim, OneTouchRedirectSendsAPassIntoTheGoal) {
   EXPECT_LT(std::fabs(goal_y), field.goal_width / 2) << "between the posts";
   EXPECT_NEAR(goal_y, aim.y, 0.15);
 }
+
+TEST(SkillsSim, OnlyTheKeeperGoesIntoOurDefenseAreaToKick) {
+  const model::Field field = model::Field::division_a();
+  const Vec2 ball{-5.3, 0.5};
+  for (const int id : {3, 0}) {  // a field robot, then the referee's goalie
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, id, {-3.5, 0.5}, 3.1);
+    place_ball(loop.world(), ball);
+    double deepest = -1e9;  // m the body got into our area (> 0: inside)
+    loop.run(6.0, [&](skills::FrameCommands& f, double now) {
+      f.set_keeper(0);
+      auto in = intent(id, tiki_msg_INTENT_KICK, -1.0, 3.0, now);
+      in.kick_kind = tiki_msg_KICK_CHIP;
+      f.set_intent(in);
+    }, [&](const sim::World& w) {
+      deepest = std::max(deepest, w.config().robot.radius - to_rect(w.robots().front().pos, field.our_defense_area()));
+      return w.kicks() == 0;
+    });
+    if (id == 0) {
+      EXPECT_EQ(loop.world().kicks(), 1) << "the keeper clears it";
+    } else {
+      EXPECT_EQ(loop.world().kicks(), 0);
+      EXPECT_LT(deepest, 0.0) << "a field robot stays out";
+    }
+  }
+}

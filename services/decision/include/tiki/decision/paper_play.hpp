@@ -23,8 +23,9 @@ struct Tactics {
   double shot_open_angle = 0.06;   // rad: shoot only when the safe run of the goal is this wide
   double shot_margin = 0.05;       // s: ... and the ball beats every opponent to the line by this
   int fallback_shot_rays = 16;     // rays of the decider's own shot search when shot/map is stale
-  double pass_min_score = 0.0;     // a pass must score at least this (a pass back towards our
-                                   // goal scores below 0 in the match's scenes)
+  double pass_min_score = -8.0;    // a pass must score at least this (scores are absolute: with
+                                   // tiki-passsearch's weights every pass from our half scores
+                                   // below 0, and the best pass is the one that gains most ground)
   double pass_min_distance = 1.0;  // m: a shorter pass is no pass (the receiver is at the ball)
   double pass_min_margin = 0.15;   // s: ... and its receiver beat the first opponent by this
   double chip_margin = 0.2;        // a chip is taken only when it outscores the best flat by this
@@ -35,7 +36,7 @@ struct Tactics {
   double redirect_max_angle = 1.1; // rad: the receiver redirects (one touch) when the refraction
                                    // angle is smaller (the ball meets its front)
   double dribble_distance = 0.7;   // m a kept ball is taken (the rules allow 1 m)
-  double keep_max_s = 1.5;         // s of keeping before the best kick there is is taken anyway
+  double keep_max_s = 1.0;         // s of keeping before the best kick there is is taken anyway
   double role_hysteresis = 0.4;    // s: a role's holder keeps it unless another arrives this much sooner
   double runner_hysteresis = 0.05; // a runner keeps its point unless the zone's best beats it by this
   double mark_gap = 0.35;          // m from the marked opponent, towards the ball

@@ -31,6 +31,9 @@ class FrameCommands {
   // The field targets are checked against (the vision geometry's; Division A before it).
   void set_field(const model::Field& f) { field_ = f; }
   const model::Field& field() const { return field_; }
+  // Our keeper (the referee's goalie id; -1 before the referee speaks): the one robot whose kick
+  // may take it into our defense area.
+  void set_keeper(int id) { keeper_ = id; }
 
   struct Out {
     std::vector<tiki_msg_RobotCommand> commands;
@@ -54,6 +57,7 @@ class FrameCommands {
   const Settings& s_;
   Motion motion_;
   model::Field field_ = model::Field::division_a();
+  int keeper_ = -1;
   std::array<PerRobot, model::kMaxRobotsPerTeam> robots_{};
   std::string decider_;
   BadInput bad_{"skills"};

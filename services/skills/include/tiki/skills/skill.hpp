@@ -20,6 +20,7 @@ struct Scene {
   const model::Field& field;
   const Settings& s;
   double now;  // s
+  bool keeper = false;  // this robot is our keeper (the referee's goalie)
   model::Vec2 ball() const { return {world.ball.pos.x, world.ball.pos.y}; }
   model::Vec2 ball_vel() const { return {world.ball.vel.x, world.ball.vel.y}; }
   model::Vec2 pos() const { return {robot.pos.x, robot.pos.y}; }
