@@ -36,10 +36,6 @@ int main(int argc, char** argv) {
   cfg.bind("chip", grid.chip, "-", "search chip kicks", true);
   cfg.bind("margin", in.margin_threshold, "s", "a teammate must be first by more than this", true);
   auto& w = in.weights;
-  // In matches the receiving time's weight made short safe passes, backwards as often as not,
-  // outscore passes that gain ground: a metre nearer their goal now weighs as much as 0.4 s of
-  // ball travel (it weighed 0.13 s).
-  w.goal_distance = 6.0;
   cfg.bind("w_time", w.time, "1/s", "weight of the receiving time", true);
   cfg.bind("w_shot_angle", w.shot_angle, "-", "weight of the open shot angle", true);
   cfg.bind("w_goal_distance", w.goal_distance, "-", "weight of the distance to goal", true);

@@ -57,9 +57,10 @@ struct Grid {
 struct Weights {
   double time = 1.0;           // per s of teammate interception time
   double shot_angle = 1.0;     // per (open angle / pi)
-  // per (distance to their goal centre / field diagonal): 2 so that a pass that gains ground beats
-  // a back pass, which the refraction (small from nearer their goal) no longer holds back
-  double goal_distance = 2.0;
+  // per (distance to their goal centre / field diagonal): 6, a metre nearer their goal weighs as
+  // much as 0.4 s of ball travel; at 2 (0.13 s) short safe passes, backwards as often as not,
+  // outscored those that gain ground in matches
+  double goal_distance = 6.0;
   double refraction = 0.5;     // per (refraction angle / pi)
   double margin = 1.0;         // per s of margin (capped at margin_cap)
 };
