@@ -1,8 +1,9 @@
 // The paper's decision for the robot at the ball: shoot when the open angle is wide enough and
-// the shot search says no opponent (keeper included) gets the ball first; else the best pass of
-// the pass map (a chip only when it outscores the flat pass by a margin), held until it has looked
-// invalid for several frames; else keep the ball: dribble towards the best option, within the
-// rules' metre, and after keep_max_s take the best kick there is.
+// the shot search says no opponent (keeper included) gets the ball first (the aim held while it
+// stays safe); else the best pass of the pass map (a chip only when it outscores the flat pass by
+// a margin), held as chosen until it has looked invalid for several frames; else keep the ball:
+// dribble towards the best option, within the rules' metre, and after keep_max_s take the best
+// kick there is. The keeper's clearance of a ball in our defense area lives here too.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

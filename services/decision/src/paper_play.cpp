@@ -1,7 +1,8 @@
 // The paper's play frame by frame: the maps' freshness (a stale one is dropped and counted), the
-// shooting decision, then the roles: the keeper, the attacker (the robot that has the ball first,
-// SBIP), the held pass's receiver, and the others by an optimal assignment over runners,
-// defenders and markers in an order that depends on who has the ball.
+// shooting decision, then the roles: the keeper (which clears a ball at rest in our defense area),
+// the attacker (the robot that has the ball first, SBIP), the held pass's receiver, and the others
+// by an optimal assignment over runners, defenders and markers in an order that depends on who
+// has the ball.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
