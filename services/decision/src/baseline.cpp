@@ -16,7 +16,6 @@ constexpr std::size_t kBlockers = 2;
 constexpr double kBlockOut = 0.3;    // m in front of our defense area where the blockers stand
 constexpr double kBlockApart = 0.25; // m either side of the shot line
 constexpr double kKeeperFollow = 0.3;  // of the ball's y, the keeper's y on the goal line
-constexpr double kBallAtRest = 1.0;    // m/s: a ball in our area slower than this is the keeper's to kick
 
 // Fractions of the half-length and half-width (x < 0 is ours).
 constexpr Vec2 kFormation[] = {{-0.35, 0.0}, {-0.2, 0.55}, {-0.2, -0.55}, {-0.55, 0.65},
@@ -47,10 +46,8 @@ Intents BaselinePlay::running(const Frame& f) {
   Intents out;
   const model::Field& field = f.s.field;
   const Vec2 ball = f.ball(), goal = field.our_goal();
-  // A ball at rest in our defense area is the keeper's: it kicks it away, nobody else goes in.
-  const bool keeper_ball = f.keeper != nullptr && f.keeper->id != f.game.no_touch &&
-                           vec(f.world.ball.vel).norm() < kBallAtRest && field.our_defense_area().contains(ball);
-  const tiki_msg_RobotState* chaser = keeper_ball ? f.keeper : f.nearest(ball, f.game.no_touch);
+  // The keeper's ball (at rest in our defense area): it kicks it away, nobody else goes in.
+  const tiki_msg_RobotState* chaser = f.keeper_ball() ? f.keeper : f.nearest(ball, f.game.no_touch);
   // The shot line from the ball to our goal, where it leaves the front of our defense area.
   const Vec2 line = (ball - goal).norm() > 1e-6 ? (ball - goal).unit() : Vec2{1, 0};
   const double front = field.defense_depth + kRobotRadius + kBlockOut;

@@ -31,6 +31,12 @@ const tiki_msg_RobotState* Frame::nearest(Vec2 p, int except) const {
   return best;
 }
 
+bool Frame::keeper_ball() const {
+  constexpr double kSlow = 1.0;  // m/s: a faster ball is still on its way (intercepted, not kicked)
+  return keeper != nullptr && keeper->id != game.no_touch && vec(world.ball.vel).norm() < kSlow &&
+         s.field.our_defense_area().contains(ball());
+}
+
 Vec2 exit_spot(const model::Field& field, Vec2 from, std::size_t index) {
   // Off the touch line nearer to the robot, beside the halfway line, a robot's width apart.
   const double side = from.y >= 0 ? 1.0 : -1.0;

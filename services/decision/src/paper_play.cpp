@@ -78,10 +78,8 @@ Intents PaperPlay::running(const Frame& f) {
   Ctx c(f, t_, ph_, st_);
   Intents out;
   Debug& dbg = debug_;
-  // A ball at rest in our defense area is the keeper's alone (nobody else may touch it there, and
-  // the keeper may not hold it): it clears it.
-  const bool keeper_ball = f.keeper != nullptr && c.ball_speed < kMoving &&
-                           f.s.field.our_defense_area().contains(c.ball);
+  // The keeper's ball (at rest in our defense area): it clears it.
+  const bool keeper_ball = f.keeper_ball();
   if (f.keeper != nullptr) {
     if (keeper_ball) {
       out.push_back(clear(c, *f.keeper, dbg));

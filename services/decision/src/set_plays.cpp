@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "geometry.hpp"
 #include "tiki/common/seq.hpp"
@@ -22,7 +23,7 @@ constexpr double kKickerKeepOff = 0.15;    // m, ball centre to the waiting kick
 constexpr double kRowSpacing = 0.4;        // m between robots lined up behind a penalty's ball
 constexpr double kBallAtRest = 0.1;        // m/s
 constexpr double kInsidePost = 0.15;       // m inside a post where a penalty is aimed
-constexpr double kGlanceTurn = 0.785;      // rad: the wall's contact normal turns this far from the ball at most
+constexpr double kGlanceTurn = std::numbers::pi / 4;  // rad: the wall's contact normal turns this far from the ball at most
 
 tiki_msg_RobotIntent go_to(const Frame& f, const Robot& r, Vec2 p) {
   tiki_msg_RobotIntent in = f.intent(r, tiki_msg_INTENT_GO_TO);

@@ -50,6 +50,9 @@ struct Frame {
   tiki_msg_RobotIntent intent(const tiki_msg_RobotState& r, tiki_msg_IntentKind kind) const;
   // The player nearest p, the keeper and robot `except` left out; null when none.
   const tiki_msg_RobotState* nearest(model::Vec2 p, int except = -1) const;
+  // A ball nearly at rest in our defense area: the keeper's alone to kick (nobody else may touch
+  // it there, and the keeper may not hold it). False without a keeper free to touch it.
+  bool keeper_ball() const;
 };
 
 // What a decider brings to the set plays.
