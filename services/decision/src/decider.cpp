@@ -37,11 +37,32 @@ bool Frame::keeper_ball() const {
          s.field.our_defense_area().contains(ball());
 }
 
-Vec2 exit_spot(const model::Field& field, Vec2 from, std::size_t index) {
-  // Off the touch line nearer to the robot, beside the halfway line, a robot's width apart.
+Vec2 exit_spot(const Frame& f, Vec2 from, std::size_t index) {
+  // Off the touch line nearer to the robot, beside the halfway line, a robot's width apart; spots
+  // within the rules' distance of the ball (play stopped) or of a placement's lane are skipped
+  // (a robot waiting there interferes: the ball often goes out by the halfway line too).
+  const model::Field& field = f.s.field;
+  const Phase ph = f.game.phase;
+  const Vec2 b = f.ball();
+  const bool lane = (ph == Phase::OurPlacement || ph == Phase::TheirPlacement) && f.game.has_target;
+  auto clear = [&](Vec2 p) {
+    if (ph != Phase::Running && model::distance(p, b) < kBallClear) return false;
+    return !lane || model::distance_to_segment(p, b, f.game.target) >=
+                        rules::kPlacementLineDistance + kRobotRadius + kMargin;
+  };
   const double side = from.y >= 0 ? 1.0 : -1.0;
-  const double x = -0.3 - 0.3 * static_cast<double>(index);
-  return {x, side * (field.half_width() + field.boundary - kRobotRadius - 0.05)};
+  const double y = side * (field.half_width() + field.boundary - kRobotRadius - 0.05);
+  constexpr double kStep = 0.3;  // m between waiting robots
+  const int slots = static_cast<int>(field.half_length() / kStep) - 1;
+  for (int k = static_cast<int>(index); k < slots; ++k) {
+    const Vec2 p{-kStep * (k + 1), y};
+    if (clear(p)) return p;
+  }
+  for (int k = 0; k < slots; ++k) {  // our half's touch line is taken: theirs
+    const Vec2 p{kStep * (k + 1), y};
+    if (clear(p)) return p;
+  }
+  return {-kStep * static_cast<double>(index + 1), y};
 }
 
 Decider::Decider(Settings s, std::unique_ptr<Play> play) : s_(std::move(s)), play_(std::move(play)) {}
@@ -138,7 +159,7 @@ Intents Decider::decide(const tiki_msg_WorldState& world, const tiki_msg_Referee
   std::size_t k = 0;
   for (const auto* r : leaving) {
     tiki_msg_RobotIntent in = f.intent(*r, tiki_msg_INTENT_GO_TO);
-    in.target = msg(exit_spot(s_.field, vec(r->pos), k++));
+    in.target = msg(exit_spot(f, vec(r->pos), k++));
     if (game_.phase == Phase::Halted) in.kind = tiki_msg_INTENT_STOP;
     in.avoid_ball = game_.phase != Phase::Running;
     if (game_.phase == Phase::Stopped) in.max_speed = kStopSpeed;

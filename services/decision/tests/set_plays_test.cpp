@@ -83,6 +83,22 @@ TEST_P(SetPlays, StopKeepsHalfAMetreAtWalkingSpeedOutOfTheDefenseAreas) {
   }
 }
 
+TEST_P(SetPlays, StopKeepsHalfAMetreFromABallOutAtTheWall) {
+  // The ball just went out: over a touch line against the wall, into a corner, behind a goal
+  // line; robots stand round it where they chased it. None is told to a spot within half a metre
+  // (the floor ends at the wall: a spot pushed off the ball into the wall comes back).
+  for (const Vec2 ball : {Vec2{0.8, -4.72}, Vec2{-2.5, 4.75}, Vec2{6.2, 4.7}, Vec2{-6.25, -2.3}}) {
+    Scene sc(ball);
+    for (std::size_t i = 1; i < 6; ++i) {
+      const double a = 1.3 * static_cast<double>(i);
+      sc.world->ours._buffer[i].pos = {ball.x + 0.25 * std::cos(a), ball.y + 0.25 * std::sin(a)};
+    }
+    auto d = make();
+    const auto v = sc.decide(d);
+    keeps_off(v, ball);
+  }
+}
+
 TEST_P(SetPlays, TheirFreeKickKeepsHalfAMetreAndWallsTheGoal) {
   Scene sc({-2.0, 1.0});
   auto d = make();
@@ -292,6 +308,28 @@ TEST_P(SetPlays, AYellowCardSendsARobotOffByTheHalfwayLine) {
     }
     EXPECT_EQ(off, 1);
   }
+}
+
+TEST_P(SetPlays, ARobotSentOffWaitsClearOfTheBallAndThePlacementLane) {
+  // The ball went out by the halfway line, on the side the robot leaves by; they place it.
+  Scene sc({-0.4, 4.6});
+  sc.ref.ours.max_allowed_bots = 5;
+  auto d = make();
+  sc.command(tiki_msg_CMD_THEIR_BALL_PLACEMENT);
+  sc.ref.has_designated_position = true;
+  sc.ref.designated_position = {-1.2, 4.3};
+  const Vec2 t{-1.2, 4.3};
+  for (auto& r : view_mut(sc.world->ours)) {
+    if (r.id == 3) r.pos = {-0.5, 3.0};  // the one nearest the exit
+  }
+  int off = 0;
+  for (const auto& i : sc.decide(d)) {
+    if (i.kind != tiki_msg_INTENT_GO_TO || std::fabs(target(i).y) - kRobotRadius <= kField.half_width()) continue;
+    ++off;
+    EXPECT_GE(model::distance_to_segment(target(i), sc.ball(), t) - kRobotRadius, 0.5) << int(i.robot_id);
+    EXPECT_GE(model::distance(target(i), sc.ball()) - kRobotRadius, 0.5) << int(i.robot_id);
+  }
+  EXPECT_EQ(off, 1);
 }
 
 TEST_P(SetPlays, TheRobotSentOffKeepsGoingWhenAnotherComesNearerTheExit) {

@@ -1,9 +1,10 @@
 // Closed loop on tiki-sim's world (sim_loop.hpp): poses reached, the ball's keep-off circle and
 // the defense areas never entered on the way, flat kicks along their line, a chip's distance,
-// the keeper in its area and on its goal line, a placement within the rules.
+// the keeper in its area and on its goal line, saving shots, a placement within the rules.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "sim_loop.hpp"
@@ -347,4 +348,61 @@ TEST(SkillsSim, OnlyTheKeeperGoesIntoOurDefenseAreaToKick) {
       EXPECT_LT(deepest, 0.0) << "a field robot stays out";
     }
   }
+}
+
+TEST(SkillsSim, KeeperSavesStraightShotsFromFourMetres) {
+  // Ten shots at 5 m/s from 4 m, from across the field's front of our goal, at points spread over
+  // the goal mouth; the keeper waits on its guard spot until the kick.
+  const model::Field field = model::Field::division_a();
+  const Vec2 goal = field.our_goal();
+  const double half_mouth = field.goal_width / 2 - 0.05;
+  int saved = 0;
+  for (int i = 0; i < 10; ++i) {
+    const double a = (-50.0 + 100.0 * i / 9.0) * kDeg;
+    const Vec2 from = goal + Vec2{std::cos(a), std::sin(a)} * 4.0;
+    const Vec2 aim{goal.x, half_mouth * std::sin(2.3 * i + 0.4)};  // spread over the mouth, both sides
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, 0, {goal.x + 0.5, 0.0}, 0.0);
+    place_ball(loop.world(), from);
+    auto keep = [](skills::FrameCommands& f, double now) {
+      f.set_keeper(0);
+      f.set_intent(intent(0, tiki_msg_INTENT_KEEP_GOAL, 0, 0, now));
+    };
+    loop.run(2.0, keep);  // on its guard spot, facing the ball
+    sim::Ball shot;
+    shot.pos = from;
+    shot.vel = (aim - from).unit() * 5.0;
+    shot.sliding = true;
+    loop.world().set_ball(shot);
+    bool scored = false;
+    loop.run(2.0, keep, [&](const sim::World& w) {
+      scored = scored || (w.ball().pos.x < goal.x && std::fabs(w.ball().pos.y) < field.goal_width / 2);
+      return !scored;
+    });
+    if (!scored) ++saved;
+    EXPECT_TRUE(field.our_defense_area().grown(0.1).contains(loop.world().robots().front().pos)) << "shot " << i;
+  }
+  EXPECT_GE(saved, 9) << "of 10";
+  std::printf("saved %d of 10\n", saved);
+}
+
+TEST(SkillsSim, KeeperStopsASlowBallRollingIntoOurGoal) {
+  // A 2 m/s ball deflected towards our goal from 3.5 m out, the keeper off to the other side.
+  const model::Field field = model::Field::division_a();
+  SimLoop loop;
+  loop.world().add_robot(sim::Team::Blue, 0, {field.our_goal().x + 0.5, -0.6}, 0.0);
+  sim::Ball b;
+  b.pos = {-2.6, 0.95};
+  b.vel = Vec2{-3.4, -0.3}.unit() * 2.9;
+  loop.world().set_ball(b);
+  bool scored = false;
+  loop.run(3.0, [](skills::FrameCommands& f, double now) {
+    f.set_keeper(0);
+    f.set_intent(intent(0, tiki_msg_INTENT_KEEP_GOAL, 0, 0, now));
+  }, [&](const sim::World& w) {
+    scored = scored || w.ball().pos.x < field.our_goal().x;
+    return !scored;
+  });
+  EXPECT_FALSE(scored);
+  EXPECT_LT(loop.world().ball().vel.norm(), 0.5) << "held, not knocked on";
 }

@@ -108,7 +108,8 @@ Intents set_play(const Frame& f, const Play& play, GameTracker& tracker, int& pl
 // and centre circle, the defense areas, the placement lane, the double-touch ban, finite
 // numbers. `special`: the robot the rules let near the ball (kicker, placer), -1 for none.
 void guard(const Frame& f, Intents& intents, int special);
-// The spot where a robot sent off the field waits (off the touch line, by the halfway line).
-model::Vec2 exit_spot(const model::Field& field, model::Vec2 from, std::size_t index);
+// The spot where a robot sent off the field waits (off the touch line, by the halfway line, clear
+// of the ball and of a placement's lane); `index`: the how-manieth robot sent off.
+model::Vec2 exit_spot(const Frame& f, model::Vec2 from, std::size_t index);
 
 }  // namespace tiki::decision
