@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace tiki::skills {
 
@@ -16,6 +17,8 @@ constexpr double kNearCorner = 0.08;   // m: a corner this close has been reache
 // m a field robot keeps from our defense area beyond its body: a millimetre of tracking error
 // there is a penalty (a defender touching the ball partly inside)
 constexpr double kAreaTracking = 0.03;
+constexpr double kSideClear = 0.05;  // m beyond the ball's circle a way round it is checked ...
+constexpr int kArcSamples = 12;      // ... at this many points
 
 // The part of segment a-b inside r, longer than a graze.
 bool crosses(const Rect& r, Vec2 a, Vec2 b) {
@@ -75,12 +78,30 @@ Vec2 next_waypoint(Vec2 p, Vec2 t, const Keepout& k) {
   if (theirs.contains(p)) return k.field.out_of_defense_area(theirs, p);
   if (k.our_area && ours.contains(p)) return k.field.out_of_defense_area(ours, p);
 
-  // Round the ball: head along the tangent on the target's side, past the tangent point.
+  // Round the ball: head along the tangent on the target's side, past the tangent point; the
+  // other side when that way round leads into a defense area or off the floor (a ball lying by
+  // an area's edge is gone round on the field's side).
   const double R = k.ball_radius;
   if (R > 0 && model::distance_to_segment(k.ball, p, t) < R) {
     const Vec2 cp = (p - k.ball).norm() > 1e-6 ? p - k.ball : p - t;
     const double d = cp.norm();
-    const double side = cp.cross(t - k.ball) >= 0 ? 1.0 : -1.0;  // which way round is shorter
+    const Rect floor = floor_for_centre(k);
+    auto blocked = [&](Vec2 q) {
+      return !floor.contains(q) || theirs.contains(q) || (k.our_area && ours.contains(q));
+    };
+    // The arc round the ball from the robot to the target, one way or the other.
+    auto arc_blocked = [&](double way) {
+      const Vec2 ct = t - k.ball;
+      double sweep = std::remainder(ct.angle() - cp.angle(), 2 * std::numbers::pi);
+      if (sweep * way < 0) sweep += way * 2 * std::numbers::pi;
+      for (int i = 1; i <= kArcSamples; ++i) {
+        const double a = cp.angle() + sweep * i / kArcSamples;
+        if (blocked(k.ball + Vec2::polar(std::min(R + kSideClear, std::max(R, ct.norm())), a))) return true;
+      }
+      return false;
+    };
+    double side = cp.cross(t - k.ball) >= 0 ? 1.0 : -1.0;  // which way round is shorter
+    if (arc_blocked(side) && !arc_blocked(-side)) side = -side;
     const Vec2 round = Vec2{-cp.y, cp.x}.unit() * side;
     if (d < R) {
       // Inside (tracking error, or started there): leave straight when the way leads out, else
@@ -91,6 +112,10 @@ Vec2 next_waypoint(Vec2 p, Vec2 t, const Keepout& k) {
       const Vec2 touch = k.ball + Vec2::polar(R, cp.angle() + side * a);
       const Vec2 along = (touch - p).norm() > 1e-6 ? (touch - p).unit() : round;
       w = touch + along * k.lookahead;
+      // Past the tangent point into an area (a target squeezed between the ball and an area's
+      // edge): the tangent point itself, or the way round the area would lead off elsewhere.
+      auto cuts = [&](Vec2 q) { return crosses(theirs, p, q) || (k.our_area && crosses(ours, p, q)); };
+      if (cuts(w) && !cuts(touch)) w = touch;
     }
   }
   // Round the defense areas the leg would cut.

@@ -116,6 +116,34 @@ TEST(SkillsSim, KeepOffRadiusAroundTheBallNeverEntered) {
   }
 }
 
+TEST(SkillsSim, RoundTheBallOnTheFieldSideWhenItLiesByOurDefenseArea) {
+  // In STOP, the ball at rest just beside our defense area's side: a robot passing it along that
+  // side goes round it away from the area (the way round on the area's side is no way).
+  const model::Field field = model::Field::division_a();
+  const Vec2 ball{-5.08, -1.91};
+  for (const Vec2 start : {Vec2{-2.4, -1.8}, Vec2{-4.0, -2.05}, Vec2{-4.4, -2.6}}) {
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, 2, start, 3.1);
+    place_ball(loop.world(), ball);
+    double closest = 1e9, deepest = -1e9;
+    loop.run(6.0, [](skills::FrameCommands& f, double now) {
+      auto in = intent(2, tiki_msg_INTENT_GO_TO, -5.73, -2.0, now);
+      in.avoid_ball = true;
+      in.keep_off_radius = 0.56;
+      in.max_speed = 1.2;
+      f.set_intent(in);
+    }, [&](const sim::World& w) {
+      const auto& r = w.robots().front();
+      closest = std::min(closest, model::distance(r.pos, w.ball().pos) - w.config().robot.radius);
+      deepest = std::max(deepest, w.config().robot.radius - to_rect(r.pos, field.our_defense_area()));
+      return true;
+    });
+    EXPECT_GE(closest, 0.5) << "start " << start.x << ", " << start.y;
+    EXPECT_LT(deepest, 0.0) << "start " << start.x << ", " << start.y;
+    EXPECT_LT(model::distance(loop.world().robots().front().pos, {-5.73, -2.0}), 0.25) << loop.world().robots().front().pos.x << " " << loop.world().robots().front().pos.y;
+  }
+}
+
 TEST(SkillsSim, DefenseAreasNeverEnteredOnTheWay) {
   const skills::Settings s;
   for (const bool theirs : {true, false}) {
