@@ -1,7 +1,8 @@
 // KICK: round the ball to a point behind it on the line ball -> target without touching it
 // (GOING), line up there or on the line on the way in (ALIGNING, holding until kick_not_before),
 // move onto the ball with the kicker armed and the dribbler on (KICKING); KICKED once the ball
-// runs away along the line.
+// runs away along the line. A ball already held at the front is not gone round: the robot turns
+// with it (ALIGNING, dribbler on) and kicks.
 // When it has stopped again, the same intent starts over.
 #include <algorithm>
 #include <cmath>
@@ -21,6 +22,10 @@ constexpr double kLeadSpeed = 2.0;     // m/s: the robot's way to the ball is ju
 constexpr double kMaxLead = 0.6;       // s ... and a rolling ball's place that far ahead at most
 constexpr double kRunUp = 0.3;         // m behind the point behind the ball: on the line there,
                                        // the robot lines up on its way in, without stopping
+constexpr double kHeldGap = 0.03;      // m beyond reach: the ball sits at the front ...
+constexpr double kHeldWidth = 0.03;    // m ... this far off the front's middle at most ...
+constexpr double kHeldSlip = 0.5;      // m/s ... moving with the robot: held
+constexpr double kTurnWithBall = 4.0;  // rad/s: turning faster flings a held ball off the front
 }  // namespace
 
 Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase) {
@@ -44,7 +49,26 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
   // A ball in our defense area is the keeper's alone: it may go in to kick it, nobody else.
   st.drive.keeper = sc.keeper;
   st.phase = phase;
-  if (phase == tiki_msg_SKILL_KICKING) {
+  // The ball held at the front (caught, or kept): the robot turns with it onto the kick line,
+  // the dribbler holding it, instead of going round it; lined up, it kicks.
+  const Vec2 rel = (sc.ball() - p).rotated(-sc.robot.orientation);
+  const Vec2 slip = sc.ball_vel() - Vec2{sc.robot.vel.x, sc.robot.vel.y};
+  const bool held = (sc.robot.has_ball || (rel.x > 0 && rel.x < sc.reach() + kHeldGap &&
+                                           std::fabs(rel.y) < kHeldWidth)) &&
+                    slip.norm() < kHeldSlip;
+  if (held && (phase == tiki_msg_SKILL_GOING || phase == tiki_msg_SKILL_ALIGNING)) {
+    if (herr >= s.align_tolerance || sc.now < in.kick_not_before) {
+      st.phase = tiki_msg_SKILL_ALIGNING;
+      st.drive.target = p;
+      st.drive.at_ball = true;
+      st.drive.dribbler = 1.0;
+      st.drive.max_turn = kTurnWithBall;
+      st.note = "kick: turning with the ball held";
+      return st;
+    }
+    st.phase = tiki_msg_SKILL_KICKING;
+  }
+  if (st.phase == tiki_msg_SKILL_KICKING) {
     const bool left = ball_speed > std::max(s.kick_push_speed + 0.2, 0.5 * speed) &&
                       sc.ball_vel().dot(u) > 0 && model::distance(b, p) > sc.reach() + 0.01;
     if (left) {

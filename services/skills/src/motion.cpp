@@ -63,7 +63,8 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   const Vec2 local = want.rotated(-robot.orientation);  // field frame -> robot frame
   c.vel_forward = local.x;
   c.vel_left = local.y;
-  c.vel_angular = std::clamp(s_.angle_gain * err, -s_.max_angular, s_.max_angular);
+  const double turn = d.max_turn > 0 ? std::min(d.max_turn, s_.max_angular) : s_.max_angular;
+  c.vel_angular = std::clamp(s_.angle_gain * err, -turn, turn);
   c.dribbler = std::clamp(d.dribbler, 0.0, 1.0);
   if (d.kick_speed > 0) {
     c.kick_kind = d.kick == tiki_msg_KICK_CHIP ? tiki_msg_KICK_CHIP : tiki_msg_KICK_FLAT;

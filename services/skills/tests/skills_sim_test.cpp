@@ -39,8 +39,8 @@ const tiki_msg_SkillState& state_of(const SimLoop& loop, int id) {
   throw std::runtime_error("no state");
 }
 
-// Kicks from `start` towards target; returns the angle of the ball's run off the line (rad) and
-// whether the ball moved before the kick.
+// Kicks from `start` towards target; returns the angle of the ball's run off its line to the
+// target (rad) and whether the ball moved before the kick.
 struct KickResult {
   double off_line = 1e9;
   bool touched_early = false;
@@ -54,6 +54,7 @@ KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8
   place_ball(loop.world(), {0, 0});
   KickResult res;
   std::uint64_t kicked_at = 0;
+  Vec2 kicked_from;  // where the ball was when it was kicked (a held ball moves with the robot)
   loop.run(seconds, [&](skills::FrameCommands& f, double now) {
     auto in = intent(1, tiki_msg_INTENT_KICK, target.x, target.y, now);
     in.kick_kind = tiki_msg_KICK_FLAT;
@@ -67,9 +68,10 @@ KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8
     if (w.kicks() > 0 && kicked_at == 0) {
       kicked_at = w.steps();
       res.kicked_after = w.time();
+      kicked_from = w.ball().pos;
     }
     if (kicked_at > 0 && w.steps() == kicked_at + 2) {
-      res.off_line = std::fabs(model::wrap_angle(w.ball().vel.angle() - target.angle()));
+      res.off_line = std::fabs(model::wrap_angle(w.ball().vel.angle() - (target - kicked_from).angle()));
       res.speed = w.ball().vel.norm();
     }
     return !(kicked_at > 0 && w.steps() > kicked_at + 40);  // long enough for the state to say so
@@ -184,6 +186,20 @@ TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
   const KickResult k = kick_from(target.unit() * 0.4, 0.0, target);
   EXPECT_LT(k.off_line, 2 * kDeg);
   EXPECT_FALSE(k.touched_early);
+}
+
+TEST(SkillsSim, ABallHeldAtTheFrontIsTurnedWithAndKicked) {
+  // Just caught, facing the passer: the robot turns with the ball on its dribbler to a target
+  // 120 degrees round and kicks (going round the ball took 1.2 s).
+  const skills::Settings s;
+  const double reach = s.robot.radius + s.ball.radius;
+  const Vec2 target = Vec2::polar(3.0, 2.1);
+  const KickResult k = kick_from({-reach + 0.005, 0.0}, 0.0, target);
+  EXPECT_LT(k.off_line, 2 * kDeg);
+  EXPECT_TRUE(k.kicked_state);
+  EXPECT_GT(k.kicked_after, 0.0);
+  EXPECT_LT(k.kicked_after, 0.9) << k.kicked_after;
+  std::printf("held ball turned 120 degrees and kicked after %.2f s\n", k.kicked_after);
 }
 
 TEST(SkillsSim, ARollingBallIsKickedAlongItsLine) {
