@@ -12,6 +12,7 @@ using model::Vec2;
 namespace {
 constexpr double kBrakeShare = 0.5;  // of max_brake counted on: the other may not brake at all
 constexpr int kPasses = 2;           // limiting against one robot may close on another
+constexpr double kTouching = 0.015;  // m between the bodies: in contact (within tracking error)
 }  // namespace
 
 Vec2 crash_limit(std::uint8_t id, Vec2 p, Vec2 v, double vmax, const Obstacles& obs, const Settings& s) {
@@ -26,9 +27,11 @@ Vec2 crash_limit(std::uint8_t id, Vec2 p, Vec2 v, double vmax, const Obstacles& 
       if (dist < 1e-6 || dist > body + 2.0) continue;
       const Vec2 n = d / dist;
       const double closing = (v - m.vel).dot(n);
-      if (closing <= at_contact) continue;
+      // Touching already: no more driving into it (that pushes it back, a foul); along it is free.
+      const bool touching = dist - body < kTouching;
+      if (closing <= (touching ? 0.0 : at_contact)) continue;
       const double gap = std::max(0.0, dist - body - closing * s.robot.reaction_time);
-      const double allowed = std::sqrt(at_contact * at_contact + 2 * b * gap);
+      const double allowed = touching ? 0.0 : std::sqrt(at_contact * at_contact + 2 * b * gap);
       if (closing > allowed) v -= n * (closing - allowed);
     }
   }

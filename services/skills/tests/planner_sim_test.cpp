@@ -159,3 +159,20 @@ TEST(PlannerSim, AlongTheBoundaryPastStandingRobotsStaysOnTheFloor) {
   EXPECT_EQ(c.contacts, 0) << "closest " << c.closest;
   EXPECT_LT(model::distance(loop.world().find(sim::Team::Blue, 1)->pos, {3.0, edge}), 0.02);
 }
+
+TEST(PlannerSim, AnOpponentStandingOnTheTargetIsNotPushedAway) {
+  // Sent where an opponent stands (a formation spot, a mark point): ours comes up to it and
+  // stays there; driving on would push it back (the rules' pushing foul beyond 0.2 m).
+  for (const Vec2 target : {Vec2{0.0, 0.0}, Vec2{0.12, 0.05}}) {
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, 1, {-2.0, 0.3}, 0.0);
+    loop.world().add_robot(sim::Team::Yellow, 1, {0.05, 0.0}, 3.14);
+    place_ball(loop.world(), {0, 4});
+    loop.run(5.0, [&](skills::FrameCommands& f, double now) {
+      f.set_intent(intent(1, tiki_msg_INTENT_GO_TO, target.x, target.y, now));
+    });
+    const Vec2 theirs = loop.world().find(sim::Team::Yellow, 1)->pos;
+    EXPECT_LT(model::distance(theirs, {0.05, 0.0}), 0.1) << "target " << target.x << ", " << target.y;
+    EXPECT_LT(model::distance(loop.world().find(sim::Team::Blue, 1)->pos, target), 0.35) << "came up to it";
+  }
+}

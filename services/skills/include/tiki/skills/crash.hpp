@@ -2,7 +2,8 @@
 // between two centres at contact), applied to a velocity after planning: towards each robot
 // nearby the closing speed is held to what can still be braked, over the gap left after our
 // reaction time, to the crash speed less a margin at contact. Contact itself stays allowed (a
-// ball beside a standing opponent is reached), only slowly.
+// ball beside a standing opponent is reached), only slowly; once touching, nothing more towards
+// the other robot (driving on pushes it back: the rules' pushing foul), along it freely.
 #pragma once
 
 #include <cstdint>
