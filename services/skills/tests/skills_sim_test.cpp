@@ -142,7 +142,8 @@ TEST(SkillsSim, RoundTheBallOnTheFieldSideWhenItLiesByOurDefenseArea) {
     });
     EXPECT_GE(closest, 0.5) << "start " << start.x << ", " << start.y;
     EXPECT_LT(deepest, 0.0) << "start " << start.x << ", " << start.y;
-    EXPECT_LT(model::distance(loop.world().robots().front().pos, {-5.73, -2.0}), 0.25) << loop.world().robots().front().pos.x << " " << loop.world().robots().front().pos.y;
+    const Vec2 end = loop.world().robots().front().pos;
+    EXPECT_LT(model::distance(end, {-5.73, -2.0}), 0.25) << "ended at " << end.x << ", " << end.y;
   }
 }
 
@@ -431,7 +432,8 @@ TEST(SkillsSim, KeeperSavesStraightShotsFromFourMetres) {
 }
 
 TEST(SkillsSim, KeeperStopsASlowBallRollingIntoOurGoal) {
-  // A 2 m/s ball deflected towards our goal from 3.5 m out, the keeper off to the other side.
+  // A 2.9 m/s ball deflected towards our goal from 3.5 m out, the keeper off to the other side
+  // (a match's own goal).
   const model::Field field = model::Field::division_a();
   SimLoop loop;
   loop.world().add_robot(sim::Team::Blue, 0, {field.our_goal().x + 0.5, -0.6}, 0.0);
