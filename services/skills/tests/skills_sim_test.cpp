@@ -9,6 +9,7 @@
 
 #include "sim_loop.hpp"
 #include "tiki/model/passing.hpp"
+#include "tiki/model/robot_motion.hpp"
 #include "tiki/model/rules.hpp"
 
 using namespace tiki;
@@ -95,6 +96,41 @@ TEST(SkillsSim, PoseReachedWithin2cm) {
   EXPECT_LT(model::distance(r->pos, {1.5, 0.8}), 0.02);
   EXPECT_LT(std::fabs(model::wrap_angle(r->heading - 1.0)), 2 * kDeg);
   EXPECT_EQ(state_of(loop, 2).phase, tiki_msg_SKILL_DONE);
+}
+
+TEST(SkillsSim, APoseIsReachedInAtMost115PercentOfTheModelsTime) {
+  // Short and long moves, straight and with a half turn: the pose (2 cm, 2 degrees) within 1.15
+  // times model/'s time to be at rest there (time_to_stop_at), what the set plays' timing and the
+  // free kicks count on (skills_motion_bench: 1,000 random moves, the largest ratio 1.13).
+  struct Move {
+    Vec2 from, to;
+    double heading_from, heading_to;
+  };
+  const Move moves[] = {{{-2.0, -1.0}, {1.5, 0.8}, 0.0, 1.0},   {{0.0, 0.0}, {0.5, 0.0}, 0.0, 3.1},
+                        {{-3.5, 3.0}, {3.5, -3.0}, 2.0, -1.0},  {{1.0, -2.0}, {0.2, -2.6}, -1.5, 1.5},
+                        {{2.0, 1.0}, {-1.0, 1.2}, 0.0, 0.0}};
+  for (const Move& m : moves) {
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, 2, m.from, m.heading_from);
+    place_ball(loop.world(), {0.0, 4.6});
+    double reached = -1;
+    loop.run(8.0, [&](skills::FrameCommands& f, double now) {
+      auto in = intent(2, tiki_msg_INTENT_GO_TO, m.to.x, m.to.y, now);
+      in.face_target = true;
+      in.target_orientation = m.heading_to;
+      f.set_intent(in);
+    }, [&](const sim::World& w) {
+      const sim::Robot& r = w.robots().front();
+      if (model::distance(r.pos, m.to) < 0.02 && std::fabs(model::wrap_angle(r.heading - m.heading_to)) < 2 * kDeg) {
+        reached = w.time();
+      }
+      return reached < 0;
+    });
+    const double model_time = model::time_to_stop_at(loop.settings.robot, m.from, Vec2{}, m.to);
+    ASSERT_GT(reached, 0.0) << "to " << m.to.x << ", " << m.to.y;
+    EXPECT_LE(reached, 1.15 * model_time) << "to " << m.to.x << ", " << m.to.y << ": " << reached << " s, model "
+                                          << model_time << " s";
+  }
 }
 
 TEST(SkillsSim, KeepOffRadiusAroundTheBallNeverEntered) {
