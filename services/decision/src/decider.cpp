@@ -37,18 +37,19 @@ bool Frame::keeper_ball() const {
          s.field.our_defense_area().contains(ball());
 }
 
+bool Frame::placing() const {
+  return (game.phase == Phase::OurPlacement || game.phase == Phase::TheirPlacement) && game.has_target;
+}
+
 Vec2 exit_spot(const Frame& f, Vec2 from, std::size_t index) {
   // Off the touch line nearer to the robot, beside the halfway line, a robot's width apart; spots
   // within the rules' distance of the ball (play stopped) or of a placement's lane are skipped
   // (a robot waiting there interferes: the ball often goes out by the halfway line too).
   const model::Field& field = f.s.field;
-  const Phase ph = f.game.phase;
   const Vec2 b = f.ball();
-  const bool lane = (ph == Phase::OurPlacement || ph == Phase::TheirPlacement) && f.game.has_target;
   auto clear = [&](Vec2 p) {
-    if (ph != Phase::Running && model::distance(p, b) < kBallClear) return false;
-    return !lane || model::distance_to_segment(p, b, f.game.target) >=
-                        rules::kPlacementLineDistance + kRobotRadius + kMargin;
+    if (f.game.phase != Phase::Running && model::distance(p, b) < kBallClear) return false;
+    return !f.placing() || model::distance_to_segment(p, b, f.game.target) >= kLaneClear;
   };
   const double side = from.y >= 0 ? 1.0 : -1.0;
   const double y = side * (field.half_width() + field.boundary - kRobotRadius - 0.05);

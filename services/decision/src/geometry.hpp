@@ -21,6 +21,8 @@ inline constexpr double kMargin = 0.06;  // m beyond each distance the rules set
 inline constexpr double kStopSpeed = rules::kStopMaxRobotSpeed - 0.3;  // m/s
 // Robot centre to ball centre while keeping off the ball (the rules measure from the body).
 inline constexpr double kBallClear = rules::kStopBallDistance + kRobotRadius + kMargin;
+// Robot centre to a placement's lane (the segment ball - designated position).
+inline constexpr double kLaneClear = rules::kPlacementLineDistance + kRobotRadius + kMargin;
 // The same distance as the skills' keep-off radius (ball centre to the robot's body).
 inline constexpr double kKeepOff = rules::kStopBallDistance + kMargin;
 

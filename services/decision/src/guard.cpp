@@ -48,8 +48,7 @@ void guard(const Frame& f, Intents& intents, int special) {
   const bool keep_ball = ph != Phase::Running && !still;
   const bool kickoff = ph == Phase::OurKickoffPrepare || ph == Phase::TheirKickoffPrepare ||
                        ph == Phase::OurKickoff || ph == Phase::TheirKickoff;
-  const bool lane = (ph == Phase::OurPlacement || ph == Phase::TheirPlacement) && f.game.has_target;
-  const double lane_clear = rules::kPlacementLineDistance + kRobotRadius + kMargin;
+  const bool lane = f.placing();
   const auto our_area = field.our_defense_area().grown(kRobotRadius + kMargin);
   const auto their_area =
       field.their_defense_area().grown(kRobotRadius + rules::kDefenseAreaMargin + kMargin);
@@ -81,8 +80,8 @@ void guard(const Frame& f, Intents& intents, int special) {
     }
     if (in.kind == tiki_msg_INTENT_GO_TO) {
       Vec2 t = vec(in.target);
-      if (lane && !free && model::distance_to_segment(pos, b, f.game.target) < lane_clear) {
-        t = out_of_stadium(pos, b, f.game.target, lane_clear);  // inside the lane: out sideways first
+      if (lane && !free && model::distance_to_segment(pos, b, f.game.target) < kLaneClear) {
+        t = out_of_stadium(pos, b, f.game.target, kLaneClear);  // inside the lane: out sideways first
       }
       for (int round = 0; round < kRounds; ++round) {
         if (!keeper) t = field.out_of_defense_area(our_area, t);
@@ -91,7 +90,7 @@ void guard(const Frame& f, Intents& intents, int special) {
           t.x = std::min(t.x, -(kRobotRadius + kMargin));
           t = out_of_circle(t, {0, 0}, kCentreCircleRadius + kRobotRadius + kMargin);
         }
-        if (lane && !free) t = out_of_stadium(t, b, f.game.target, lane_clear);
+        if (lane && !free) t = out_of_stadium(t, b, f.game.target, kLaneClear);
         if (keep_ball && !free) t = out_of_circle(t, b, kBallClear);
         t = on_floor(t, field);
       }

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "percentile.hpp"
 #include "sim_loop.hpp"
 #include "tiki/model/robot_motion.hpp"
 
@@ -18,16 +19,10 @@ namespace {
 
 using namespace tiki;
 using model::Vec2;
+using skills::bench::pct;
 
 constexpr int kMoves = 1000;
-constexpr double kPosTol = 0.02;                          // m
-constexpr double kAngleTol = 2.0 * std::numbers::pi / 180;  // rad
 constexpr double kTimeout = 8.0;                          // s of simulated time per move
-
-double pct(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
 
 double share_within(const std::vector<double>& v, double limit) {
   const auto n = std::count_if(v.begin(), v.end(), [&](double r) { return r <= limit; });
@@ -58,19 +53,7 @@ int main() {
     sim::Ball ball;
     ball.pos = {0.0, 4.6};  // out of the way, off the touch line
     loop.world().set_ball(ball);
-    double reached = -1;
-    loop.run(kTimeout, [&](skills::FrameCommands& f, double now) {
-      auto in = skills::testing::intent(1, tiki_msg_INTENT_GO_TO, target.x, target.y, now);
-      in.face_target = true;
-      in.target_orientation = heading;
-      f.set_intent(in);
-    }, [&](const sim::World& w) {
-      const sim::Robot& r = w.robots().front();
-      const bool there = model::distance(r.pos, target) < kPosTol &&
-                         std::fabs(model::wrap_angle(r.heading - heading)) < kAngleTol;
-      if (there) reached = w.time();
-      return !there;
-    });
+    const double reached = skills::testing::time_to_pose(loop, 1, target, heading, kTimeout);
     if (reached < 0) {
       ++timeouts;
       continue;

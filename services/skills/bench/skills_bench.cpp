@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "percentile.hpp"
 #include "tiki/common/dds.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/skills/motion.hpp"
@@ -16,16 +17,12 @@ namespace {
 
 using namespace tiki;
 using model::Vec2;
+using skills::bench::pct;
 
 constexpr double kBudgetMs = 1.0;  // per robot (issue 15)
 constexpr int kScenes = 1000;
 constexpr int kFramesPerScene = 3;  // the first without ours' plans, the next with them
 constexpr int kPerTeam = 11;
-
-double pct(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
 
 }  // namespace
 

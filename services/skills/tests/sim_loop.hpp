@@ -3,7 +3,9 @@
 // (ours). The host clock is the simulation's (offset), so stale checks see real ages.
 #pragma once
 
+#include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "tiki/common/dds.hpp"
 #include "tiki/common/seq.hpp"
@@ -100,6 +102,27 @@ inline tiki_msg_RobotIntent intent(int id, tiki_msg_IntentKind kind, double x, d
   i.t_capture = now;
   set_str(i.decider, "test");
   return i;
+}
+
+// GO_TO a pose facing `heading` until robot `id` of ours is within 2 cm and 2 degrees of it: the
+// simulated time when it was (from the world's start), -1 when not within `timeout` seconds.
+inline double time_to_pose(SimLoop& loop, int id, model::Vec2 target, double heading, double timeout) {
+  constexpr double kPosTol = 0.02;                            // m
+  constexpr double kAngleTol = 2.0 * std::numbers::pi / 180;  // rad
+  double reached = -1;
+  loop.run(timeout, [&](FrameCommands& f, double now) {
+    auto in = intent(id, tiki_msg_INTENT_GO_TO, target.x, target.y, now);
+    in.face_target = true;
+    in.target_orientation = heading;
+    f.set_intent(in);
+  }, [&](const sim::World& w) {
+    const sim::Robot* r = w.find(sim::Team::Blue, id);
+    if (model::distance(r->pos, target) < kPosTol && std::fabs(model::wrap_angle(r->heading - heading)) < kAngleTol) {
+      reached = w.time();
+    }
+    return reached < 0;
+  });
+  return reached;
 }
 
 }  // namespace tiki::skills::testing

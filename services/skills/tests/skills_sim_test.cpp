@@ -113,19 +113,7 @@ TEST(SkillsSim, APoseIsReachedInAtMost115PercentOfTheModelsTime) {
     SimLoop loop;
     loop.world().add_robot(sim::Team::Blue, 2, m.from, m.heading_from);
     place_ball(loop.world(), {0.0, 4.6});
-    double reached = -1;
-    loop.run(8.0, [&](skills::FrameCommands& f, double now) {
-      auto in = intent(2, tiki_msg_INTENT_GO_TO, m.to.x, m.to.y, now);
-      in.face_target = true;
-      in.target_orientation = m.heading_to;
-      f.set_intent(in);
-    }, [&](const sim::World& w) {
-      const sim::Robot& r = w.robots().front();
-      if (model::distance(r.pos, m.to) < 0.02 && std::fabs(model::wrap_angle(r.heading - m.heading_to)) < 2 * kDeg) {
-        reached = w.time();
-      }
-      return reached < 0;
-    });
+    const double reached = skills::testing::time_to_pose(loop, 2, m.to, m.heading_to, 8.0);
     const double model_time = model::time_to_stop_at(loop.settings.robot, m.from, Vec2{}, m.to);
     ASSERT_GT(reached, 0.0) << "to " << m.to.x << ", " << m.to.y;
     EXPECT_LE(reached, 1.15 * model_time) << "to " << m.to.x << ", " << m.to.y << ": " << reached << " s, model "

@@ -53,6 +53,8 @@ struct Frame {
   // A ball nearly at rest in our defense area: the keeper's alone to kick (nobody else may touch
   // it there, and the keeper may not hold it). False without a keeper free to touch it.
   bool keeper_ball() const;
+  // A ball placement with its designated position: the lane from the ball to it is kept clear.
+  bool placing() const;
 };
 
 // What a decider brings to the set plays.
