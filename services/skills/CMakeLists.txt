@@ -1,8 +1,8 @@
 # tiki-skills: decision/intent, world/state, vision/geometry -> control/command, skills/state.
 tiki_service(skills SOURCES src/frame_commands.cpp src/motion.cpp src/path.cpp src/obstacles.cpp
              src/planner.cpp src/crash.cpp src/check.cpp
-             src/skill.cpp src/go_to.cpp src/kick.cpp src/receive.cpp src/keep_goal.cpp
-             src/stand_ins.cpp
+             src/skill.cpp src/go_to.cpp src/kick.cpp src/receive.cpp src/catch.cpp src/intercept.cpp
+             src/carry.cpp src/keep_goal.cpp src/mark.cpp src/drag.cpp
              LIBS tiki::common tiki::model)
 
 # The planner's time per robot and per frame against the 1 ms budget: a program, not a test

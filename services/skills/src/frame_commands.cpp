@@ -59,7 +59,6 @@ FrameCommands::Out FrameCommands::on_world(const tiki_msg_WorldState& world, dou
     ss.robot_id = r.id;
     ss.kind = pr.skill.kind();
     ss.phase = st.phase;
-    ss.simplified = st.simplified;
     set_str(ss.note, st.note);
     if (pr.intent) {
       set_str(ss.decider, str(pr.intent->decider));

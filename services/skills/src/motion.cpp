@@ -50,7 +50,8 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   const double rest = model::distance(pos, way) + model::distance(way, target);
 
   // Fast enough to be there soon, slow enough to brake in time over the rest of the way.
-  Vec2 want = (way - pos).unit() * approach_speed(rest, vmax, s_);
+  Vec2 want = (way - pos).unit() * approach_speed(rest, vmax, s_) + d.target_vel;
+  if (want.norm() > vmax) want = want.unit() * vmax;
   const Vec2 dv = want - last;
   const double max_dv = s_.robot.max_accel * std::clamp(dt, 0.0, 0.1);
   if (dv.norm() > max_dv && want.norm() > last.norm()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "tiki/common/seq.hpp"
+#include "tiki/common/vec.hpp"
 #include "tiki/model/passing.hpp"
 
 namespace tiki::skills {
@@ -43,7 +44,9 @@ Step RobotSkill::idle(tiki_msg_IntentKind kind, std::string note, tiki_msg_Skill
 }
 
 Step RobotSkill::step(const tiki_msg_RobotIntent& in, const Scene& sc) {
-  const tiki_msg_SkillPhase phase = in.kind == kind_ && !restart_ ? phase_ : tiki_msg_SKILL_GOING;
+  const bool fresh = in.kind != kind_ || restart_;
+  const tiki_msg_SkillPhase phase = fresh ? tiki_msg_SKILL_GOING : phase_;
+  if (fresh) memory_ = {};
   restart_ = false;
   Step st;
   switch (in.kind) {
@@ -51,8 +54,18 @@ Step RobotSkill::step(const tiki_msg_RobotIntent& in, const Scene& sc) {
     case tiki_msg_INTENT_GO_TO: st = go_to(in, sc); break;
     case tiki_msg_INTENT_KICK: st = kick(in, sc, phase); break;
     case tiki_msg_INTENT_RECEIVE: st = receive(in, sc); break;
+    case tiki_msg_INTENT_INTERCEPT: st = intercept(sc, memory_); break;
+    case tiki_msg_INTENT_DRIBBLE_TO: st = carry(vec(in.target), sc, phase, false, memory_); break;
+    case tiki_msg_INTENT_PLACE_BALL: st = carry(vec(in.target), sc, phase, true, memory_); break;
     case tiki_msg_INTENT_KEEP_GOAL: st = keep_goal(in, sc); break;
-    default: st = stand_in(in, sc, phase); break;
+    case tiki_msg_INTENT_MARK: st = mark(in, sc); break;
+    case tiki_msg_INTENT_DEFEND: st = defend(in, sc); break;
+    case tiki_msg_INTENT_DRAG: st = drag(in, sc, memory_); break;
+    default:
+      st.stop = true;
+      st.phase = tiki_msg_SKILL_REFUSED;
+      st.note = "unknown intent kind";
+      break;
   }
   // The intent's speed cap holds for every kind (STOP's 1.5 m/s reaches the keeper too).
   if (in.max_speed > 0) {

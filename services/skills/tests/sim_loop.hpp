@@ -3,9 +3,11 @@
 // (ours). The host clock is the simulation's (offset), so stale checks see real ages.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <stdexcept>
 
 #include "tiki/common/dds.hpp"
 #include "tiki/common/seq.hpp"
@@ -123,6 +125,36 @@ inline double time_to_pose(SimLoop& loop, int id, model::Vec2 target, double hea
     return reached < 0;
   });
   return reached;
+}
+
+// m from p to rectangle r (-1 inside it).
+inline double to_rect(model::Vec2 p, const model::RectT<double>& r) {
+  const double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
+  const double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
+  return r.contains(p) ? -1.0 : std::hypot(dx, dy);
+}
+
+// The ball at rest at p.
+inline void place_ball(sim::World& w, model::Vec2 p) {
+  sim::Ball b;
+  b.pos = p;
+  w.set_ball(b);
+}
+
+// The ball rolling from p with velocity v.
+inline void roll_ball(sim::World& w, model::Vec2 p, model::Vec2 v) {
+  sim::Ball b;
+  b.pos = p;
+  b.vel = v;
+  w.set_ball(b);
+}
+
+// Robot `id`'s skill state in the loop's last frame.
+inline const tiki_msg_SkillState& state_of(const SimLoop& loop, int id) {
+  for (const auto& s : loop.last().states) {
+    if (s.robot_id == id) return s;
+  }
+  throw std::runtime_error("no state");
 }
 
 }  // namespace tiki::skills::testing

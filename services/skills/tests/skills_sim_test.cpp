@@ -14,31 +14,15 @@
 
 using namespace tiki;
 using skills::testing::intent;
+using skills::testing::place_ball;
+using skills::testing::state_of;
+using skills::testing::to_rect;
 using skills::testing::SimLoop;
 using model::Vec2;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-
-double to_rect(Vec2 p, const model::RectT<double>& r) {
-  const double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
-  const double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
-  return r.contains(p) ? -1.0 : std::hypot(dx, dy);
-}
-
-void place_ball(sim::World& w, Vec2 p) {
-  sim::Ball b;
-  b.pos = p;
-  w.set_ball(b);
-}
-
-const tiki_msg_SkillState& state_of(const SimLoop& loop, int id) {
-  for (const auto& s : loop.last().states) {
-    if (s.robot_id == id) return s;
-  }
-  throw std::runtime_error("no state");
-}
 
 // Kicks from `start` towards target; returns the angle of the ball's run off its line to the
 // target (rad) and whether the ball moved before the kick.
@@ -354,24 +338,23 @@ TEST(SkillsSim, KeeperLeftInTheirAreaWhenTheHalvesSwitchComesHome) {
   EXPECT_TRUE(field.our_defense_area().contains(loop.world().robots().front().pos));
 }
 
-TEST(SkillsSim, OneTouchRedirectSendsAPassIntoTheGoal) {
-  // A pass back from near their goal line to a striker in front of the goal, turned in one touch
-  // at the goal (the ball comes 55 degrees off the shot's line, into the striker's front): the
-  // ball never stops at the striker's feet and crosses the goal line between the posts.
+// One pass to a striker in front of their goal, turned in one touch at `aim`; where the ball
+// crossed their goal line (y; 1e9 when it did not), and its slowest speed between pass and kick.
+struct OneTouch {
+  double goal_y = 1e9;
+  double slowest = 1e9;
+  std::uint64_t kicks = 0;
+};
+OneTouch one_touch(Vec2 at, Vec2 from, Vec2 aim, double speed) {
   SimLoop loop;
   const model::Field field = loop.world().config().field;
-  const Vec2 at{4.0, -0.5}, from{5.5, -1.5};
-  const Vec2 aim{field.half_length(), 0.3};
-  loop.world().add_robot(sim::Team::Blue, 2, {3.8, -0.2}, 0.0);
+  loop.world().add_robot(sim::Team::Blue, 2, at + Vec2{-0.2, 0.3}, 0.0);
   place_ball(loop.world(), from);
-  double goal_y = 1e9, slowest = 1e9;
+  OneTouch res;
   bool passed = false;
   loop.run(5.0, [&](skills::FrameCommands& f, double now) {
     if (!passed && loop.world().time() > 1.0) {  // the pass, once the striker had time to get there
-      sim::Ball b;
-      b.pos = from;
-      b.vel = (at - from).unit() * 4.0;
-      loop.world().set_ball(b);
+      skills::testing::roll_ball(loop.world(), from, (at - from).unit() * speed);
       passed = true;
     }
     auto in = intent(2, tiki_msg_INTENT_RECEIVE, at.x, at.y, now);
@@ -380,17 +363,46 @@ TEST(SkillsSim, OneTouchRedirectSendsAPassIntoTheGoal) {
     in.redirect_target.y = aim.y;
     f.set_intent(in);
   }, [&](const sim::World& w) {
-    if (passed && w.kicks() == 0) slowest = std::min(slowest, w.ball().vel.norm());
+    if (passed && w.kicks() == 0) res.slowest = std::min(res.slowest, w.ball().vel.norm());
     if (w.ball().pos.x >= field.half_length()) {
-      goal_y = w.ball().pos.y;
+      res.goal_y = w.ball().pos.y;
       return false;
     }
     return true;
   });
-  EXPECT_EQ(loop.world().kicks(), 1);
-  EXPECT_GT(slowest, 1.0) << "redirected on the run, not stopped first";
-  EXPECT_LT(std::fabs(goal_y), field.goal_width / 2) << "between the posts";
-  EXPECT_NEAR(goal_y, aim.y, 0.15);
+  res.kicks = loop.world().kicks();
+  return res;
+}
+
+TEST(SkillsSim, OneTouchRedirectSendsAPassIntoTheGoal) {
+  // A pass back from near their goal line, 55 degrees off the shot's line, into the striker's
+  // front: the ball never stops at the striker's feet and crosses the goal line at the aim.
+  const model::Field field = model::Field::division_a();
+  const Vec2 aim{field.half_length(), 0.3};
+  const OneTouch r = one_touch({4.0, -0.5}, {5.5, -1.5}, aim, 4.0);
+  EXPECT_EQ(r.kicks, 1u);
+  EXPECT_GT(r.slowest, 1.0) << "redirected on the run, not stopped first";
+  EXPECT_LT(std::fabs(r.goal_y), field.goal_width / 2) << "between the posts";
+  EXPECT_NEAR(r.goal_y, aim.y, 0.15);
+}
+
+TEST(SkillsSim, OneTouchFromAFortyFiveDegreePassScoresNineOfTen) {
+  // Ten strikers across the front of an empty goal, each passed to at 4 m/s from 2.5-3 m, the
+  // passer 45 degrees off the striker's line to its aim (either side, aims across the mouth).
+  const model::Field field = model::Field::division_a();
+  int goals = 0;
+  for (int i = 0; i < 10; ++i) {
+    const Vec2 at{3.0 + 0.25 * (i % 4), -1.2 + 0.27 * i};
+    const Vec2 aim{field.half_length(), (i % 3 - 1) * 0.3};
+    const double side = i % 2 == 0 ? 1.0 : -1.0;
+    const Vec2 from = at + (aim - at).unit().rotated(side * 45 * kDeg) * (2.5 + 0.05 * i);
+    const OneTouch r = one_touch(at, from, aim, 4.0);
+    const bool in = std::fabs(r.goal_y) < field.goal_width / 2;
+    std::printf("one touch %d: at (%.2f, %.2f) from (%.2f, %.2f): %s (y %.2f, kicks %d)\n", i, at.x, at.y,
+                from.x, from.y, in ? "goal" : "missed", r.goal_y, static_cast<int>(r.kicks));
+    goals += in ? 1 : 0;
+  }
+  EXPECT_GE(goals, 9);
 }
 
 TEST(SkillsSim, OnlyTheKeeperGoesIntoOurDefenseAreaToKick) {

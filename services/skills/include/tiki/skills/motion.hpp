@@ -23,6 +23,7 @@ struct Drive {
   double heading = 0;        // rad to face
   double max_speed = 0;      // m/s; 0: the robot's limit
   double max_turn = 0;       // rad/s; 0: the settings' turn rate limit
+  model::Vec2 target_vel;    // m/s the target moves with (fed forward: a moving target is kept up with)
   double keep_off = 0;       // m, robot centre to ball centre on the way; 0: may touch the ball
   bool keeper = false;       // may enter our defense area
   // On the ball (kicking, dribbling): slow, so robots beside it are not planned round (the crash

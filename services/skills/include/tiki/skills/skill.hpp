@@ -1,7 +1,6 @@
 // A small state machine per robot: the intent's kind picks the skill, the skill keeps its phase
 // from frame to frame (reset when the kind changes) and answers each world state with a drive
-// goal. One file per skill under src/; the kinds without their full skill yet run a stand-in and
-// say so (Step::simplified).
+// goal. One file per skill under src/.
 #pragma once
 
 #include <string>
@@ -34,17 +33,36 @@ struct Step {
   Drive drive;
   bool stop = false;          // brake to a halt instead of driving
   tiki_msg_SkillPhase phase = tiki_msg_SKILL_STOPPED;
-  bool simplified = false;    // a stand-in for the kind's full skill
   std::string note;
 };
 
-// The skills; `phase`: the robot's phase in this kind so far (GOING on a fresh intent).
+// What a skill keeps over the frames of one intent (cleared when the kind changes or restarts).
+struct Memory {
+  bool set = false;
+  model::Vec2 at;    // DRIBBLE_TO: where the dribbling began; DRAG: where the drag began;
+                     // INTERCEPT: the point of the ball's path it goes to
+  double side = 0;   // DRAG: +1 left of the line to the ball, -1 right; 0 once turned back
+};
+
+// The skills, one file each; `phase`: the robot's phase in this kind so far (GOING on a fresh
+// intent).
 Step go_to(const tiki_msg_RobotIntent& in, const Scene& sc);
 Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase);
 Step receive(const tiki_msg_RobotIntent& in, const Scene& sc);
+Step intercept(const Scene& sc, Memory& m);
+// DRIBBLE_TO (place false) and PLACE_BALL (place true), carry.cpp.
+Step carry(model::Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place, Memory& m);
 Step keep_goal(const tiki_msg_RobotIntent& in, const Scene& sc);
-// Stand-ins (stand_ins.cpp): intercept, dribble_to, place_ball, mark, defend, drag.
-Step stand_in(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase);
+Step mark(const tiki_msg_RobotIntent& in, const Scene& sc);    // mark.cpp
+Step defend(const tiki_msg_RobotIntent& in, const Scene& sc);  // mark.cpp
+Step drag(const tiki_msg_RobotIntent& in, const Scene& sc, Memory& m);
+
+// Catching a ball (catch.cpp): meet it on its line at the point nearest `near`, facing it,
+// dribbler on, giving way along its line as it comes when `give_way` (RECEIVING; GOING while not
+// there yet); RECEIVED once caught.
+Step catch_ball(const Scene& sc, model::Vec2 near, bool give_way);
+// The ball is at the front and moves with the robot.
+bool caught(const Scene& sc);
 
 // The kick speed a KICK intent asks for, within the ball's limit: a chip without a speed lands
 // at the target (model/'s chip_speed at the physics file's chip elevation).
@@ -64,6 +82,7 @@ class RobotSkill {
   tiki_msg_IntentKind kind_ = tiki_msg_INTENT_STOP;
   tiki_msg_SkillPhase phase_ = tiki_msg_SKILL_STOPPED;
   double t_phase_ = 0;
+  Memory memory_;
   bool first_ = true;    // no phase yet
   bool restart_ = true;  // the next intent starts at GOING
 };

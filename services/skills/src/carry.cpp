@@ -1,15 +1,13 @@
-// The kinds whose full skill is still to come, each doing the nearest simple thing and saying so:
-// INTERCEPT goes to model/'s SBIP point; DRIBBLE_TO takes the ball there slowly (PLACE_BALL is
-// the same carry, pulling the ball back where there is no room behind it, then releases it and
-// backs off as the rules ask: a full skill);
-// MARK stands off the opponent; DEFEND and DRAG go to their point.
+// DRIBBLE_TO and PLACE_BALL: the ball taken to a point with the dribbler. Behind the ball (seen
+// from the point), onto it, then slowly there; pulled back instead of pushed where there is no
+// room behind it (a wall, a defense area). DRIBBLE_TO lets go before the rules' 1 m of dribbling
+// (counted from where the robot took the ball) and is DONE there or at the point; PLACE_BALL may
+// carry it any distance, then releases it and backs off as the rules ask.
 #include <algorithm>
 #include <cmath>
-#include <string>
 
 #include "tiki/common/vec.hpp"
 #include "tiki/model/rules.hpp"
-#include "tiki/model/sbip.hpp"
 #include "tiki/skills/skill.hpp"
 
 namespace tiki::skills {
@@ -18,9 +16,7 @@ using model::Vec2;
 
 namespace {
 
-constexpr double kThere = 0.03;        // m: in place
-constexpr double kMarkGap = 0.3;       // m from the marked opponent
-constexpr double kBallMoving = 0.2;    // m/s: slower is a ball at rest
+constexpr double kThere = 0.03;        // m: behind the ball, lined up
 constexpr double kPlaced = 0.1;        // m from the designated position (the rules allow 0.15)
 constexpr double kAtFront = 0.02;      // m beyond reach: the ball is at the dribbler
 constexpr double kLost = 0.06;         // m beyond reach: the ball got away
@@ -29,38 +25,15 @@ constexpr double kSlowDown = 1.0;      // 1/s: the placing speed per metre still
 constexpr double kPullGrip = 0.03;     // m past touching the robot drives onto a ball it will pull
 constexpr double kWallRoom = 0.05;     // m a robot keeps from the walls when lining up behind
 constexpr double kWallOut = 0.1;       // m beyond the robot's reach from a wall a ball there is pulled
+// m of dribbling at which DRIBBLE_TO lets go: the rules' limit less what the ball rolls on after
+constexpr double kDribbleLimit = model::rules::kMaxDribbleDistance - 0.15;
 
-Step to_point(Vec2 t, const Scene& sc, const char* note) {
-  Step st;
-  st.drive.target = t;
-  const Vec2 to_ball = sc.ball() - sc.pos();
-  st.drive.heading = to_ball.norm() > 1e-3 ? to_ball.angle() : sc.robot.orientation;
-  st.phase = model::distance(sc.pos(), t) < kThere ? tiki_msg_SKILL_DONE : tiki_msg_SKILL_GOING;
-  st.simplified = true;
-  st.note = note;
-  return st;
-}
-
-Step intercept(const Scene& sc) {
-  const Vec2 b = sc.ball(), v = sc.ball_vel();
-  if (v.norm() < kBallMoving) return to_point(b - (b - sc.pos()).unit() * sc.reach(), sc,
-                                              "intercept: goes to the ball, no catch yet");
-  // A ball seen rolling: its switch speed is its speed.
-  const auto ball = model::FlatBall::from_state(sc.s.ball, b, v, v.norm());
-  model::Interceptor r{sc.s.robot, sc.pos(), {sc.robot.vel.x, sc.robot.vel.y}};
-  model::SbipLimitsT<double> lim;
-  lim.field = sc.field;
-  const auto hit = model::sbip(ball, sc.s.ball, r, lim);
-  Step st = to_point(hit.found ? hit.point : ball.stop_point(), sc,
-                     "intercept: goes to the SBIP point, dribbler on to hold what it meets");
-  st.drive.dribbler = 1.0;
-  return st;
-}
+}  // namespace
 
 // Take the ball to t: behind it (seen from t), onto it with the dribbler, then slowly to t.
 // Placing, once the ball lies within kPlaced of t: dribbler off and straight back from the ball
 // to the rules' clearance (DONE), starting over if the ball is no longer where it should be.
-Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
+Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place, Memory& m) {
   const Settings& s = sc.s;
   const Vec2 b = sc.ball(), p = sc.pos();
   const auto floor = sc.field.playing_area().grown(sc.field.boundary - s.robot.radius - kWallRoom);
@@ -81,8 +54,6 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
   const bool pull = on_ball ? std::cos(sc.robot.orientation - to_t.angle()) < 0 : no_room;
   const Vec2 u = pull ? -to_t : to_t;
   Step st;
-  st.simplified = !place;
-  st.note = place ? "" : "dribble_to: carries the ball, the 1 m limit not kept yet";
   st.drive.heading = u.angle();
   st.drive.dribbler = 1.0;
   const double gap = model::distance(b, p) - sc.reach();
@@ -108,15 +79,19 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
       st.drive.max_speed = s.place_backoff_speed;
       return st;
     }
-  } else if (model::distance(b, t) < kPlaced && gap < kLost) {
-    st.phase = tiki_msg_SKILL_DONE;
+  } else if (gap < kLost && (model::distance(b, t) < kPlaced ||
+                              (m.set && model::distance(b, m.at) > kDribbleLimit))) {
+    st.phase = tiki_msg_SKILL_DONE;  // there, or as far as the rules let it go: let go
     st.stop = true;
+    if (model::distance(b, t) >= kPlaced) st.note = "dribble_to: let go before the rules' 1 m";
     return st;
   }
   // Pulling needs the ball held (the dribbler's contact), pushing only the ball at the front.
   const bool held = pull ? sc.robot.has_ball || gap < 0.0 : gap < kAtFront;
   if (held && u.dot(b - p) > 0) phase = tiki_msg_SKILL_DRIBBLING;
   if (phase == tiki_msg_SKILL_DRIBBLING && gap > kLost) phase = tiki_msg_SKILL_GOING;
+  if (phase == tiki_msg_SKILL_DRIBBLING && !m.set) m = {true, b, 0};  // the dribbling starts here
+  if (gap > kLost) m.set = false;  // contact lost: the rules count afresh
   const Vec2 behind = b - u * (sc.reach() + s.kick_approach);
   if (phase == tiki_msg_SKILL_GOING && model::distance(p, behind) < kThere + 0.02) {
     phase = tiki_msg_SKILL_ALIGNING;
@@ -137,42 +112,6 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place) {
     st.phase = tiki_msg_SKILL_GOING;
   }
   return st;
-}
-
-Step mark(const tiki_msg_RobotIntent& in, const Scene& sc) {
-  const tiki_msg_RobotState* o = sc.opponent(in.opponent_id);
-  if (o == nullptr) {
-    Step st;
-    st.stop = true;
-    st.simplified = true;
-    st.note = "mark: opponent " + std::to_string(in.opponent_id) + " not seen";
-    st.phase = tiki_msg_SKILL_GOING;
-    return st;
-  }
-  const Vec2 op{o->pos.x, o->pos.y};
-  const Vec2 towards = in.mark_mode == tiki_msg_MARK_SHOT ? sc.field.our_goal() : sc.ball();
-  return to_point(op + (towards - op).unit() * kMarkGap, sc, "mark: stands 0.3 m off the opponent");
-}
-
-}  // namespace
-
-Step stand_in(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase) {
-  const Vec2 t{in.target.x, in.target.y};
-  switch (in.kind) {
-    case tiki_msg_INTENT_INTERCEPT: return intercept(sc);
-    case tiki_msg_INTENT_DRIBBLE_TO: return carry(t, sc, phase, false);
-    case tiki_msg_INTENT_PLACE_BALL: return carry(t, sc, phase, true);
-    case tiki_msg_INTENT_MARK: return mark(in, sc);
-    case tiki_msg_INTENT_DEFEND: return to_point(t, sc, "defend: goes to the point");
-    case tiki_msg_INTENT_DRAG: return to_point(t, sc, "drag: goes to the receive point, no drag move");
-    default: {
-      Step st;
-      st.stop = true;
-      st.phase = tiki_msg_SKILL_REFUSED;
-      st.note = "unknown intent kind";
-      return st;
-    }
-  }
 }
 
 }  // namespace tiki::skills
