@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   tiki::Config cfg("skills", "turns every robot's intent into velocity commands");
   tiki::skills::Settings s;
   cfg.bind("max_angular", s.max_angular, "rad/s", "turn rate limit", true);
+  cfg.bind("command_latency", s.command_latency, "s",
+           "from sending a command to its effect on the robot: motion plans from where the robot will be then", true);
   cfg.bind("intent_timeout", s.intent_timeout, "s",
            "an intent older than this is not followed: the robot stops");
   cfg.bind("world_timeout", s.world_timeout, "s",

@@ -3,7 +3,8 @@
 // tiki-sim's world in process (sim_loop.hpp, 60 Hz): the simulated time until the pose is reached
 // (within 2 cm and 2 degrees) against model/'s time_to_stop_at (reaction time plus the
 // Trajectory2D to rest there) and time_to_reach (to pass through the target) for the same move.
-// Prints the distribution of the ratios and how many moves stay within 1.10 and 1.15 of the model.
+// Prints the distribution of the ratios and how many moves stay within 1.10 and 1.15 of the model;
+// then the same moves with 50 ms from command to effect, compensated by the skills and not.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +24,7 @@ using skills::bench::pct;
 
 constexpr int kMoves = 1000;
 constexpr double kTimeout = 8.0;                          // s of simulated time per move
+constexpr double kLatency = 0.05;                         // s from command to effect (a radio link)
 
 double share_within(const std::vector<double>& v, double limit) {
   const auto n = std::count_if(v.begin(), v.end(), [&](double r) { return r <= limit; });
@@ -35,9 +37,9 @@ void print(const char* name, const std::vector<double>& v) {
               share_within(v, 1.10), share_within(v, 1.15));
 }
 
-}  // namespace
-
-int main() {
+// The moves with the given command latency (s) in the simulator, the skills compensating
+// `compensated` of it.
+void run(double latency, double compensated) {
   std::mt19937 rng(21);
   // Clear of both defense areas (a target there is moved out of it) and of the walls.
   std::uniform_real_distribution<double> ux(-3.8, 3.8), uy(-4.0, 4.0), ua(-std::numbers::pi, std::numbers::pi);
@@ -48,7 +50,8 @@ int main() {
     Vec2 target{ux(rng), uy(rng)};
     while (model::distance(start, target) < 0.3) target = {ux(rng), uy(rng)};
     const double heading = ua(rng);
-    skills::testing::SimLoop loop;
+    skills::testing::SimLoop loop(latency);
+    loop.settings.command_latency = compensated;
     loop.world().add_robot(sim::Team::Blue, 1, start, ua(rng));
     sim::Ball ball;
     ball.pos = {0.0, 4.6};  // out of the way, off the touch line
@@ -63,11 +66,20 @@ int main() {
     vs_reach.push_back(reached / model::time_to_reach(p, start, Vec2{}, target));
     distances.push_back(model::distance(start, target));
   }
-  std::printf("motion_bench: %d random GO_TO moves from rest in tiki-sim (60 Hz, in process), %.1f to %.1f m\n",
-              kMoves, pct(distances, 0.0), pct(distances, 1.0));
-  std::printf("simulated time to the pose (2 cm, 2 deg) over model/'s time for the same move:\n");
+  std::printf("%d random GO_TO moves from rest, %.1f to %.1f m; command latency %.0f ms, compensated %.0f ms:\n",
+              kMoves, pct(distances, 0.0), pct(distances, 1.0), 1e3 * latency, 1e3 * compensated);
   print("over time_to_stop_at (to rest there)", vs_stop);
   print("over time_to_reach (to pass through it)", vs_reach);
   std::printf("  not reached within %.0f s: %d\n", kTimeout, timeouts);
+}
+
+}  // namespace
+
+int main() {
+  std::printf("motion_bench: tiki-sim in process at 60 Hz; simulated time to the pose (2 cm, 2 deg) over\n"
+              "model/'s time for the same move\n");
+  run(0.0, 0.0);
+  run(kLatency, kLatency);  // the radio's latency, compensated
+  run(kLatency, 0.0);       // the same, not compensated: the reference
   return 0;
 }

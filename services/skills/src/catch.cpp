@@ -23,6 +23,7 @@ constexpr double kRolling = 0.5;     // m/s: a ball this fast towards the robot 
 constexpr double kMeet = 1.0;        // m/s the ball closes on the front at contact
 constexpr double kGiveAccel = 0.7;   // share of the robot's acceleration it backs off with
 constexpr double kBackOff = 1.0;     // m behind the robot its target lies while it gives way
+constexpr double kRoom = 0.3;        // m of field behind the robot it needs to give way
 }  // namespace
 
 bool caught(const Scene& sc) {
@@ -55,7 +56,9 @@ Step catch_ball(const Scene& sc, Vec2 near, bool give_way) {
     const double away = std::max(0.0, u.dot(vec(sc.robot.vel)));
     const double closing = std::max(0.1, bv.norm() - away);
     const double give = std::max(0.0, arrive - kMeet - kGiveAccel * sc.s.robot.max_accel * gap / closing);
-    if (give_way && give > 0 && std::fabs(u.cross(p - b)) < sc.reach() && u.dot(p - b) > 0) {  // on its line
+    // On its line, ahead of it, with room to give way inside the field (not over a line with it).
+    const bool room = sc.field.playing_area().grown(-sc.reach()).contains(p + u * kRoom);
+    if (give_way && give > 0 && room && std::fabs(u.cross(p - b)) < sc.reach() && u.dot(p - b) > 0) {
       st.drive.target = b + u * (u.dot(p - b) + kBackOff);  // along the line, away from the ball ...
       st.drive.max_speed = give;           // ... at the speed it should have now
       st.phase = tiki_msg_SKILL_RECEIVING;

@@ -1,9 +1,9 @@
 // INTERCEPT: a rolling ball is met at the first point of its path (outside the defense areas it
 // may not enter) that the robot can be at, at rest and kEarly before the ball (model/'s time_to_stop_at: a catch needs the robot there and
 // turned to the ball, not running into its path), then caught there (catch.cpp); a robot behind
-// the ball goes round it on the way rather than knocking it on. A ball it cannot meet in time
-// inside the field is met where it misses it by the least (then caught from behind, the ball
-// slowing, or on the run: catch.cpp gives way along its line). A ball at rest is taken
+// the ball goes round it on the way rather than knocking it on. A ball it cannot meet at rest in
+// time inside the field is touched as early as it can be (model/'s SBIP point, what the decider
+// counts on). A robot already on the ball's line ahead of it catches it where it is. A ball at rest is taken
 // from where the robot is, front first, dribbler on. RECEIVED once the ball is at the front.
 #include <algorithm>
 #include <cmath>
@@ -11,6 +11,7 @@
 #include "tiki/common/vec.hpp"
 #include "tiki/model/ball_flat.hpp"
 #include "tiki/model/robot_motion.hpp"
+#include "tiki/model/sbip.hpp"
 #include "tiki/skills/skill.hpp"
 
 namespace tiki::skills {
@@ -19,7 +20,7 @@ using model::Vec2;
 
 namespace {
 constexpr double kBallMoving = 0.2;  // m/s: slower is a ball at rest
-constexpr double kEarly = 0.25;      // s at the meeting point before the ball
+constexpr double kEarly = 0.1;      // s at the meeting point before the ball
 constexpr double kStep = 0.04;       // s between the points of the path tried
 constexpr double kHorizon = 4.0;     // s of the path tried
 constexpr double kKeep = 0.1;        // s late past kEarly at last frame's point before another is sought ...
@@ -45,25 +46,34 @@ Step intercept(const Scene& sc, Memory& m) {
     const double touch = ball.time_at_distance(std::max(0.0, ball.dir.dot(q - b) - sc.reach()));
     return model::time_to_stop_at(sc.s.robot, p, rv, q) + kEarly - std::min(t, touch);
   };
-  // Last frame's point while the robot still makes it (a point chosen afresh each frame runs
-  // ahead of a robot that is fast across the ball's line); else the first point it makes in time,
-  // failing that the one it misses by the least.
-  const double along = ball.dir.dot(m.at - b);
-  if (!m.set || along <= 0 || std::fabs(ball.dir.cross(m.at - b)) > kOffLine ||
-      late(m.at, ball.time_at_distance(along)) > kEarly + kKeep) {
-    m.set = false;
-    double least = 1e18;
-    for (double t = 0; t < std::min(kHorizon, ball.t_stop + kStep); t += kStep) {
-      const Vec2 q = b + ball.dir * ball.distance(t);
-      const double l = late(q, t);
-      if (l < least) {
-        least = l;
-        m = {true, q, 0};
+  // Already on the ball's line ahead of it (a receiver giving way, a robot the ball runs at):
+  // caught where it is.
+  const bool on_line = std::fabs(ball.dir.cross(p - b)) < sc.reach() && ball.dir.dot(p - b) > 0;
+  if (on_line) m.set = false;
+  Vec2 early = b;
+  if (!on_line) {
+    // Last frame's point while the robot still makes it (a point chosen afresh each frame runs
+    // ahead of a robot that is fast across the ball's line); else the first point it makes in time.
+    const double along = ball.dir.dot(m.at - b);
+    if (!m.set || along <= 0 || std::fabs(ball.dir.cross(m.at - b)) > kOffLine ||
+        late(m.at, ball.time_at_distance(along)) > kEarly + kKeep) {
+      m.set = false;
+      for (double t = 0; t < std::min(kHorizon, ball.t_stop + kStep) && !m.set; t += kStep) {
+        const Vec2 q = b + ball.dir * ball.distance(t);
+        if (late(q, t) <= 0) m = {true, q, 0};
       }
-      if (l <= 0) break;
+    }
+    if (!m.set) {  // nowhere at rest in time: touch it as early as it can (model/'s SBIP)
+      model::Interceptor r{sc.s.robot, p, rv};
+      r.keeper = sc.keeper;
+      r.dribbler = true;
+      model::SbipLimitsT<double> lim;
+      lim.field = sc.field;
+      const auto hit = model::sbip(ball, sc.s.ball, r, lim);
+      early = hit.found ? hit.point : ball.stop_point();
     }
   }
-  const Vec2 meet = m.set ? m.at : b;
+  const Vec2 meet = on_line ? p : m.set ? m.at : early;
   Step st = catch_ball(sc, meet, true);
   if (st.phase != tiki_msg_SKILL_RECEIVED && v.dot(p - b) < 0) {
     st.drive.keep_off = sc.reach() + sc.s.keep_off_margin;  // behind it: round, not into it

@@ -19,6 +19,11 @@ tiki_msg_RobotCommand Motion::stop(std::uint8_t id, double now) {
   return c;
 }
 
+void Motion::see(const tiki_msg_WorldState& world, double now) {
+  obstacles_.see(world, now, paths_);
+  ahead_ = s_.command_latency + std::clamp(now - world.t_state, 0.0, s_.world_timeout);
+}
+
 tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Drive& d, Vec2 ball,
                                     const model::Field& field, double now, double dt) {
   tiki_msg_RobotCommand c = stop(robot.id, now);
@@ -30,7 +35,9 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   k.robot_radius = s_.robot.radius;
   k.their_margin = s_.defense_margin;
   k.our_area = !d.keeper;
-  const Vec2 pos = vec(robot.pos);
+  const std::size_t slot = robot.id % model::kMaxRobotsPerTeam;
+  const Vec2 pos = vec(robot.pos) + last * ahead_;  // where this command finds the robot
+  const double orientation = robot.orientation + last_turn_[slot] * ahead_;
   const Vec2 target = legal_target(d.target, k);
   const double top = s_.robot.max_speed;
   const double vmax = d.max_speed > 0 ? std::min(d.max_speed, top) : top;
@@ -44,7 +51,6 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   req.vmax = vmax;
   req.robots = !d.at_ball;
   req.keepout = k;
-  const std::size_t slot = robot.id % model::kMaxRobotsPerTeam;
   plans_[slot] = planner_.plan(req, obstacles_, paths_[slot]);
   const Vec2 way = plans_[slot].way;
   const double rest = model::distance(pos, way) + model::distance(way, target);
@@ -60,12 +66,13 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   want = crash_limit(robot.id, pos, want, vmax, obstacles_, s_);
   last = want;
 
-  const double err = model::wrap_angle(d.heading - robot.orientation);
-  const Vec2 local = want.rotated(-robot.orientation);  // field frame -> robot frame
+  const double err = model::wrap_angle(d.heading - orientation);
+  const Vec2 local = want.rotated(-orientation);  // field frame -> robot frame
   c.vel_forward = local.x;
   c.vel_left = local.y;
   const double turn = d.max_turn > 0 ? std::min(d.max_turn, s_.max_angular) : s_.max_angular;
   c.vel_angular = std::clamp(s_.angle_gain * err, -turn, turn);
+  last_turn_[slot] = c.vel_angular;
   c.dribbler = std::clamp(d.dribbler, 0.0, 1.0);
   if (d.kick_speed > 0) {
     c.kick_kind = d.kick == tiki_msg_KICK_CHIP ? tiki_msg_KICK_CHIP : tiki_msg_KICK_FLAT;

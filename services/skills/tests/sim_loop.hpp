@@ -21,10 +21,15 @@ class SimLoop {
   static constexpr double kFrame = 1.0 / 60;  // s between world states
   static constexpr double kClock = 1000.0;    // s: host time at the simulation's start
 
-  SimLoop() : world_(config()), frame_(settings) {}
-  static sim::WorldConfig config() {
+  // command_latency: s (simulated) from a command to its effect on the robot; the skills are
+  // told the same unless a test changes settings.command_latency.
+  explicit SimLoop(double command_latency = 0.0) : world_(config(command_latency)), frame_(settings) {
+    settings.command_latency = command_latency;
+  }
+  static sim::WorldConfig config(double command_latency = 0.0) {
     auto c = sim::WorldConfig::division(sim::Division::A);
     c.robots_per_team = 0;
+    c.command_latency = command_latency;
     return c;
   }
 

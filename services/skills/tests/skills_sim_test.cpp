@@ -105,6 +105,43 @@ TEST(SkillsSim, APoseIsReachedInAtMost115PercentOfTheModelsTime) {
   }
 }
 
+TEST(SkillsSim, WithFiftyMillisecondsOfCommandLatencyThePoseIsReachedWithoutOvershoot) {
+  // Each command takes effect 50 ms after it was sent (a radio link). The skills, told so, drive
+  // the robot from where its last command takes it by then: the pose within 1.15 times model/'s
+  // time plus the latency, and less than half the overshoot past the target of skills not told.
+  const Vec2 from{-2.0, -1.0}, to{1.5, 0.8};
+  double past[2] = {0, 0};  // m beyond the target along the move: told, not told
+  for (const int told : {1, 0}) {
+    SimLoop loop(0.05);
+    loop.settings.command_latency = told ? 0.05 : 0.0;
+    loop.world().add_robot(sim::Team::Blue, 2, from, 0.0);
+    place_ball(loop.world(), {0.0, 4.6});
+    const Vec2 u = (to - from).unit();
+    double reached = -1;
+    loop.run(6.0, [&](skills::FrameCommands& f, double now) {
+      auto in = intent(2, tiki_msg_INTENT_GO_TO, to.x, to.y, now);
+      in.face_target = true;
+      in.target_orientation = 1.0;
+      f.set_intent(in);
+    }, [&](const sim::World& w) {
+      const sim::Robot* r = w.find(sim::Team::Blue, 2);
+      past[told] = std::max(past[told], u.dot(r->pos - to));
+      if (reached < 0 && model::distance(r->pos, to) < 0.02 && std::fabs(model::wrap_angle(r->heading - 1.0)) < 2 * kDeg) {
+        reached = w.time();
+      }
+      return true;
+    });
+    const double model_time = model::time_to_stop_at(loop.settings.robot, from, Vec2{}, to) + 0.05;
+    std::printf("command latency 50 ms, skills told %d: pose after %.2f s (model %.2f s), %.3f m past the target\n",
+                told, reached, model_time, past[told]);
+    if (told) {
+      EXPECT_GT(reached, 0.0);
+      EXPECT_LE(reached, 1.15 * model_time);
+    }
+  }
+  EXPECT_LT(past[1], 0.5 * past[0]);
+}
+
 TEST(SkillsSim, KeepOffRadiusAroundTheBallNeverEntered) {
   for (double y : {0.0, 0.05, -0.2}) {
     SimLoop loop;

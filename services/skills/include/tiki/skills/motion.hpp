@@ -4,6 +4,8 @@
 // nearby within the rules (crash.hpp); turn to the asked heading; all in the robot's frame.
 // Re-planned each frame: see() the world state first, then drive() each robot of ours in turn
 // (each plans among the paths of those planned before it this frame, and the last frame's).
+// Latency: a robot is driven from where its last command takes it by the time this one acts
+// (the world state's age plus the settings' command latency), heading included.
 #pragma once
 
 #include <array>
@@ -38,7 +40,7 @@ class Motion {
  public:
   explicit Motion(const Settings& s) : s_(s), planner_(s) {}
   // The robots to keep off this frame (none before the first call).
-  void see(const tiki_msg_WorldState& world, double now) { obstacles_.see(world, now, paths_); }
+  void see(const tiki_msg_WorldState& world, double now);
   tiki_msg_RobotCommand drive(const tiki_msg_RobotState& robot, const Drive& d, model::Vec2 ball,
                               const model::Field& field, double now, double dt);
   // A full stop.
@@ -46,6 +48,7 @@ class Motion {
   // Forgets a robot's last velocity (after a stop).
   void reset(std::uint8_t id) {
     last_vel_[id % model::kMaxRobotsPerTeam] = {};
+    last_turn_[id % model::kMaxRobotsPerTeam] = 0;
     paths_[id % model::kMaxRobotsPerTeam].t0 = -1;
     planner_.reset(id);
   }
@@ -60,6 +63,8 @@ class Motion {
   std::array<PlannedPath, model::kMaxRobotsPerTeam> paths_{};
   std::array<PlanResult, model::kMaxRobotsPerTeam> plans_{};
   std::array<model::Vec2, model::kMaxRobotsPerTeam> last_vel_{};  // field frame, per robot
+  std::array<double, model::kMaxRobotsPerTeam> last_turn_{};       // rad/s, per robot
+  double ahead_ = 0;  // s from the world state to this frame's commands taking effect
 };
 
 }  // namespace tiki::skills

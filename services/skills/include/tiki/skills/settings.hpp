@@ -14,6 +14,9 @@ struct Settings {
   double max_angular = 6.0;          // rad/s turn rate limit
   double angle_gain = 8.0;           // 1/s heading feedback (a kick lines up in about 0.4 s)
   double position_tolerance = 0.01;  // m: closer than this counts as there
+  // s from a command's sending to its effect on the robot (radio and firmware): each robot is
+  // driven from where its last command takes it by then (the world state's own age is added)
+  double command_latency = 0.0;
   double intent_timeout = 0.5;       // s: an older intent is not followed (stop)
   double world_timeout = 0.25;       // s: an older world state (capture time) stops every robot
   double stop_distance = model::rules::kStopBallDistance;  // m from the ball when keeping off it
