@@ -2,6 +2,7 @@
 # Every parameter: value  # unit: meaning. Flags (--name=value) override this file.
 # Made from the declarations (tiki-skills --print_defaults); a test checks they agree.
 max_angular: 6  # rad/s: turn rate limit (live)
+command_latency: 0  # s: from sending a command to its effect on the robot: motion plans from where the robot will be then (live)
 intent_timeout: 0.5  # s: an intent older than this is not followed: the robot stops
 world_timeout: 0.25  # s: a world state captured longer ago than this stops every robot
 stop_distance: 0.5  # m: the rules' distance to the ball when an intent keeps off it without a radius

@@ -19,7 +19,6 @@ namespace {
 constexpr double kThere = 0.03;      // m from the meeting point: in place
 constexpr double kAtFront = 0.03;    // m beyond reach: the ball touches the dribbler
 constexpr double kCaught = 1.0;      // m/s: ball speed relative to the robot when it counts as caught
-constexpr double kRolling = 0.5;     // m/s: a ball this fast towards the robot is on its way
 constexpr double kMeet = 1.0;        // m/s the ball closes on the front at contact
 constexpr double kGiveAccel = 0.7;   // share of the robot's acceleration it backs off with
 constexpr double kBackOff = 1.0;     // m behind the robot its target lies while it gives way
@@ -44,7 +43,7 @@ Step catch_ball(const Scene& sc, Vec2 near, bool give_way) {
     return st;
   }
   Vec2 t = near;
-  const bool coming = bv.norm() > kRolling && bv.dot(near - b) > 0;
+  const bool coming = bv.norm() > kBallComing && bv.dot(near - b) > 0;
   if (coming) {
     const Vec2 u = bv.unit();
     t = b + u * std::max(0.0, u.dot(near - b));  // the point of the ball's line nearest `near`

@@ -1,10 +1,11 @@
-// INTERCEPT: a rolling ball is met at the first point of its path (outside the defense areas it
-// may not enter) that the robot can be at, at rest and kEarly before the ball (model/'s time_to_stop_at: a catch needs the robot there and
-// turned to the ball, not running into its path), then caught there (catch.cpp); a robot behind
-// the ball goes round it on the way rather than knocking it on. A ball it cannot meet at rest in
-// time inside the field is touched as early as it can be (model/'s SBIP point, what the decider
-// counts on). A robot already on the ball's line ahead of it catches it where it is. A ball at rest is taken
-// from where the robot is, front first, dribbler on. RECEIVED once the ball is at the front.
+// INTERCEPT: a rolling ball is met at the first point of its path (inside the field, outside the
+// defense areas it may not enter) where the robot can be at rest kEarly before the ball (model/'s
+// time_to_stop_at: a catch needs the robot there and turned to the ball, not running into its
+// path), then caught there (catch.cpp); a robot behind the ball goes round it on the way rather
+// than knocking it on. A ball it can meet at rest nowhere in time is touched as early as it can
+// be (model/'s SBIP point, what the decider counts on). A robot already on the ball's line ahead
+// of it catches it where it is. A ball at rest is taken from where the robot is, front first,
+// dribbler on. RECEIVED once the ball is at the front.
 #include <algorithm>
 #include <cmath>
 
@@ -20,7 +21,7 @@ using model::Vec2;
 
 namespace {
 constexpr double kBallMoving = 0.2;  // m/s: slower is a ball at rest
-constexpr double kEarly = 0.1;      // s at the meeting point before the ball
+constexpr double kEarly = 0.1;       // s at the meeting point before the ball
 constexpr double kStep = 0.04;       // s between the points of the path tried
 constexpr double kHorizon = 4.0;     // s of the path tried
 constexpr double kKeep = 0.1;        // s late past kEarly at last frame's point before another is sought ...
@@ -39,8 +40,7 @@ Step intercept(const Scene& sc, Memory& m) {
   const auto their_area = sc.field.their_defense_area().grown(sc.s.robot.radius + sc.s.defense_margin);
   const auto our_area = sc.field.our_defense_area().grown(sc.s.robot.radius);
   // s the robot is late at point q of the path, reached by the ball after t (1e18: it may not go
-  // there).
-  // The robot goes to q itself (catch.cpp); the ball touches its front reach() before q.
+  // there). The robot goes to q itself (catch.cpp): the ball touches its front reach() before q.
   auto late = [&](Vec2 q, double t) {
     if (!sc.field.inside(q) || their_area.contains(q) || (!sc.keeper && our_area.contains(q))) return 1e18;
     const double touch = ball.time_at_distance(std::max(0.0, ball.dir.dot(q - b) - sc.reach()));

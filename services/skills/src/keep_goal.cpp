@@ -18,16 +18,13 @@ namespace {
 constexpr double kGuard = 0.5;       // m from the goal centre towards the ball
 constexpr double kThere = 0.03;      // m: in place
 constexpr double kShotSpeed = 0.3;   // m/s towards our goal line: slower is no shot
-constexpr double kPostMargin = 0.15; // m beside a post a path still counts as at the goal
 constexpr double kLineGap = 0.02;    // m the keeper's body keeps in front of the goal line
 
 // Where the keeper meets a ball on its way into our goal, if it is.
 std::optional<Vec2> save_point(const Scene& sc) {
   const Vec2 b = sc.ball(), v = sc.ball_vel();
   const double goal_x = sc.field.our_goal().x;
-  if (v.x > -kShotSpeed || b.x < goal_x) return std::nullopt;  // not towards our goal line
-  const double y_at_line = b.y + v.y * (goal_x - b.x) / v.x;
-  if (std::fabs(y_at_line) > 0.5 * sc.field.goal_width + kPostMargin) return std::nullopt;
+  if (!sc.towards_our_goal(kShotSpeed)) return std::nullopt;
   // Judged as rolling (the farther of the ball's two ways to slow down): does it reach our area?
   const auto ball = model::FlatBall::from_state(sc.s.ball, b, v, v.norm());
   const double line_x = goal_x + sc.s.robot.radius + kLineGap;

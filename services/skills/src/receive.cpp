@@ -14,7 +14,6 @@ using model::Vec2;
 
 namespace {
 constexpr double kThere = 0.03;      // m from the receive point: in place
-constexpr double kRolling = 0.5;     // m/s: a ball this fast towards the point is on its way
 constexpr double kAway = 1.5;        // m/s along the heading: the redirected ball has left
 }  // namespace
 
@@ -23,7 +22,7 @@ Step receive(const tiki_msg_RobotIntent& in, const Scene& sc) {
   if (!in.has_redirect) return catch_ball(sc, t, true);
   Step st;
   const Vec2 bv = sc.ball_vel();
-  if (bv.norm() > kRolling && bv.dot(t - sc.ball()) > 0) {
+  if (bv.norm() > kBallComing && bv.dot(t - sc.ball()) > 0) {
     const Vec2 u = bv.unit();
     t = sc.ball() + u * u.dot(t - sc.ball());  // on the ball's line: a pass a little off still meets it
   }

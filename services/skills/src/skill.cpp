@@ -1,6 +1,7 @@
 #include "tiki/skills/skill.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tiki/common/seq.hpp"
 #include "tiki/common/vec.hpp"
@@ -13,6 +14,16 @@ const tiki_msg_RobotState* Scene::opponent(int id) const {
     if (r.id == id) return &r;
   }
   return nullptr;
+}
+
+std::optional<double> Scene::towards_our_goal(double min_speed) const {
+  constexpr double kPostMargin = 0.15;  // m beside a post a path still counts as at the goal
+  const model::Vec2 b = ball(), v = ball_vel();
+  const double goal_x = field.our_goal().x;
+  if (v.x > -min_speed || b.x < goal_x) return std::nullopt;
+  const double y = b.y + v.y * (goal_x - b.x) / v.x;
+  if (std::fabs(y) > 0.5 * field.goal_width + kPostMargin) return std::nullopt;
+  return y;
 }
 
 double kick_speed_for(const tiki_msg_RobotIntent& in, model::Vec2 ball, const Settings& s) {

@@ -3,6 +3,7 @@
 // goal. One file per skill under src/.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "tiki/idl/topics.hpp"
@@ -11,6 +12,9 @@
 #include "tiki/skills/settings.hpp"
 
 namespace tiki::skills {
+
+// m/s: a ball this fast is on its way somewhere (a pass, a shot); slower, it is only rolling out.
+inline constexpr double kBallComing = 0.5;
 
 // What a skill sees this frame.
 struct Scene {
@@ -26,6 +30,9 @@ struct Scene {
   // Robot centre to ball centre when the ball touches the front.
   double reach() const { return s.robot.radius + s.ball.radius; }
   const tiki_msg_RobotState* opponent(int id) const;
+  // Where the ball's line crosses our goal line (y), when the ball moves towards it faster than
+  // min_speed and that point lies between the posts or up to 0.15 m beside one.
+  std::optional<double> towards_our_goal(double min_speed) const;
 };
 
 // A skill's answer for one frame.
