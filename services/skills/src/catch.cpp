@@ -19,7 +19,8 @@ namespace {
 constexpr double kThere = 0.03;      // m from the meeting point: in place
 constexpr double kAtFront = 0.03;    // m beyond reach: the ball touches the dribbler
 constexpr double kCaught = 1.0;      // m/s: ball speed relative to the robot when it counts as caught
-constexpr double kMeet = 1.0;        // m/s the ball closes on the front at contact
+constexpr double kMeet = 1.3;        // m/s the ball closes on the front at contact (just under the
+                                     // catch speed: the less the robot gives way, the nearer it stays)
 constexpr double kGiveAccel = 0.7;   // share of the robot's acceleration it backs off with
 constexpr double kBackOff = 1.0;     // m behind the robot its target lies while it gives way
 constexpr double kRoom = 0.3;        // m of field behind the robot it needs to give way
