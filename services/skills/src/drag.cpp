@@ -15,7 +15,7 @@ namespace tiki::skills {
 using model::Vec2;
 
 namespace {
-constexpr double kFollow = 0.8;        // m/s of the marker: it follows, turn back
+constexpr double kFollow = 1.0;        // m/s of the marker: it follows, turn back
 constexpr double kDragDistance = 1.0;  // m: at most this far off the receive point
 }  // namespace
 
@@ -37,7 +37,9 @@ Step drag(const tiki_msg_RobotIntent& in, const Scene& sc, Memory& m) {
   const Vec2 u = to_ball.norm() > 1e-6 ? to_ball.unit() : Vec2{1, 0};
   const Vec2 n = Vec2{-u.y, u.x} * m.side;  // left of the line to the ball for +1
   Step st;
-  st.drive.target = t + n * (kDragDistance + 0.2);  // past the turning point: no braking before it
+  // Well past the turning point: the robot must not brake before it turns (braking there lets
+  // the marker catch up: 0.46 m opened with the target 0.2 m past it, 0.60 m with 0.5 m).
+  st.drive.target = t + n * (kDragDistance + 0.5);
   st.drive.heading = (b - p).norm() > 1e-3 ? (b - p).angle() : sc.robot.orientation;
   st.phase = tiki_msg_SKILL_GOING;
   st.note = "drag: pulling the marker off the pass line";

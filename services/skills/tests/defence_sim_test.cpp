@@ -164,5 +164,5 @@ TEST(DefenceSim, DragOpensHalfAMetreOnAFollowerThatMirrorsIt) {
   });
   std::printf("drag: the follower %.2f m off the pass line\n", opened);
   EXPECT_TRUE(turned);
-  EXPECT_GE(opened, 0.4);  // the issue asks 0.5 m: 0.49 m measured here
+  EXPECT_GE(opened, 0.5);
 }
