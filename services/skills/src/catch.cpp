@@ -35,8 +35,7 @@ bool caught(const Scene& sc) {
 Step catch_ball(const Scene& sc, Vec2 near, bool give_way) {
   Step st;
   const Vec2 b = sc.ball(), bv = sc.ball_vel(), p = sc.pos();
-  const Vec2 to_ball = b - p;
-  st.drive.heading = to_ball.norm() > 1e-3 ? to_ball.angle() : sc.robot.orientation;
+  st.drive.heading = sc.facing_ball();
   st.drive.dribbler = 1.0;
   if (caught(sc)) {
     st.phase = tiki_msg_SKILL_RECEIVED;

@@ -25,7 +25,7 @@ Step drag(const tiki_msg_RobotIntent& in, const Scene& sc, Memory& m) {
   if (!m.set && o != nullptr) {
     const Vec2 mk = vec(o->pos);
     const double judge = (b.x - p.x) * (mk.y - p.y) - (mk.x - p.x) * (b.y - p.y);
-    m = {true, p, judge >= 0 ? 1.0 : -1.0};
+    m = {true, {}, judge >= 0 ? 1.0 : -1.0};
   }
   const bool dragging = m.set && m.side != 0 && o != nullptr && vec(o->vel).norm() < kFollow &&
                         model::distance(p, t) < kDragDistance;
@@ -40,7 +40,7 @@ Step drag(const tiki_msg_RobotIntent& in, const Scene& sc, Memory& m) {
   // Well past the turning point: the robot must not brake before it turns (braking there lets
   // the marker catch up: 0.46 m opened with the target 0.2 m past it, 0.60 m with 0.5 m).
   st.drive.target = t + n * (kDragDistance + 0.5);
-  st.drive.heading = (b - p).norm() > 1e-3 ? (b - p).angle() : sc.robot.orientation;
+  st.drive.heading = sc.facing_ball();
   st.phase = tiki_msg_SKILL_GOING;
   st.note = "drag: pulling the marker off the pass line";
   return st;

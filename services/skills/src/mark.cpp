@@ -27,8 +27,7 @@ constexpr double kBlockReach = 0.8;   // m along the line a defender goes to blo
 Step stand(Vec2 t, const Scene& sc) {
   Step st;
   st.drive.target = t;
-  const Vec2 to_ball = sc.ball() - sc.pos();
-  st.drive.heading = to_ball.norm() > 1e-3 ? to_ball.angle() : sc.robot.orientation;
+  st.drive.heading = sc.facing_ball();
   st.phase = model::distance(sc.pos(), t) < kThere ? tiki_msg_SKILL_DONE : tiki_msg_SKILL_GOING;
   return st;
 }

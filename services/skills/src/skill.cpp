@@ -16,6 +16,11 @@ const tiki_msg_RobotState* Scene::opponent(int id) const {
   return nullptr;
 }
 
+double Scene::facing_ball() const {
+  const model::Vec2 to_ball = ball() - pos();
+  return to_ball.norm() > 1e-3 ? to_ball.angle() : robot.orientation;
+}
+
 std::optional<double> Scene::towards_our_goal(double min_speed) const {
   constexpr double kPostMargin = 0.15;  // m beside a post a path still counts as at the goal
   const model::Vec2 b = ball(), v = ball_vel();

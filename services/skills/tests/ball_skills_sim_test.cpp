@@ -30,6 +30,18 @@ bool held(const sim::World& w, int id) {
          (w.ball().vel - r->vel).norm() < 0.3;
 }
 
+// INTERCEPT for robot 4 over `seconds`: the farthest the ball got towards the +y touch line.
+double intercept_for(SimLoop& loop, double seconds) {
+  double farthest = -1e9;
+  loop.run(seconds, [](skills::FrameCommands& f, double now) {
+    f.set_intent(intent(4, tiki_msg_INTENT_INTERCEPT, 0, 0, now));
+  }, [&](const sim::World& w) {
+    farthest = std::max(farthest, w.ball().pos.y);
+    return true;
+  });
+  return farthest;
+}
+
 }  // namespace
 
 TEST(BallSkillsSim, AReceiverCatchesAFourMetrePerSecondPassFromThreeMetres) {
@@ -40,19 +52,13 @@ TEST(BallSkillsSim, AReceiverCatchesAFourMetrePerSecondPassFromThreeMetres) {
     loop.world().add_robot(sim::Team::Blue, 3, at, 1.5);
     const Vec2 from = at + Vec2{-1, 0}.rotated(from_deg * kDeg) * 3.0;
     place_ball(loop.world(), from);
-    bool passed = false, held_once = false;
-    double contact_speed = 0;
+    bool passed = false;
     loop.run(3.0, [&](skills::FrameCommands& f, double now) {
       if (!passed && loop.world().time() > 0.5) {  // the receiver has turned to the ball
         roll_ball(loop.world(), from, (at - from).unit() * 4.0);
         passed = true;
       }
       f.set_intent(intent(3, tiki_msg_INTENT_RECEIVE, at.x, at.y, now));
-    }, [&](const sim::World& w) {
-      const sim::Robot* r = w.find(sim::Team::Blue, 3);
-      if (passed && !held_once && r->ball_contact) contact_speed = (w.ball().vel - r->vel).norm();
-      held_once = held_once || (passed && held(w, 3));
-      return true;
     });
     EXPECT_TRUE(held(loop.world(), 3)) << "from " << from_deg << " degrees: ball at the front at the end";
     EXPECT_EQ(state_of(loop, 3).phase, tiki_msg_SKILL_RECEIVED) << from_deg;
@@ -69,13 +75,7 @@ TEST(BallSkillsSim, ABallRollingAcrossIsInterceptedAndHeld) {
   SimLoop loop;
   loop.world().add_robot(sim::Team::Blue, 4, {0.5, -1.5}, 0.0);
   roll_ball(loop.world(), {-2.0, -1.5}, {2.0, 1.6});
-  double farthest = 0;
-  loop.run(5.0, [&](skills::FrameCommands& f, double now) {
-    f.set_intent(intent(4, tiki_msg_INTENT_INTERCEPT, 0, 0, now));
-  }, [&](const sim::World& w) {
-    farthest = std::max(farthest, w.ball().pos.y);
-    return true;
-  });
+  const double farthest = intercept_for(loop, 5.0);
   std::printf("intercepted at (%.2f, %.2f)\n", loop.world().ball().pos.x, loop.world().ball().pos.y);
   EXPECT_TRUE(held(loop.world(), 4));
   EXPECT_EQ(state_of(loop, 4).phase, tiki_msg_SKILL_RECEIVED);
@@ -90,13 +90,7 @@ TEST(BallSkillsSim, ABallRollingTowardsATouchLineIsCaughtBeforeIt) {
     SimLoop loop;
     loop.world().add_robot(sim::Team::Blue, 4, start, 0.0);
     roll_ball(loop.world(), {-0.5, 1.0}, Vec2{0.5, 1.0}.unit() * 2.0);
-    double farthest = 0;
-    loop.run(4.0, [&](skills::FrameCommands& f, double now) {
-      f.set_intent(intent(4, tiki_msg_INTENT_INTERCEPT, 0, 0, now));
-    }, [&](const sim::World& w) {
-      farthest = std::max(farthest, w.ball().pos.y);
-      return true;
-    });
+    const double farthest = intercept_for(loop, 4.0);
     EXPECT_LT(farthest + loop.world().config().ball.radius, field.half_width())
         << "from (" << start.x << ", " << start.y << "): never over the touch line";
     EXPECT_TRUE(held(loop.world(), 4)) << start.x << ", " << start.y;

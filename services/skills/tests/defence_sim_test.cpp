@@ -20,13 +20,6 @@ using model::Vec2;
 
 namespace {
 
-// m from p to the segment a-b.
-double to_segment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double s = std::clamp((p - a).dot(ab) / std::max(ab.norm2(), 1e-12), 0.0, 1.0);
-  return model::distance(p, a + ab * s);
-}
-
 // Drives yellow robot `id` towards p (global frame, the simulator's own limits apply).
 void drive_to(sim::World& w, int id, Vec2 p, double gain = 4.0, double top = 3.0) {
   sim::Robot* r = w.find(sim::Team::Yellow, id);
@@ -62,7 +55,7 @@ TEST(DefenceSim, AMarkerStaysOnThePassLineOfAMovingOpponent) {
     if (t > 1.5) {
       ++frames;
       const Vec2 m = loop.world().find(sim::Team::Blue, 6)->pos;
-      on_line += to_segment(m, o, ball) < 0.15 ? 1 : 0;
+      on_line += model::distance_to_segment(m, o, ball) < 0.15 ? 1 : 0;
     }
   });
   std::printf("marker within 0.15 m of the pass line in %d of %d frames\n", on_line, frames);
@@ -160,7 +153,7 @@ TEST(DefenceSim, DragOpensHalfAMetreOnAFollowerThatMirrorsIt) {
       dragged = dragged || dragging;
       turned = turned || (dragged && !dragging);
     }
-    if (turned) opened = std::max(opened, to_segment(o, ball, p));
+    if (turned) opened = std::max(opened, model::distance_to_segment(o, ball, p));
   });
   std::printf("drag: the follower %.2f m off the pass line\n", opened);
   EXPECT_TRUE(turned);

@@ -30,6 +30,8 @@ struct Scene {
   // Robot centre to ball centre when the ball touches the front.
   double reach() const { return s.robot.radius + s.ball.radius; }
   const tiki_msg_RobotState* opponent(int id) const;
+  // The heading that faces the ball (the robot's own when it stands on the ball).
+  double facing_ball() const;
   // Where the ball's line crosses our goal line (y), when the ball moves towards it faster than
   // min_speed and that point lies between the posts or up to 0.15 m beside one.
   std::optional<double> towards_our_goal(double min_speed) const;
@@ -46,8 +48,8 @@ struct Step {
 // What a skill keeps over the frames of one intent (cleared when the kind changes or restarts).
 struct Memory {
   bool set = false;
-  model::Vec2 at;    // DRIBBLE_TO: where the dribbling began; DRAG: where the drag began;
-                     // INTERCEPT: the point of the ball's path it goes to
+  model::Vec2 at;    // DRIBBLE_TO: where the dribbling began; INTERCEPT: the point of the
+                     // ball's path it goes to
   double side = 0;   // DRAG: +1 left of the line to the ball, -1 right; 0 once turned back
 };
 
