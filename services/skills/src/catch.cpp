@@ -22,7 +22,6 @@ constexpr double kCaught = 1.0;      // m/s: ball speed relative to the robot wh
 constexpr double kMeet = 1.3;        // m/s the ball closes on the front at contact (just under the
                                      // catch speed: the less the robot gives way, the nearer it stays)
 constexpr double kGiveAccel = 0.7;   // share of the robot's acceleration it backs off with
-constexpr double kBackOff = 1.0;     // m behind the robot its target lies while it gives way
 constexpr double kRoom = 0.3;        // m of field behind the robot it needs to give way
 }  // namespace
 
@@ -58,8 +57,10 @@ Step catch_ball(const Scene& sc, Vec2 near, bool give_way) {
     // On its line, ahead of it, with room to give way inside the field (not over a line with it).
     const bool room = sc.field.playing_area().grown(-sc.reach()).contains(p + u * kRoom);
     if (give_way && give > 0 && room && std::fabs(u.cross(p - b)) < sc.reach() && u.dot(p - b) > 0) {
-      st.drive.target = b + u * (u.dot(p - b) + kBackOff);  // along the line, away from the ball ...
-      st.drive.max_speed = give;           // ... at the speed it should have now
+      st.drive.target = b + u * u.dot(p - b);  // onto the line where it is ...
+      st.drive.target_vel = u * give;          // ... moving away along it at the speed it should have now
+      st.drive.at_ball = true;                 // (not planned round a robot passing behind ...
+      st.drive.line = u;                       // ... nor pushed off the line by it)
       st.phase = tiki_msg_SKILL_RECEIVING;
       return st;
     }

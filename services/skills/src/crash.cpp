@@ -15,8 +15,9 @@ constexpr int kPasses = 2;           // limiting against one robot may close on 
 constexpr double kTouching = 0.015;  // m between the bodies: in contact (within tracking error)
 }  // namespace
 
-Vec2 crash_limit(std::uint8_t id, Vec2 p, Vec2 v, double vmax, const Obstacles& obs, const Settings& s) {
-  const double at_contact = std::max(0.0, model::rules::kCrashSpeed - s.crash_margin);
+Vec2 crash_limit(std::uint8_t id, Vec2 p, Vec2 v, double vmax, bool touch, const Obstacles& obs,
+                 const Settings& s) {
+  const double at_contact = touch ? std::max(0.0, model::rules::kCrashSpeed - s.crash_margin) : 0.0;
   const double body = 2 * s.robot.radius;
   const double b = kBrakeShare * s.robot.max_brake;
   for (int pass = 0; pass < kPasses; ++pass) {
@@ -32,7 +33,8 @@ Vec2 crash_limit(std::uint8_t id, Vec2 p, Vec2 v, double vmax, const Obstacles& 
       if (closing <= (touching ? 0.0 : at_contact)) continue;
       const double gap = std::max(0.0, dist - body - closing * s.robot.reaction_time);
       const double allowed = touching ? 0.0 : std::sqrt(at_contact * at_contact + 2 * b * gap);
-      if (closing > allowed) v -= n * (closing - allowed);
+      // Our own approach only, down to standing (crash.hpp: no fleeing).
+      if (closing > allowed) v -= n * std::min(closing - allowed, std::max(0.0, v.dot(n)));
     }
   }
   const double speed = v.norm();

@@ -11,6 +11,12 @@ namespace tiki::skills {
 
 using model::Vec2;
 
+namespace {
+// Of max_accel counted on to stop before an area: turning away from it while keeping its speed,
+// a robot changes its velocity only as fast as it accelerates.
+constexpr double kAreaBrakeShare = 0.5;
+}  // namespace
+
 tiki_msg_RobotCommand Motion::stop(std::uint8_t id, double now) {
   tiki_msg_RobotCommand c{};
   c.robot_id = id;
@@ -53,17 +59,17 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   req.keepout = k;
   plans_[slot] = planner_.plan(req, obstacles_, paths_[slot]);
   const Vec2 way = plans_[slot].way;
-  const double rest = model::distance(pos, way) + model::distance(way, target);
-
-  // Fast enough to be there soon, slow enough to brake in time over the rest of the way.
-  Vec2 want = (way - pos).unit() * approach_speed(rest, vmax, s_) + d.target_vel;
+  Vec2 want = (way - pos).unit() * approach_speed(pos, way, target, k, vmax, s_) + d.target_vel;
   if (want.norm() > vmax) want = want.unit() * vmax;
   const Vec2 dv = want - last;
   const double max_dv = s_.robot.max_accel * std::clamp(dt, 0.0, 0.1);
   if (dv.norm() > max_dv && want.norm() > last.norm()) {
     want = last + dv.unit() * max_dv;  // accelerate within limits; braking is never held back
   }
-  want = crash_limit(robot.id, pos, want, vmax, obstacles_, s_);
+  want = area_limit(pos, want, target, k, kAreaBrakeShare * s_.robot.max_accel);
+  const Vec2 free = want;
+  want = crash_limit(robot.id, pos, want, vmax, d.at_ball, obstacles_, s_);
+  if (d.line.norm() > 0) want = d.line * want.dot(d.line) + (free - d.line * free.dot(d.line));
   last = want;
 
   const double err = model::wrap_angle(d.heading - orientation);

@@ -14,9 +14,13 @@ namespace {
 
 constexpr double kCornerExtra = 0.03;  // m: corners are planned this far beyond an area's edge
 constexpr double kNearCorner = 0.08;   // m: a corner this close has been reached
+// m a robot turning at a corner may drift on past it: the turn begins kNearCorner before the
+// corner, which lies kCornerExtra beyond what the robot keeps from the area
+constexpr double kTurnRoom = kNearCorner + kCornerExtra;
 // m a field robot keeps from our defense area beyond its body: a millimetre of tracking error
 // there is a penalty (a defender touching the ball partly inside)
 constexpr double kAreaTracking = 0.03;
+constexpr double kAreaSlack = 0.02;  // m short of an area's edge a robot brakes to stand
 constexpr double kSideClear = 0.05;  // m beyond the ball's circle a way round it is checked ...
 constexpr int kArcSamples = 12;      // ... at this many points
 
@@ -34,21 +38,33 @@ Rect floor_for_centre(const Keepout& k) {
 }
 
 // Around a rectangle: the corner (of r grown a little) that makes the shortest way to t and
-// can be reached straight, skipping one already reached and those off the floor.
+// can be reached straight, skipping one already reached and those off the floor. The way on from
+// a corner whose leg to t would cut r goes by a second corner (a rectangle is gone round by two
+// at most): counting only the straight leg picks the near corner on the wrong side.
 bool corner_around(const Rect& r, Vec2 p, Vec2 t, const Keepout& k, Vec2& out) {
   const Rect g = r.grown(kCornerExtra);
   const Rect floor = floor_for_centre(k);
   const Vec2 corners[] = {g.min, {g.max.x, g.min.y}, g.max, {g.min.x, g.max.y}};
-  double best = std::numeric_limits<double>::infinity();
+  const double inf = std::numeric_limits<double>::infinity();
+  auto on_from = [&](Vec2 c) {
+    if (!crosses(r, c, t)) return model::distance(c, t);
+    double best = inf;
+    for (const Vec2 c2 : corners) {
+      if (!floor.contains(c2) || model::distance(c, c2) < 1e-9 || crosses(r, c, c2) || crosses(r, c2, t)) continue;
+      best = std::min(best, model::distance(c, c2) + model::distance(c2, t));
+    }
+    return best < inf ? best : model::distance(c, t) + 10.0;  // no way round found: last resort
+  };
+  double best = inf;
   for (const Vec2 c : corners) {
     if (!floor.contains(c) || model::distance(p, c) < kNearCorner || crosses(r, p, c)) continue;
-    const double len = model::distance(p, c) + model::distance(c, t);
+    const double len = model::distance(p, c) + on_from(c);
     if (len < best) {
       best = len;
       out = c;
     }
   }
-  return best < std::numeric_limits<double>::infinity();
+  return best < inf;
 }
 
 }  // namespace
@@ -126,6 +142,37 @@ Vec2 next_waypoint(Vec2 p, Vec2 t, const Keepout& k) {
     }
   }
   return w;
+}
+
+Vec2 area_limit(Vec2 p, Vec2 v, Vec2 t, const Keepout& k, double brake) {
+  const Rect theirs = their_area_for_centre(k), ours = our_area_for_centre(k);
+  for (const Rect* r : {&theirs, k.our_area ? &ours : nullptr}) {
+    if (r == nullptr) continue;
+    if (r->contains(p)) {  // inside its keep-off already (tracking error): no deeper
+      const Vec2 out = k.field.out_of_defense_area(*r, p) - p;
+      if (out.norm() > 1e-9 && v.dot(out) < 0) v -= out.unit() * v.dot(out.unit());
+      continue;
+    }
+    const Vec2 q{std::clamp(p.x, r->min.x, r->max.x), std::clamp(p.y, r->min.y, r->max.y)};
+    const Vec2 d = q - p;
+    const double gap = d.norm();
+    if (gap < 1e-9 || model::distance(p, t) < gap - kAreaSlack) continue;
+    const Vec2 n = d / gap;
+    const double in = v.dot(n), allowed = std::sqrt(2 * brake * std::max(0.0, gap - kAreaSlack));
+    if (in > allowed) v -= n * (in - allowed);
+  }
+  return v;
+}
+
+double turn_speed(Vec2 p, Vec2 way, Vec2 t, const Keepout& k, double accel) {
+  if (model::distance(way, t) < 1e-6 || model::distance(p, way) < 1e-6) return std::numeric_limits<double>::infinity();
+  const Vec2 in = (way - p).unit();
+  const Vec2 next = next_waypoint(way, t, k);
+  if (model::distance(next, way) < 1e-6) return std::numeric_limits<double>::infinity();
+  const Vec2 out = (next - way).unit();
+  // The share of the speed that must go: what is across the next leg (all of it past a right angle).
+  const double across = in.dot(out) >= 0 ? std::fabs(in.cross(out)) : 1.0;
+  return std::sqrt(2 * accel * kTurnRoom) / std::max(across, 1e-3);
 }
 
 }  // namespace tiki::skills

@@ -21,13 +21,26 @@ constexpr double kFanDistances[] = {0.6, 1.2, 2.0};
 // Beside the first robot the direct way hits: this much beyond its keep-off, to both sides.
 constexpr double kBeside[] = {0.1, 0.35};
 
+constexpr double kSlack = 0.01;    // m a rolled-out way may graze what it keeps off
+constexpr double kTracking = 0.05; // m inside an area's keep-off a start still counts as outside
+                                   // (tracking along its edge), the way then kept from going deeper
+
 bool outside(const model::RectT<double>& r, Vec2 p, double slack) { return !r.grown(-slack).contains(p); }
+// m p lies inside r (0 outside).
+double depth(const model::RectT<double>& r, Vec2 p) {
+  if (!r.contains(p)) return 0;
+  return std::min({p.x - r.min.x, r.max.x - p.x, p.y - r.min.y, r.max.y - p.y});
+}
 
 }  // namespace
 
-double approach_speed(double rest, double vmax, const Settings& s) {
+double approach_speed(Vec2 p, Vec2 way, Vec2 target, const Keepout& k, double vmax, const Settings& s) {
+  const double to_way = model::distance(p, way);
+  const double rest = to_way + model::distance(way, target);
   if (rest <= s.position_tolerance) return 0;
-  return std::min({vmax, std::sqrt(2 * s.robot.max_brake * rest), 4.0 * rest + 0.05});
+  const double turn = turn_speed(p, way, target, k, s.robot.max_accel);
+  const double at_turn = std::isfinite(turn) ? std::sqrt(turn * turn + 2 * s.robot.max_brake * to_way) : vmax;
+  return std::min({vmax, std::sqrt(2 * s.robot.max_brake * rest), 4.0 * rest + 0.05, at_turn});
 }
 
 void Planner::predict(const PlanRequest& r, const Obstacles& obs) {
@@ -59,7 +72,8 @@ Planner::Rollout Planner::roll(const PlanRequest& r, const std::optional<Vec2>& 
   // robot's keep-off shrinks to how close we already are and how close the target lies.
   const auto theirs = their_area_for_centre(k), ours = our_area_for_centre(k);
   const auto floor = k.field.playing_area().grown(k.field.boundary - k.robot_radius);
-  const bool check_theirs = outside(theirs, r.pos, 0), check_ours = k.our_area && outside(ours, r.pos, 0);
+  const double in_theirs = depth(theirs, r.pos), in_ours = depth(ours, r.pos);
+  const bool check_theirs = in_theirs < kTracking, check_ours = k.our_area && in_ours < kTracking;
   const bool check_ball = k.ball_radius > 0 && model::distance(r.pos, k.ball) >= k.ball_radius;
   const double hit_bound = beat != nullptr ? beat->hit : -1;
   const double arrive_bound = beat != nullptr && beat->hit > 1e8 ? beat->arrive : 1e9;
@@ -76,8 +90,7 @@ Planner::Rollout Planner::roll(const PlanRequest& r, const std::optional<Vec2>& 
   for (int i = 1; i <= steps_; ++i) {
     if (!passed && (model::distance(p, *via) < kViaReached || (*via - p).dot(*via - r.pos) <= 0)) passed = true;
     const Vec2 way = passed ? next_waypoint(p, r.target, k) : *via;
-    const double rest = model::distance(p, way) + model::distance(way, r.target);
-    const Vec2 want = (way - p).unit() * approach_speed(rest, r.vmax, s_);
+    const Vec2 want = (way - p).unit() * approach_speed(p, way, r.target, k, r.vmax, s_);
     const Vec2 dv = want - v;
     const double most = (want.norm() > v.norm() ? s_.robot.max_accel : s_.robot.max_brake) * h;
     const Vec2 v1 = dv.norm() > most ? v + dv.unit() * most : want;
@@ -87,9 +100,8 @@ Planner::Rollout Planner::roll(const PlanRequest& r, const std::optional<Vec2>& 
     if (record != nullptr) record->pos[record->n++] = p;
 
     if (!passed) {
-      const double slack = 0.01;
-      if ((check_theirs && !outside(theirs, p, slack)) || (check_ours && !outside(ours, p, slack)) ||
-          (check_ball && model::distance(p, k.ball) < k.ball_radius - slack) || !floor.contains(p)) {
+      if ((check_theirs && !outside(theirs, p, in_theirs + kSlack)) || (check_ours && !outside(ours, p, in_ours + kSlack)) ||
+          (check_ball && model::distance(p, k.ball) < k.ball_radius - kSlack) || !floor.contains(p)) {
         out.legal = false;
         return out;
       }

@@ -68,6 +68,67 @@ TEST(BallSkillsSim, AReceiverCatchesAFourMetrePerSecondPassFromThreeMetres) {
   }
 }
 
+TEST(BallSkillsSim, AReceiverCatchesAPassAimedBesideItWithItsFront) {
+  // A quick pass a little off (4 m/s from 2 m, 8 cm beside the receive point: more than the
+  // dribbler's half width): the receiver gets onto the ball's line while it gives way, so the
+  // ball meets the front, not the side it would bounce off.
+  for (const double from_deg : {0.0, 40.0, -40.0}) {
+    for (const double beside : {0.08, -0.08}) {
+      SimLoop loop;
+      const Vec2 at{1.0, 0.5};
+      loop.world().add_robot(sim::Team::Blue, 3, at, 1.5);
+      const Vec2 dir = Vec2{1, 0}.rotated(from_deg * kDeg);
+      const Vec2 from = at - dir * 2.0;
+      place_ball(loop.world(), from);
+      bool passed = false;
+      loop.run(3.0, [&](skills::FrameCommands& f, double now) {
+        if (!passed && loop.world().time() > 0.5) {
+          const Vec2 aim = at + Vec2{-dir.y, dir.x} * beside;
+          roll_ball(loop.world(), from, (aim - from).unit() * 4.0);
+          passed = true;
+        }
+        f.set_intent(intent(3, tiki_msg_INTENT_RECEIVE, at.x, at.y, now));
+      });
+      EXPECT_TRUE(held(loop.world(), 3)) << "from " << from_deg << " degrees, " << beside << " m beside";
+      std::printf("pass from %+.0f degrees %+.2f m beside: held %d, ball %.2f m from the point\n",
+                  from_deg, beside, held(loop.world(), 3) ? 1 : 0,
+                  model::distance(loop.world().ball().pos, at));
+    }
+  }
+}
+
+TEST(BallSkillsSim, AReceiverKeepsToTheBallsLineWhileAnOpponentRunsPastBehindIt) {
+  // A 5 m/s pass while an opponent crosses 0.9 m behind the receiver at 2.4 m/s (as in a match):
+  // the receiver gives way along the ball's line and catches it; it does not shy sideways from
+  // the opponent (which would put the ball onto its side and over a touch line).
+  for (const double late : {-0.2, 0.0, 0.2}) {
+    SimLoop loop;
+    const Vec2 at{1.0, 0.5};
+    loop.world().add_robot(sim::Team::Blue, 3, at, 0.0);
+    loop.world().add_robot(sim::Team::Yellow, 1, {2.85, -2.1 - 2.4 * late}, 1.9);
+    const Vec2 from = at - Vec2{3.0, 0.0};
+    place_ball(loop.world(), from);
+    bool passed = false;
+    loop.run(3.0, [&](skills::FrameCommands& f, double now) {
+      if (!passed && loop.world().time() > 0.5) {
+        roll_ball(loop.world(), from, {5.0, 0.0});
+        passed = true;
+      }
+      f.set_intent(intent(3, tiki_msg_INTENT_RECEIVE, at.x, at.y, now));
+      sim::RobotCommand rc;  // theirs runs across, whatever ours does
+      rc.frame = sim::RobotCommand::Frame::Global;
+      rc.v1 = -0.8;
+      rc.v2 = 2.4;
+      loop.world().command(*loop.world().find(sim::Team::Yellow, 1), rc);
+    });
+    EXPECT_TRUE(held(loop.world(), 3)) << "opponent " << late << " s later";
+    EXPECT_LT(std::fabs(loop.world().ball().pos.y - at.y), 0.15) << "held on the pass line";
+    std::printf("opponent %+.1f s later: held %d, ball %.2f m from the point, %.3f m off the pass line\n",
+                late, held(loop.world(), 3) ? 1 : 0, model::distance(loop.world().ball().pos, at),
+                std::fabs(loop.world().ball().pos.y - at.y));
+  }
+}
+
 TEST(BallSkillsSim, ABallRollingAcrossIsInterceptedAndHeld) {
   // 2.6 m/s across the field towards a touch line, the robot 1.5 m off its line: it is there
   // first, catches it and holds it, inside the field.

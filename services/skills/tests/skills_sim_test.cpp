@@ -280,23 +280,35 @@ TEST(SkillsSim, ARollingBallIsKickedAlongItsLine) {
   EXPECT_LT(static_cast<double>(kicked_at) * loop.world().dt(), 1.5);
 }
 
-TEST(SkillsSim, ChipWithoutASpeedLandsNearItsTarget) {
-  SimLoop loop;
-  loop.world().add_robot(sim::Team::Blue, 1, {-1.0, 0.0}, 0.0);
-  place_ball(loop.world(), {0, 0});
-  double landed = -1;
-  bool flew = false;
-  loop.run(8.0, [&](skills::FrameCommands& f, double now) {
-    auto in = intent(1, tiki_msg_INTENT_KICK, 3.0, 0.0, now);
-    in.kick_kind = tiki_msg_KICK_CHIP;
-    f.set_intent(in);
-  }, [&](const sim::World& w) {
-    if (w.ball().z > 0) flew = true;
-    if (w.ball().hops > 0 && landed < 0) landed = w.ball().pos.x;  // the first landing's step
-    return landed < 0;
-  });
-  ASSERT_TRUE(flew);
-  EXPECT_NEAR(landed, 3.0, 0.3) << "within 10% of the asked distance";
+TEST(SkillsSim, AChipWithoutASpeedLandsWithinTenPercentOfItsDistance) {
+  for (const double distance : {1.0, 2.0, 3.0}) {  // (a chip within the ball speed limit flies up to 3.2 m)
+    SimLoop loop;
+    loop.world().add_robot(sim::Team::Blue, 1, {-1.0, 0.3}, 0.0);
+    place_ball(loop.world(), {0, 0});
+    Vec2 kicked_from, landed;
+    bool flew = false, down = false;
+    loop.run(8.0, [&](skills::FrameCommands& f, double now) {
+      auto in = intent(1, tiki_msg_INTENT_KICK, distance, 0.0, now);
+      in.kick_kind = tiki_msg_KICK_CHIP;
+      f.set_intent(in);
+    }, [&](const sim::World& w) {
+      if (w.ball().z > 0 && !flew) {
+        flew = true;
+        kicked_from = w.ball().pos;
+      }
+      if (w.ball().hops > 0 && !down) {  // the first landing's step
+        down = true;
+        landed = w.ball().pos;
+      }
+      return !down;
+    });
+    ASSERT_TRUE(flew) << distance;
+    const double asked = model::distance(kicked_from, {distance, 0.0});
+    const double flown = model::distance(kicked_from, landed);
+    std::printf("chip asked %.2f m, landed after %.2f m (%+.1f%%), %.3f m beside the line\n", asked,
+                flown, 100 * (flown / asked - 1), std::fabs(landed.y));
+    EXPECT_NEAR(flown, asked, 0.1 * asked) << "within 10% of the asked distance";
+  }
 }
 
 TEST(SkillsSim, KeeperGuardsOnTheBallGoalLineInsideOurArea) {

@@ -1,7 +1,8 @@
 // From a drive goal to a velocity command: head for the next waypoint round the robots
 // (planner.hpp), the ball and the defense areas (path.hpp), fast enough to be there soon and slow
-// enough to brake in time over the rest of the way; then hold the closing speed on every robot
-// nearby within the rules (crash.hpp); turn to the asked heading; all in the robot's frame.
+// enough to brake in time over the rest of the way and to turn at the waypoint; then keep it
+// from running into an area it must stay out of (path.hpp's area_limit) and hold the closing speed
+// on every robot nearby (crash.hpp); turn to the asked heading; all in the robot's frame.
 // Re-planned each frame: see() the world state first, then drive() each robot of ours in turn
 // (each plans among the paths of those planned before it this frame, and the last frame's).
 // Latency: a robot is driven from where its last command takes it by the time this one acts
@@ -27,9 +28,12 @@ struct Drive {
   double max_turn = 0;       // rad/s; 0: the settings' turn rate limit
   model::Vec2 target_vel;    // m/s the target moves with (fed forward: a moving target is kept up with)
   double keep_off = 0;       // m, robot centre to ball centre on the way; 0: may touch the ball
+  // Unit direction of a line to keep to (a catch giving way along the ball's line); zero: none.
+  // Another robot then only slows the robot along it, never pushes it off it.
+  model::Vec2 line;
   bool keeper = false;       // may enter our defense area
-  // On the ball (kicking, dribbling): slow, so robots beside it are not planned round (the crash
-  // limit still holds); the rules allow such contact.
+  // On the ball (kicking, dribbling, giving way to it): slow, so robots beside it are not planned
+  // round (the crash limit still holds); the rules allow such contact.
   bool at_ball = false;
   double dribbler = 0;       // 0..1
   tiki_msg_KickKind kick = tiki_msg_KICK_NONE;

@@ -24,6 +24,15 @@ struct Keepout {
 model::Vec2 legal_target(model::Vec2 t, const Keepout& k);
 // Where to head for now, from p towards t (t itself when the way is clear).
 model::Vec2 next_waypoint(model::Vec2 p, model::Vec2 t, const Keepout& k);
+// The most speed a robot heading from p for the waypoint `way` may have there and still turn
+// onto the next leg (towards t) within the room left beside an area's corner, turning with
+// `accel` (m/s^2); unlimited when `way` is t.
+double turn_speed(model::Vec2 p, model::Vec2 way, model::Vec2 t, const Keepout& k, double accel);
+// Velocity v of a robot at p limited towards each area it must stay out of to what it can still
+// brake with `brake` (m/s^2) over the gap: however its waypoints change, it stops at an area's
+// edge rather than run into it (an area farther than its target t is left alone: it stops at t
+// first). Along an area it moves freely; inside one's keep-off (tracking error) it goes no deeper.
+model::Vec2 area_limit(model::Vec2 p, model::Vec2 v, model::Vec2 t, const Keepout& k, double brake);
 // The areas the robot centre must stay out of, grown by its radius (and margin).
 model::RectT<double> our_area_for_centre(const Keepout& k);
 model::RectT<double> their_area_for_centre(const Keepout& k);

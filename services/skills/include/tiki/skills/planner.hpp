@@ -33,8 +33,11 @@ struct PlanResult {
   int candidates = 0;         // rolled out this frame
 };
 
-// The speed on the way with `rest` metres left (Motion's law, which the planner rolls out).
-double approach_speed(double rest, double vmax, const Settings& s);
+// The speed heading from p for `way` on the way to target (Motion's law, which the planner rolls
+// out): fast enough to be there soon, slow enough to brake in time over the rest of the way and
+// to turn at `way` (path.hpp's turn_speed).
+double approach_speed(model::Vec2 p, model::Vec2 way, model::Vec2 target, const Keepout& k, double vmax,
+                      const Settings& s);
 
 class Planner {
  public:
