@@ -2,7 +2,7 @@
 # controller (both on domain 0); the blue and yellow stacks run on DDS domains 1 and 2, as
 # independent as two teams at a venue. tiki-gc writes the match summary at the end of the match,
 # and the stack stops with it.
-# Sixteen processes share this machine with 11 robots a side (Division A), every loop at its rate:
+# Seventeen processes share this machine with 11 robots a side (Division A), every loop at its rate:
 # each pass search runs one thread on a lighter grid than the paper's (deploy/config/passsearch.yaml
 # holds the full one, for a team's GPU box).
 name: match
@@ -14,6 +14,9 @@ processes:
     program: tiki-gc
     args: ["--summary={log_dir}/summary.json", "--end_with_match=true"]
     ends_stack: true  # the match over, the stack stops
+  - name: record  # the match's vision and referee, in the league's log format
+    program: tiki-record
+    args: ["--file={log_dir}/match.log"]
   # --- blue team, DDS domain 1 ------------------------------------------------------------
   - name: blue-vision
     program: tiki-vision

@@ -1,0 +1,123 @@
+// tiki-replay and tiki-record as a team runs them (inside the test's private network namespace):
+// a log of ten seconds of four cameras at 60 Hz and the referee at 10 Hz, made from a real grSim
+// capture, is played at four times real time onto the league's multicast; tiki-record, stopped
+// with SIGTERM afterwards, leaves a clean log holding every message in order, and nothing of the
+// malformed datagrams sent beside them.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "files.hpp"
+#include "proc.hpp"
+#include "ssl_gc_referee_message.pb.h"
+#include "ssl_vision_wrapper.pb.h"
+#include "tiki/common/udp.hpp"
+#include "tiki/record/log_file.hpp"
+
+using namespace tiki;
+using record::MessageType;
+
+namespace {
+
+constexpr int kCameras = 4;
+constexpr int kFrames = 600;  // per camera: 10 s at 60 Hz
+
+std::vector<std::uint8_t> bytes_of(const google::protobuf::Message& m) {
+  const std::string s = m.SerializeAsString();
+  return {s.begin(), s.end()};
+}
+
+struct Written {
+  std::vector<std::vector<std::uint8_t>> vision, referee;
+};
+
+Written make_log(const std::string& path) {
+  std::ifstream in(TIKI_FIXTURES_DIR "/grsim_detection.bin", std::ios::binary);
+  const std::string capture{std::istreambuf_iterator<char>(in), {}};
+  ssl::SSL_WrapperPacket packet;
+  EXPECT_TRUE(packet.ParseFromString(capture));
+  ssl::Referee ref;
+  ref.set_packet_timestamp(0);
+  ref.set_stage(ssl::Referee::NORMAL_FIRST_HALF);
+  ref.set_command(ssl::Referee::FORCE_START);
+  ref.set_command_counter(1);
+  ref.set_command_timestamp(0);
+  for (auto* team : {ref.mutable_yellow(), ref.mutable_blue()}) {
+    team->set_name("tiki");
+    team->set_score(0);
+    team->set_red_cards(0);
+    team->set_yellow_cards(0);
+    team->set_timeouts(4);
+    team->set_timeout_time(300'000'000);
+    team->set_goalkeeper(0);
+  }
+  Written w;
+  record::LogWriter log(path);
+  const std::int64_t t0 = 1'800'000'000'000'000'000;
+  for (int f = 0; f < kFrames; ++f) {
+    const std::int64_t t = t0 + f * 16'666'667LL;
+    if (f % 6 == 0) {
+      ref.set_packet_timestamp(static_cast<std::uint64_t>(t / 1000));
+      w.referee.push_back(bytes_of(ref));
+      log.write(t, MessageType::Refbox2013, w.referee.back());
+    }
+    for (int c = 0; c < kCameras; ++c) {
+      packet.mutable_detection()->set_camera_id(static_cast<std::uint32_t>(c));
+      packet.mutable_detection()->set_frame_number(static_cast<std::uint32_t>(f));
+      w.vision.push_back(bytes_of(packet));
+      log.write(t + c * 1'000'000LL, MessageType::Vision2014, w.vision.back());
+    }
+  }
+  log.close();
+  return w;
+}
+
+}  // namespace
+
+TEST(RecordEndToEnd, AReplayedLogIsRecordedWholeAndClosedCleanlyOnSigterm) {
+  test::TempDir dir;
+  const std::string played = dir.path + "/played.log", recorded = dir.path + "/recorded.log";
+  const Written w = make_log(played);
+
+  test::Proc rec({TIKI_RECORD_BINARY, "--file=" + recorded}, true);
+  ASSERT_TRUE(rec.wait_line("recording", 20.0)) << "tiki-record started";
+  // Not the league's: random bytes on both ports, dropped and counted.
+  UdpSocket junk = UdpSocket::multicast_sender("lo");
+  const std::vector<std::uint8_t> noise{0xff, 0x01, 0x99, 0x42, 0x00, 0x13};
+  for (int i = 0; i < 5; ++i) {
+    junk.send_to(noise, Endpoint{"224.5.23.2", 10020});
+    junk.send_to(noise, Endpoint{"224.5.23.1", 10003});
+  }
+  ASSERT_TRUE(rec.wait_line("malformed", 10.0)) << "the noise is logged as dropped";
+
+  test::Proc rep({TIKI_REPLAY_BINARY, played, "--speed=4"}, true);
+  const auto done = rep.wait_line("messages sent", 30.0);
+  ASSERT_TRUE(done);
+  EXPECT_NE(done->find(std::to_string(w.vision.size() + w.referee.size()) + " messages sent"), std::string::npos) << *done;
+  ASSERT_EQ(rep.wait_exit(10.0), 0);
+
+  rec.signal(SIGTERM);
+  const auto closed = rec.wait_line("closed", 10.0);
+  ASSERT_TRUE(closed);
+  EXPECT_EQ(rec.wait_exit(10.0), 0);
+
+  record::LogReader r(recorded);
+  std::vector<std::vector<std::uint8_t>> vision, referee;
+  std::int64_t last = 0;
+  bool ordered = true;
+  while (auto m = r.next()) {
+    (m->type == MessageType::Vision2014 ? vision : referee).push_back(m->data);
+    ordered = ordered && m->t_ns >= last;
+    last = m->t_ns;
+  }
+  EXPECT_FALSE(r.damaged()) << "closed cleanly";
+  EXPECT_TRUE(ordered) << "receive times never go back";
+  EXPECT_EQ(vision.size(), w.vision.size()) << "no vision packet lost";
+  EXPECT_EQ(referee.size(), w.referee.size()) << "no referee packet lost";
+  EXPECT_TRUE(vision == w.vision) << "the same packets, in order";
+  EXPECT_TRUE(referee == w.referee);
+}
