@@ -3,7 +3,7 @@ tiki_test(skeleton_test NETNS TIMEOUT 240 SOURCES skeleton_test.cpp LIBS tiki::c
 target_compile_definitions(skeleton_test PRIVATE
   TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
-add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-referee tiki-worldmodel
+add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-record tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-skills tiki-radio)
 
 # A whole match to its end (two one-minute halves): POST_GAME and a table that adds up.
@@ -11,9 +11,9 @@ tiki_test(match_rig_test NETNS TIMEOUT 900 SOURCES match_rig_test.cpp LIBS tiki:
 target_compile_definitions(match_rig_test PRIVATE
   TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
-add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-vision tiki-referee tiki-worldmodel
+add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-record tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio)
-# Sixteen processes with 22 robots fill both cores: alone, so that it neither slows the timed tests
+# Seventeen processes with 22 robots fill both cores: alone, so that it neither slows the timed tests
 # nor is slowed by them.
 set_tests_properties(match_rig_test PROPERTIES RUN_SERIAL TRUE)
 
@@ -49,3 +49,9 @@ target_compile_definitions(pipeline_bench PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_
 tiki_warnings(pipeline_bench)
 add_dependencies(pipeline_bench tiki-vision tiki-worldmodel tiki-passsearch tiki-decision tiki-skills
                  tiki-radio)
+
+# A stack on a recorded game: the simulator's vision recorded, then played back to vision and the
+# world model.
+tiki_test(replay_stack_test NETNS TIMEOUT 120 SOURCES replay_stack_test.cpp LIBS tiki::common tiki::proto tiki::record)
+target_compile_definitions(replay_stack_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(replay_stack_test tiki-sim tiki-record tiki-replay tiki-vision tiki-worldmodel)
