@@ -8,6 +8,9 @@ referee_group: 224.5.23.1  # IPv4: multicast group of the referee packets
 referee_port: 10003  # UDP port: referee port
 interface: lo  # -: network interface to join the groups on
 flush_s: 1  # s: how often what was written goes to the file
+topics_file: ""  # path: tiki's DDS topics beside the log, in a second file of the league's format (empty: none)
+topic_domains: ""  # -: comma-separated DDS domains whose topics go into topics_file
+topics: all  # -: comma-separated topic names recorded into topics_file (all: every one)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: record  # -: instance name, unique per process (a standby needs its own)
 # dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)

@@ -14,9 +14,12 @@ processes:
     program: tiki-gc
     args: ["--summary={log_dir}/summary.json", "--end_with_match=true"]
     ends_stack: true  # the match over, the stack stops
-  - name: record  # the match's vision and referee, in the league's log format
+  # The match's vision and referee in the league's log format, and beside it blue's referee state
+  # and decisions (what was chosen and why; about 0.1 MB/s: every topic of both teams is 1.8 MB/s)
+  - name: record
     program: tiki-record
-    args: ["--file={log_dir}/match.log"]
+    args: ["--file={log_dir}/match.log", "--topics_file={log_dir}/match-topics.log", "--topic_domains=1",
+           "--topics=game/referee,decision/debug"]
   # --- blue team, DDS domain 1 ------------------------------------------------------------
   - name: blue-vision
     program: tiki-vision

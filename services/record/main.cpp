@@ -3,6 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <vector>
 
 #include "tiki/common/bad_input.hpp"
 #include "tiki/common/protobuf_log.hpp"
@@ -10,8 +14,19 @@
 #include "tiki/common/udp.hpp"
 #include "tiki/record/check.hpp"
 #include "tiki/record/log_file.hpp"
+#include "tiki/record/topic_recorder.hpp"
 
 namespace {
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(list);
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
 
 std::int64_t now_ns() {
   using namespace std::chrono;
@@ -30,6 +45,10 @@ int main(int argc, char** argv) {
   auto& referee_port = cfg.add("referee_port", 10003, "UDP port", "referee port");
   auto& interface = cfg.add("interface", "lo", "-", "network interface to join the groups on");
   auto& flush_s = cfg.add("flush_s", 1.0, "s", "how often what was written goes to the file");
+  auto& topics_file = cfg.add("topics_file", "", "path",
+                              "tiki's DDS topics beside the log, in a second file of the league's format (empty: none)");
+  auto& topic_domains = cfg.add("topic_domains", "", "-", "comma-separated DDS domains whose topics go into topics_file");
+  auto& topic_names = cfg.add("topics", "all", "-", "comma-separated topic names recorded into topics_file (all: every one)");
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     tiki::route_protobuf_log("record");
     tiki::BadInput bad("record");
@@ -53,12 +72,29 @@ int main(int argc, char** argv) {
     auto referee_socket = listen(referee_group(), referee_port(), MessageType::Refbox2013, referee);
     spdlog::info("recording {}:{} (vision) and {}:{} (referee) via {} into {}", vision_group(), vision_port(),
                  referee_group(), referee_port(), interface(), file());
+    std::unique_ptr<tiki::record::LogWriter> topic_log;
+    std::unique_ptr<tiki::record::TopicRecorder> topics;
+    if (!topics_file().empty()) {
+      std::vector<std::uint32_t> domains;
+      for (const auto& d : split(topic_domains())) domains.push_back(static_cast<std::uint32_t>(std::stoul(d)));
+      const auto names = split(topic_names());
+      topic_log = std::make_unique<tiki::record::LogWriter>(topics_file());
+      topics = std::make_unique<tiki::record::TopicRecorder>(svc.loop(), *topic_log, domains,
+                                                             std::set<std::string>(names.begin(), names.end()),
+                                                             svc.participant().config_path());
+      spdlog::info("recording {} topics of domains {} into {}", topics->readers(), topic_domains(), topics_file());
+    }
     svc.loop().every(flush_s(), [&] {
       log.flush();
+      if (topic_log) topic_log->flush();
       svc.set_note(std::to_string(log.messages()) + " messages in " + file());
     });
     svc.run();
     log.close();
+    if (topic_log) {
+      topic_log->close();
+      spdlog::info("closed {}: {} samples", topics_file(), topics->samples());
+    }
     spdlog::info("closed {}: {} messages ({} vision, {} referee), {} bytes", file(), log.messages(), vision,
                  referee, log.bytes());
   });

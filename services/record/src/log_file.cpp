@@ -37,6 +37,7 @@ const char* name_of(MessageType t) {
     case MessageType::Vision2014: return "vision";
     case MessageType::VisionTracker2020: return "tracker";
     case MessageType::Index2021: return "index";
+    case MessageType::TikiTopicJson: return "tiki topic";
   }
   return "unknown";
 }

@@ -7,6 +7,7 @@
 #include <signal.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@
 #include "proc.hpp"
 #include "ssl_gc_referee_message.pb.h"
 #include "ssl_vision_wrapper.pb.h"
+#include "tiki/common/dds.hpp"
+#include "tiki/common/loop.hpp"
 #include "tiki/common/udp.hpp"
 #include "tiki/record/log_file.hpp"
 
@@ -120,4 +123,44 @@ TEST(RecordEndToEnd, AReplayedLogIsRecordedWholeAndClosedCleanlyOnSigterm) {
   EXPECT_EQ(referee.size(), w.referee.size()) << "no referee packet lost";
   EXPECT_TRUE(vision == w.vision) << "the same packets, in order";
   EXPECT_TRUE(referee == w.referee);
+}
+
+TEST(RecordEndToEnd, TikisTopicsAreRecordedBesideAsJsonSamples) {
+  // A world model's output on domain 1 while tiki-record listens to that domain's world/state:
+  // from the first sample it hears, every one is in the topics file, in order, as JSON.
+  test::TempDir dir;
+  const std::string topics = dir.path + "/topics.log";
+  test::Proc rec({TIKI_RECORD_BINARY, "--file=" + dir.path + "/match.log", "--topics_file=" + topics,
+                  "--topic_domains=1", "--topics=world/state"}, true);
+  ASSERT_TRUE(rec.wait_line("recording 1 topics", 20.0));
+  dds::Participant p(1);
+  dds::Writer<tiki_msg_WorldState> out(p, topics::world_state);
+  constexpr int kStates = 150;
+  int written = 0;
+  Loop loop(p);
+  loop.every(1.0 / 60, [&] {  // a world model's rate
+    dds::Sample<tiki_msg_WorldState> w{&tiki_msg_WorldState_desc};
+    w->frame_id = static_cast<std::uint64_t>(++written);
+    w->ball.pos = {0.5, -0.25};
+    out.write(*w);
+  });
+  ASSERT_TRUE(loop.run_until([&] { return written >= kStates; }, 10.0));
+  rec.signal(SIGTERM);
+  ASSERT_TRUE(rec.wait_line("samples", 10.0));
+  EXPECT_EQ(rec.wait_exit(10.0), 0);
+
+  record::LogReader r(topics);
+  std::vector<std::uint64_t> frames;
+  while (auto m = r.next()) {
+    ASSERT_EQ(m->type, MessageType::TikiTopicJson);
+    const auto j = nlohmann::json::parse(std::string(m->data.begin(), m->data.end()));
+    EXPECT_EQ(j["domain"], 1);
+    EXPECT_EQ(j["topic"], "world/state");
+    EXPECT_DOUBLE_EQ(j["sample"]["ball"]["pos"][0].get<double>(), 0.5);
+    frames.push_back(j["sample"]["frame_id"].get<std::uint64_t>());
+  }
+  EXPECT_FALSE(r.damaged());
+  ASSERT_GT(frames.size(), kStates / 2u) << "recorded from early on";
+  EXPECT_EQ(frames.back(), static_cast<std::uint64_t>(kStates)) << "to the last";
+  for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_EQ(frames[i], frames[i - 1] + 1) << "none lost";
 }

@@ -21,6 +21,8 @@ enum class MessageType : std::int32_t {
   Vision2014 = 4,  // SSL_WrapperPacket
   VisionTracker2020 = 5,
   Index2021 = 6,
+  // tiki's extension (topic_recorder.hpp): one DDS sample of tiki's as JSON.
+  TikiTopicJson = 1000,
 };
 const char* name_of(MessageType t);
 
