@@ -1,6 +1,7 @@
 #include "tiki/record/topic_recorder.hpp"
 
 #include <chrono>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,11 @@ std::int64_t now_ns() {
 
 TopicRecorder::TopicRecorder(Loop& loop, LogWriter& log, const std::vector<std::uint32_t>& domains,
                              const std::set<std::string>& topics, const std::string& dds_config) {
+  for (const std::string& name : topics) {
+    bool known = name == "all";
+    std::apply([&](const auto&... t) { known = known || ((name == t.name) || ...); }, topics::all);
+    if (!known) throw std::invalid_argument("no topic '" + name + "' in the table (tiki-topic list names them)");
+  }
   for (const std::uint32_t domain : domains) {
     participants_.push_back(std::make_unique<dds::Participant>(domain, dds_config));
     dds::Participant& p = *participants_.back();

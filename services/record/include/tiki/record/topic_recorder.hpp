@@ -18,7 +18,8 @@ namespace tiki::record {
 class TopicRecorder {
  public:
   // Every topic of the table named in `topics` ("all": every one) on each domain, into log; the
-  // readers are attached to loop, which must not outlive this.
+  // readers are attached to loop, which must not outlive this. A name not in the table throws
+  // std::invalid_argument.
   TopicRecorder(Loop& loop, LogWriter& log, const std::vector<std::uint32_t>& domains,
                 const std::set<std::string>& topics, const std::string& dds_config);
   ~TopicRecorder();
