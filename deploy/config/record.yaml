@@ -6,7 +6,7 @@ vision_group: 224.5.23.2  # IPv4: multicast group of the vision packets
 vision_port: 10020  # UDP port: vision port: 10006 for SSL-Vision, 10020 for the simulators
 referee_group: 224.5.23.1  # IPv4: multicast group of the referee packets
 referee_port: 10003  # UDP port: referee port
-interface: lo  # -: network interface to join the groups on
+interface: lo  # -: network interface the groups are joined and sent on
 flush_s: 1  # s: how often what was written goes to the file
 topics_file: ""  # path: tiki's DDS topics beside the log, in a second file of the league's format (empty: none)
 topic_domains: ""  # -: comma-separated DDS domains whose topics go into topics_file

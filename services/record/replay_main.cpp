@@ -13,6 +13,7 @@
 #include "tiki/common/loop.hpp"
 #include "tiki/common/service.hpp"
 #include "tiki/common/udp.hpp"
+#include "tiki/record/groups.hpp"
 #include "tiki/record/replay.hpp"
 
 int main(int argc, char** argv) {
@@ -25,17 +26,14 @@ int main(int argc, char** argv) {
   tiki::Config cfg("replay", "plays a league log back onto the vision and referee multicast");
   auto& file = cfg.add("file", "", "path", "the log played (the league's format)");
   auto& speed = cfg.add("speed", 1.0, "-", "times real time; 0: stepwise, one vision frame per line on stdin");
-  auto& vision_group = cfg.add("vision_group", "224.5.23.2", "IPv4", "multicast group of the vision packets");
-  auto& vision_port = cfg.add("vision_port", 10020, "UDP port", "vision port: 10006 for SSL-Vision, 10020 for the simulators");
-  auto& referee_group = cfg.add("referee_group", "224.5.23.1", "IPv4", "multicast group of the referee packets");
-  auto& referee_port = cfg.add("referee_port", 10003, "UDP port", "referee port");
-  auto& interface = cfg.add("interface", "lo", "-", "network interface the packets are sent on");
+  tiki::record::Groups groups;
+  tiki::record::bind_groups(cfg, groups);
   return tiki::run_service(cfg, static_cast<int>(av.size()), av.data(), [&](tiki::Service& svc) {
     tiki::record::LogReader reader(file());
     tiki::record::Replay replay(reader, std::max(0.0, speed()));
-    auto socket = tiki::UdpSocket::multicast_sender(interface());
-    const tiki::Endpoint vision{vision_group(), static_cast<std::uint16_t>(vision_port())};
-    const tiki::Endpoint referee{referee_group(), static_cast<std::uint16_t>(referee_port())};
+    auto socket = tiki::UdpSocket::multicast_sender(groups.interface);
+    const tiki::Endpoint vision{groups.vision_group, static_cast<std::uint16_t>(groups.vision_port)};
+    const tiki::Endpoint referee{groups.referee_group, static_cast<std::uint16_t>(groups.referee_port)};
     std::uint64_t sent = 0, skipped = 0;
     auto send = [&](const std::vector<tiki::record::LogMessage>& ms) {
       for (const auto& m : ms) {
@@ -61,7 +59,7 @@ int main(int argc, char** argv) {
     };
     spdlog::info("playing {} at {} onto {} and {} via {}", file(),
                  speed() > 0 ? fmt::format("{}x", speed()) : "one frame per line", vision.str(), referee.str(),
-                 interface());
+                 groups.interface);
     if (speed() > 0) {
       svc.loop().every(0.001, [&] {
         send(replay.due(tiki::now_s()));

@@ -1,6 +1,7 @@
 #include "tiki/record/log_file.hpp"
 
 #include <array>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 
@@ -27,6 +28,11 @@ T get_be(const std::uint8_t* in) {
 }
 
 }  // namespace
+
+std::int64_t now_ns() {
+  using namespace std::chrono;
+  return duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count();
+}
 
 const char* name_of(MessageType t) {
   switch (t) {

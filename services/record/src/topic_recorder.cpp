@@ -1,6 +1,5 @@
 #include "tiki/record/topic_recorder.hpp"
 
-#include <chrono>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -8,15 +7,6 @@
 #include "tiki/common/json.hpp"
 
 namespace tiki::record {
-
-namespace {
-
-std::int64_t now_ns() {
-  using namespace std::chrono;
-  return duration_cast<nanoseconds>(system_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 TopicRecorder::TopicRecorder(Loop& loop, LogWriter& log, const std::vector<std::uint32_t>& domains,
                              const std::set<std::string>& topics, const std::string& dds_config) {

@@ -26,6 +26,10 @@ enum class MessageType : std::int32_t {
 };
 const char* name_of(MessageType t);
 
+// The receive time a message is stamped with: ns since the Unix epoch, from the clock every tiki
+// process uses (CLOCK_REALTIME).
+std::int64_t now_ns();
+
 struct LogMessage {
   std::int64_t t_ns = 0;  // receive time, ns since the Unix epoch
   MessageType type = MessageType::Unknown;
