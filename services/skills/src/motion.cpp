@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tiki/common/vec.hpp"
+#include "tiki/model/robot_motion.hpp"
 #include "tiki/skills/crash.hpp"
 #include "tiki/skills/path.hpp"
 
@@ -15,6 +16,21 @@ namespace {
 // Of max_accel counted on to stop before an area: turning away from it while keeping its speed,
 // a robot changes its velocity only as fast as it accelerates.
 constexpr double kAreaBrakeShare = 0.5;
+
+// The last leg (the way is the target): model/'s time-optimal trajectory from the robot's velocity
+// to rest on the target, planned in the leg's own frame (from rest a single axis: a straight line)
+// and re-planned every frame from where the robot is; the command is its velocity at the end of
+// this frame (feed-forward), the re-planning from the seen pose the feedback.
+Vec2 leg_velocity(Vec2 pos, Vec2 vel, Vec2 target, double vmax, double dt, const Settings& s) {
+  const Vec2 to = target - pos;
+  const double d = to.norm();
+  if (d <= s.position_tolerance && vel.norm() < s.robot.max_brake * dt) return {};
+  const double angle = d > 1e-9 ? std::atan2(to.y, to.x) : 0.0;
+  model::RobotParams r = s.robot;
+  r.max_speed = vmax;
+  const auto tr = model::Trajectory2D<double>::make(r, {0, 0}, vel.rotated(-angle), {d, 0});
+  return tr.velocity(dt).rotated(angle);
+}
 }  // namespace
 
 tiki_msg_RobotCommand Motion::stop(std::uint8_t id, double now) {
@@ -59,7 +75,10 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   req.keepout = k;
   plans_[slot] = planner_.plan(req, obstacles_, paths_[slot]);
   const Vec2 way = plans_[slot].way;
-  Vec2 want = (way - pos).unit() * approach_speed(pos, way, target, k, vmax, s_) + d.target_vel;
+  const double frame = std::clamp(dt, 0.005, 0.1);
+  Vec2 want = model::distance(way, target) < 1e-6
+                  ? leg_velocity(pos, last - d.target_vel, target, vmax, frame, s_) + d.target_vel
+                  : (way - pos).unit() * approach_speed(pos, way, target, k, vmax, s_) + d.target_vel;
   if (want.norm() > vmax) want = want.unit() * vmax;
   const Vec2 dv = want - last;
   const double max_dv = s_.robot.max_accel * std::clamp(dt, 0.0, 0.1);

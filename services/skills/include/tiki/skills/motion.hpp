@@ -1,6 +1,7 @@
-// From a drive goal to a velocity command: head for the next waypoint round the robots
-// (planner.hpp), the ball and the defense areas (path.hpp), fast enough to be there soon and slow
-// enough to brake in time over the rest of the way and to turn at the waypoint; then keep it
+// From a drive goal to a velocity command: on the last leg, model/'s time-optimal trajectory to
+// rest on the target; towards an intermediate waypoint round the robots (planner.hpp), the ball and
+// the defense areas (path.hpp), fast enough to be there soon and slow enough to brake in time over
+// the rest of the way and to turn at the waypoint; then keep it
 // from running into an area it must stay out of (path.hpp's area_limit) and hold the closing speed
 // on every robot nearby (crash.hpp); turn to the asked heading; all in the robot's frame.
 // Re-planned each frame: see() the world state first, then drive() each robot of ours in turn
