@@ -10,6 +10,8 @@ packages=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev
+  # tiki-viewer's web server, and the browser its test and screenshot run in (headless).
+  libcpp-httplib-dev chromium
   iproute2 util-linux procps
   # The robot firmware's cross build and its tests on an emulated Cortex-M7 (firmware/).
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-system-arm

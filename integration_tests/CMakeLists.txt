@@ -3,17 +3,18 @@ tiki_test(skeleton_test NETNS TIMEOUT 240 SOURCES skeleton_test.cpp LIBS tiki::c
 target_compile_definitions(skeleton_test PRIVATE
   TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
-add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-record tiki-vision tiki-referee tiki-worldmodel
+add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-record tiki-viewer tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-skills tiki-radio)
 
-# A whole match to its end (two one-minute halves): POST_GAME and a table that adds up.
+# A whole match to its end (two one-minute halves): POST_GAME, a table that adds up, and the same
+# table from the match's log.
 tiki_test(match_rig_test NETNS TIMEOUT 900 SOURCES match_rig_test.cpp LIBS tiki::common)
 target_compile_definitions(match_rig_test PRIVATE
   TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
-add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-record tiki-vision tiki-referee tiki-worldmodel
+add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-record tiki-stats tiki-viewer tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio)
-# Seventeen processes with 22 robots fill both cores: alone, so that it neither slows the timed tests
+# Eighteen processes with 22 robots fill both cores: alone, so that it neither slows the timed tests
 # nor is slowed by them.
 set_tests_properties(match_rig_test PROPERTIES RUN_SERIAL TRUE)
 

@@ -3,10 +3,12 @@
 // a user checks: the game controller reaches POST_GAME on its own (no set piece stalls it) and the
 // stack stops with the match, both
 // teams kicked the ball, and the summary's possession rates add up to the share of time the ball
-// was in play (every instant of play goes to the team that reaches the ball first).
+// was in play (every instant of play goes to the team that reaches the ball first); and the match's
+// log gives the same table (tiki-stats).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -64,4 +66,29 @@ TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
   EXPECT_NEAR(rates, in_play_s / match_s, 0.01) << j.dump(2);
   RecordProperty("in_play_share_pct", static_cast<int>(100 * in_play_s / match_s));
   RecordProperty("goals", j["goals"].get<int>());
+
+  // The match's log (tiki-record's, of the multicast) gives the same table: tiki-stats rebuilds the
+  // world from the vision packets and the game's course from the referee packets, and counts with
+  // the game controller's code; the ground truth's and the cameras' view differ a little.
+  test::Proc stats({std::string(TIKI_BIN_DIR) + "/tiki-stats", dir.path + "/match.log", "--json"});
+  const auto stats_exit = stats.wait_exit(120);
+  ASSERT_TRUE(stats_exit && WIFEXITED(*stats_exit) && WEXITSTATUS(*stats_exit) == 0) << stats.output();
+  const auto table = nlohmann::json::parse(stats.output())["matches"].at(0);
+  EXPECT_EQ(table["score"], j["score"]) << table.dump(2);
+  EXPECT_NEAR(table["match_s"].get<double>(), match_s, 2.0);
+  EXPECT_NEAR(table["in_play_s"].get<double>(), in_play_s, 0.05 * in_play_s);
+  for (const char* team : {"blue", "yellow"}) {
+    const auto& live = j["teams"][team];
+    const auto& logged = table["teams"][team];
+    EXPECT_EQ(logged["goals_by"], live["goals_by"]) << team;
+    EXPECT_EQ(logged["fouls"], live["fouls"]) << team;
+    EXPECT_EQ(logged["yellow_cards"], live["yellow_cards"]) << team;
+    EXPECT_NEAR(logged["possession"].get<double>(), live["possession"].get<double>(), 0.03) << team;
+    // The cameras take a ball pushed off fast by a robot running into it for a kick, and judge a
+    // shot by the ball's way 0.1 s on (two matches: kicks 26/30, 23/29 blue, 9/14, 13/12 yellow).
+    for (const char* count : {"kicks", "shots", "passes_tried", "passes_completed"}) {
+      const double n = live[count].get<double>();
+      EXPECT_NEAR(logged[count].get<double>(), n, std::max(8.0, 0.3 * n)) << team << " " << count;
+    }
+  }
 }

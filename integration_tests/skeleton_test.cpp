@@ -1,5 +1,6 @@
 // The walking skeleton, in a private network namespace: tiki-launch starts the match stack (tiki-sim,
-// tiki-gc and two teams of seven processes on DDS domains 1 and 2). What a user checks:
+// tiki-gc, tiki-record, two teams of seven processes on DDS domains 1 and 2 and blue's tiki-viewer).
+// What a user checks:
 //  - every process reports system/status;
 //  - once the game controller starts the game, a blue robot drives to within 0.2 m of the ball,
 //    as the simulator sees it;
@@ -79,7 +80,7 @@ TEST(Skeleton, MatchStackWalksRestartsAndReports) {
     }
   });
 
-  std::vector<std::string> expected = {"sim", "gc"};
+  std::vector<std::string> expected = {"sim", "gc", "record", "blue-viewer"};
   for (const char* team : {"blue", "yellow"}) {
     for (const auto& p : kTeamProcesses) expected.push_back(std::string(team) + "-" + p);
   }

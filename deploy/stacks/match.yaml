@@ -2,7 +2,7 @@
 # controller (both on domain 0); the blue and yellow stacks run on DDS domains 1 and 2, as
 # independent as two teams at a venue. tiki-gc writes the match summary at the end of the match,
 # and the stack stops with it.
-# Seventeen processes share this machine with 11 robots a side (Division A), every loop at its rate:
+# Eighteen processes share this machine with 11 robots a side (Division A), every loop at its rate:
 # each pass search runs one thread on a lighter grid than the paper's (deploy/config/passsearch.yaml
 # holds the full one, for a team's GPU box).
 name: match
@@ -21,6 +21,11 @@ processes:
     args: ["--file={log_dir}/match.log", "--topics_file={log_dir}/match-topics.log", "--topic_domains=1",
            "--topics=game/referee,decision/debug"]
   # --- blue team, DDS domain 1 ------------------------------------------------------------
+  # Blue's field as a web page: http://127.0.0.1:8080 from inside the stack's network namespace
+  # (it costs nothing while no page watches)
+  - name: blue-viewer
+    program: tiki-viewer
+    args: ["--domain=1"]
   - name: blue-vision
     program: tiki-vision
     args: ["--domain=1"]

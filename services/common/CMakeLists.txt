@@ -1,6 +1,6 @@
 # services/common: the runtime every process shares (DDS layer, loop, config, logs, status).
 add_library(tiki_common STATIC
-  src/bad_input.cpp src/config.cpp src/dds.cpp src/json.cpp src/loop.cpp src/pass_merge.cpp
+  src/bad_input.cpp src/config.cpp src/dds.cpp src/json.cpp src/json_topics.cpp src/loop.cpp src/pass_merge.cpp
   src/physics.cpp
   src/service.cpp src/udp.cpp src/utf8.cpp)
 target_include_directories(tiki_common PUBLIC include)

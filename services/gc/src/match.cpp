@@ -27,12 +27,6 @@ bool preparing(R::Command c) {
          c == R::PREPARE_PENALTY_BLUE || c == R::PREPARE_PENALTY_YELLOW;
 }
 
-// Commands under which the ball is (or is being brought) into play.
-bool play_command(R::Command c) {
-  return c == R::NORMAL_START || c == R::FORCE_START || c == R::DIRECT_FREE_BLUE ||
-         c == R::DIRECT_FREE_YELLOW;
-}
-
 }  // namespace
 
 Match::Match(Settings settings, double t_start)
@@ -526,7 +520,7 @@ void Match::on_truth(const Truth& truth, double t) {
   check_progress(truth, t_);
   check_team_sizes(truth, t_);
   check_ball(truth, t_);
-  const bool in_half = stage_ == R::NORMAL_FIRST_HALF || stage_ == R::NORMAL_SECOND_HALF;
+  const bool in_half = table_counts_stage(stage_);
   stats_.on_truth(truth, t_, in_half, in_play_, blue_positive_);
   last_ = truth;
   have_truth_ = true;
@@ -833,35 +827,18 @@ bool Match::take_changed() { return std::exchange(changed_, false); }
 std::vector<Teleport> Match::take_teleports() { return std::exchange(teleports_, {}); }
 
 nlohmann::json Match::summary(double t) const {
-  auto team = [&](Team which) {
-    nlohmann::json j = stats_.json()[which == Team::Blue ? "blue" : "yellow"];
-    j["name"] = which == Team::Blue ? s_.blue_name : s_.yellow_name;
-    return j;
-  };
-  const auto& b = stats_.team(Team::Blue);
-  const auto& y = stats_.team(Team::Yellow);
   nlohmann::json events = nlohmann::json::object();
   for (const auto& [type, n] : event_counts_) events[type] = n;
-  return {{"source", "tiki-gc"},
-          {"run_time_s", t - t_start_},
-          {"sim_time_s", have_truth_ ? last_.t_sim - first_t_sim_ : 0.0},
-          {"truth_samples", truth_samples_},
-          {"stage", R::Stage_Name(stage_)},
-          {"command", R::Command_Name(command_)},
-          {"command_counter", counter_},
-          {"score", {{"blue", b.goals()}, {"yellow", y.goals()}}},
-          {"goals", b.goals() + y.goals()},
-          {"kicks", b.kicks + y.kicks},
-          {"shots", b.shots + y.shots},
-          {"passes", b.passes_completed + y.passes_completed},
-          {"passes_tried", b.passes_tried + y.passes_tried},
-          {"fouls", b.fouls + y.fouls},
-          {"possession", {{"blue", stats_.possession_rate(Team::Blue)},
-                          {"yellow", stats_.possession_rate(Team::Yellow)}}},
-          {"match_s", stats_.match_s()},
-          {"in_play_s", stats_.in_play_s()},
-          {"teams", {{"blue", team(Team::Blue)}, {"yellow", team(Team::Yellow)}}},
-          {"events", events}};
+  nlohmann::json j = stats_.summary(s_.blue_name, s_.yellow_name);
+  j.update({{"source", "tiki-gc"},
+            {"run_time_s", t - t_start_},
+            {"sim_time_s", have_truth_ ? last_.t_sim - first_t_sim_ : 0.0},
+            {"truth_samples", truth_samples_},
+            {"stage", R::Stage_Name(stage_)},
+            {"command", R::Command_Name(command_)},
+            {"command_counter", counter_},
+            {"events", events}});
+  return j;
 }
 
 }  // namespace tiki::gc

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "ssl_gc_referee_message.pb.h"
 #include "tiki/model/ball_flat.hpp"
 #include "tiki/model/sbip.hpp"
 
@@ -139,20 +140,48 @@ nlohmann::json MatchStats::json() const {
           {"yellow", side(Team::Yellow)}};
 }
 
-std::string table_text(const nlohmann::json& j) {
+nlohmann::json MatchStats::summary(const std::string& blue_name, const std::string& yellow_name) const {
+  nlohmann::json j = json();
+  j["blue"]["name"] = blue_name;
+  j["yellow"]["name"] = yellow_name;
+  const TeamTable& b = blue_;
+  const TeamTable& y = yellow_;
+  return {{"score", {{"blue", b.goals()}, {"yellow", y.goals()}}},
+          {"goals", b.goals() + y.goals()},
+          {"kicks", b.kicks + y.kicks},
+          {"shots", b.shots + y.shots},
+          {"passes", b.passes_completed + y.passes_completed},
+          {"passes_tried", b.passes_tried + y.passes_tried},
+          {"fouls", b.fouls + y.fouls},
+          {"possession", {{"blue", possession_rate(Team::Blue)}, {"yellow", possession_rate(Team::Yellow)}}},
+          {"match_s", match_s_},
+          {"in_play_s", in_play_s_},
+          {"teams", {{"blue", j["blue"]}, {"yellow", j["yellow"]}}}};
+}
+
+bool table_counts_stage(int s) {
+  using R = ssl::Referee;
+  return s == R::NORMAL_FIRST_HALF || s == R::NORMAL_SECOND_HALF || s == R::EXTRA_FIRST_HALF ||
+         s == R::EXTRA_SECOND_HALF;
+}
+
+bool play_command(int c) {
+  using R = ssl::Referee;
+  return c == R::NORMAL_START || c == R::FORCE_START || c == R::DIRECT_FREE_BLUE || c == R::DIRECT_FREE_YELLOW ||
+         c == R::INDIRECT_FREE_BLUE || c == R::INDIRECT_FREE_YELLOW;
+}
+
+std::string table_text(const nlohmann::json& j, int decimals) {
   auto num = [&](const char* team, const char* key) { return j["teams"][team][key].get<double>(); };
-  auto row = [&](const char* label, const char* key, const char* unit = "") {
-    char line[128];
-    std::snprintf(line, sizeof line, "  %-24s %10.0f%s %10.0f%s\n", label, num("blue", key), unit,
-                  num("yellow", key), unit);
-    return std::string(line);
+  auto line = [&](const char* label, double blue, double yellow) {
+    char text[128];
+    std::snprintf(text, sizeof text, "  %-24s %10.*f  %10.*f\n", label, decimals, blue, decimals, yellow);
+    return std::string(text);
   };
+  auto row = [&](const char* label, const char* key) { return line(label, num("blue", key), num("yellow", key)); };
   auto goals_by = [&](const char* label, const char* kind) {
-    char line[128];
-    std::snprintf(line, sizeof line, "  %-24s %10d  %10d\n", label,
-                  j["teams"]["blue"]["goals_by"][kind].get<int>(),
-                  j["teams"]["yellow"]["goals_by"][kind].get<int>());
-    return std::string(line);
+    return line(label, j["teams"]["blue"]["goals_by"][kind].get<double>(),
+                j["teams"]["yellow"]["goals_by"][kind].get<double>());
   };
   char head[256];
   std::snprintf(head, sizeof head,

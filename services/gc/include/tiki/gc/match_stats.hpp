@@ -56,6 +56,9 @@ class MatchStats {
   // Of the match's time (the two add up to the share of time the ball was in play).
   double possession_rate(Team t) const { return match_s_ > 0 ? team(t).possession_s / match_s_ : 0; }
   nlohmann::json json() const;
+  // The summary's table part (what table_text reads, and the totals of both teams), with the
+  // teams' names.
+  nlohmann::json summary(const std::string& blue_name, const std::string& yellow_name) const;
 
  private:
   TeamTable& mut(Team t) { return t == Team::Yellow ? yellow_ : blue_; }
@@ -78,7 +81,13 @@ class MatchStats {
   std::optional<Pending> pending_;  // a pass in flight
 };
 
-// The paper's Table 1 as a readable table, from a match summary (Match::summary's JSON).
-std::string table_text(const nlohmann::json& summary);
+// The league's Referee stages whose time the table counts: the halves being played.
+bool table_counts_stage(int league_stage);
+// The league's Referee commands under which the ball is, or is being brought, into play.
+bool play_command(int league_command);
+
+// The paper's Table 1 as a readable table, from a match summary (Match::summary's JSON), its counts
+// with this many decimals (an average's).
+std::string table_text(const nlohmann::json& summary, int decimals = 0);
 
 }  // namespace tiki::gc

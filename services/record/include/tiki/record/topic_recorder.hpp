@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tiki/common/dds.hpp"
+#include "tiki/common/json_topics.hpp"
 #include "tiki/common/loop.hpp"
 #include "tiki/record/log_file.hpp"
 
@@ -26,11 +27,15 @@ class TopicRecorder {
   TopicRecorder(const TopicRecorder&) = delete;
   TopicRecorder& operator=(const TopicRecorder&) = delete;
   std::uint64_t samples() const { return samples_; }
-  std::size_t readers() const { return readers_.size(); }
+  std::size_t readers() const {
+    std::size_t n = 0;
+    for (const auto& t : taps_) n += t->readers();
+    return n;
+  }
 
  private:
   std::vector<std::unique_ptr<dds::Participant>> participants_;
-  std::vector<std::shared_ptr<void>> readers_;
+  std::vector<std::unique_ptr<JsonTopics>> taps_;
   std::uint64_t samples_ = 0;
 };
 

@@ -1,0 +1,55 @@
+// The world as a league log's vision packets show it, in the game controller's terms (gc::Truth:
+// league coordinates, blue and yellow): decoded and filtered by tiki-vision's and
+// tiki-worldmodel's libraries; touches from the tracked positions (the cameras see no contact):
+// the ball within kTouchGap of a robot's body. A kick is what the world model detects (a ball
+// suddenly faster near a robot) and that has left the kicker kConfirmS later, by kLeftKicker:
+// a robot pushing the ball on (dribbling, a bump) is no kick, as the game controller counts them.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+
+#include "tiki/common/bad_input.hpp"
+#include "tiki/common/physics.hpp"
+#include "tiki/gc/truth.hpp"
+#include "tiki/model/field.hpp"
+#include "tiki/vision/decoder.hpp"
+#include "tiki/worldmodel/world_builder.hpp"
+
+namespace tiki::stats {
+
+// m between the ball's surface and a robot's body that counts as touching: the vision's noise and
+// the dribbler's front inside the robot's circle.
+inline constexpr double kTouchGap = 0.01;
+inline constexpr double kConfirmS = 0.1;    // s after the detection a kick is confirmed
+inline constexpr double kLeftKicker = 0.25;  // m between ball and kicker then (a 1.5 m/s pass: 0.26 m)
+
+class LogWorld {
+ public:
+  LogWorld(const Physics& physics, BadInput& bad);
+  // A vision wrapper packet received at t (s). The world once per vision cycle, else nothing.
+  std::optional<gc::Truth> add(std::span<const std::uint8_t> packet, double t);
+  // The field from the vision geometry (division A until one came).
+  const model::Field& field() const { return field_; }
+  const model::BallParams& ball() const { return world_.ball_params(); }
+
+ private:
+  gc::Truth truth_of(const tiki_msg_WorldState& w);
+
+  Physics physics_;
+  vision::Decoder decoder_;
+  worldmodel::WorldBuilder world_;
+  model::Field field_ = model::Field::division_a();
+  std::uint64_t detected_ = 0, kicks_ = 0;
+  struct Pending {
+    double t;
+    gc::Team team;
+    int id;
+  };
+  std::optional<Pending> pending_;  // a kick detected, not yet confirmed
+  gc::Team last_kick_team_ = gc::Team::Unknown, last_touch_team_ = gc::Team::Unknown;
+  int last_kick_id_ = -1, last_touch_id_ = -1;
+};
+
+}  // namespace tiki::stats

@@ -1,0 +1,96 @@
+#include "tiki/stats/log_world.hpp"
+
+#include <limits>
+
+#include "tiki/common/seq.hpp"
+
+namespace tiki::stats {
+
+namespace {
+
+worldmodel::Settings world_settings(const Physics& p) {
+  worldmodel::Settings s;
+  // Blue as "ours", never told a side: the world stays in league coordinates (not flipped).
+  s.our_color = tiki_msg_TEAM_BLUE;
+  s.default_defend_positive_x = false;
+  s.ball = p.ball;
+  s.ours = p.ours;
+  return s;
+}
+
+// The team and id of a world state's last_touched_by (our id, -(their id + 1), -100 unknown).
+void toucher(int by, gc::Team& team, int& id) {
+  if (by >= 0) {
+    team = gc::Team::Blue;
+    id = by;
+  } else if (by > -100) {
+    team = gc::Team::Yellow;
+    id = -by - 1;
+  }
+}
+
+}  // namespace
+
+LogWorld::LogWorld(const Physics& physics, BadInput& bad)
+    : physics_(physics), decoder_(bad), world_(world_settings(physics)) {}
+
+std::optional<gc::Truth> LogWorld::add(std::span<const std::uint8_t> packet, double t) {
+  auto d = decoder_.decode(packet, t, "log");
+  if (d.geometry) {
+    world_.set_geometry(**d.geometry);
+    field_ = field_from(**d.geometry);
+  }
+  if (!d.frame || !world_.add_frame(**d.frame)) return std::nullopt;
+  auto w = world_.build(t);
+  return truth_of(*w);
+}
+
+gc::Truth LogWorld::truth_of(const tiki_msg_WorldState& w) {
+  gc::Truth truth;
+  truth.t_sim = w.t_state;
+  truth.ball = {w.ball.pos.x, w.ball.pos.y};
+  truth.ball_z = w.ball.z;
+  truth.ball_vel = {w.ball.vel.x, w.ball.vel.y};
+  truth.ball_vz = w.ball.vz;
+  for (const auto& r : view(w.ours)) truth.robots.push_back({gc::Team::Blue, r.id, {r.pos.x, r.pos.y}, {r.vel.x, r.vel.y}});
+  for (const auto& r : view(w.theirs)) truth.robots.push_back({gc::Team::Yellow, r.id, {r.pos.x, r.pos.y}, {r.vel.x, r.vel.y}});
+
+  if (world_.kicks() > detected_) {
+    detected_ = world_.kicks();
+    Pending k{w.t_state, gc::Team::Unknown, -1};
+    toucher(w.ball.last_touched_by, k.team, k.id);
+    pending_ = k;
+  }
+  if (pending_ && w.t_state - pending_->t >= kConfirmS) {
+    const Pending k = *pending_;
+    pending_.reset();
+    for (const auto& r : truth.robots) {
+      if (r.team != k.team || r.id != k.id || model::distance(r.pos, truth.ball) < kLeftKicker) continue;
+      ++kicks_;
+      last_kick_team_ = last_touch_team_ = k.team;
+      last_kick_id_ = last_touch_id_ = k.id;
+    }
+  }
+  if (!pending_) {
+    // The robot whose body the ball touches, the nearest when several do.
+    double nearest = std::numeric_limits<double>::infinity();
+    for (auto& r : truth.robots) {
+      const double body = r.team == gc::Team::Blue ? physics_.ours.radius : physics_.theirs.radius;
+      const double d = model::distance(r.pos, truth.ball);
+      r.ball_contact = d <= body + world_.ball_params().radius + kTouchGap;
+      if (r.ball_contact && d < nearest) {
+        nearest = d;
+        last_touch_team_ = r.team;
+        last_touch_id_ = r.id;
+      }
+    }
+  }
+  truth.kicks = static_cast<std::uint32_t>(kicks_);
+  truth.last_kick_team = last_kick_team_;
+  truth.last_kick_id = last_kick_id_;
+  truth.last_touch_team = last_touch_team_;
+  truth.last_touch_id = last_touch_id_;
+  return truth;
+}
+
+}  // namespace tiki::stats
