@@ -22,7 +22,7 @@ logs=$(mktemp -d)
   profile=$(mktemp -d)
   chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking \
     --disable-component-update --disable-sync --user-data-dir="$profile" --hide-scrollbars \
-    --window-size=1440,800 --virtual-time-budget=3000 --screenshot="$out" http://127.0.0.1:8080/ 2>/dev/null
+    --window-size=1440,800 --virtual-time-budget=1000 --screenshot="$out" http://127.0.0.1:8080/ 2>/dev/null
   rm -rf "$profile"
 ' viewer-screenshot "$root" "$out" "$wait_s" "$logs"
 rm -rf "$logs"

@@ -30,7 +30,7 @@ target_compile_definitions(vision_flood_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTI
 add_dependencies(vision_flood_test tiki-sim tiki-vision tiki-referee tiki-topic)
 
 # Every service's configuration file loads and names only parameters the service knows.
-foreach(svc sim gc vision referee worldmodel passsearch decision skills radio topic record replay)
+foreach(svc sim gc vision referee worldmodel passsearch decision skills radio topic record replay viewer)
   add_test(NAME config_file_${svc} COMMAND tiki-${svc} --print_config)
 endforeach()
 add_test(NAME config_file_launch COMMAND tiki-launch ${TIKI_DEPLOY_DIR}/stacks/match.yaml --print_config)

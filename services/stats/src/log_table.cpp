@@ -96,7 +96,10 @@ void LogTable::on_referee(std::span<const std::uint8_t> packet, double t) {
   if (have_world_) set_piece_ball_ = last_.ball;
 }
 
-void LogTable::on_world(const gc::Truth& truth, double t) {
+void LogTable::on_world(gc::Truth truth, double t) {
+  if (truth.kicks > kicks_seen_ && !gc::play_command(command_)) kicks_left_out_ += truth.kicks - kicks_seen_;
+  kicks_seen_ = truth.kicks;
+  truth.kicks -= kicks_left_out_;
   if (!stats_) {
     gc::StatsSettings s;
     s.field = world_.field();

@@ -57,15 +57,19 @@ gc::Truth LogWorld::truth_of(const tiki_msg_WorldState& w) {
 
   if (world_.kicks() > detected_) {
     detected_ = world_.kicks();
-    Pending k{w.t_state, gc::Team::Unknown, -1};
+    Pending k{w.t_state, gc::Team::Unknown, -1, ball_speed_};
     toucher(w.ball.last_touched_by, k.team, k.id);
     pending_ = k;
   }
+  ball_speed_ = truth.ball_vel.norm();
   if (pending_ && w.t_state - pending_->t >= kConfirmS) {
     const Pending k = *pending_;
     pending_.reset();
     for (const auto& r : truth.robots) {
-      if (r.team != k.team || r.id != k.id || model::distance(r.pos, truth.ball) < kLeftKicker) continue;
+      if (r.team != k.team || r.id != k.id) continue;
+      const bool kicked = model::distance(r.pos, truth.ball) >= kLeftKicker &&
+                          ball_speed_ >= r.vel.norm() + kOutrunsKicker && ball_speed_ > k.speed_before;
+      if (!kicked) continue;
       ++kicks_;
       last_kick_team_ = last_touch_team_ = k.team;
       last_kick_id_ = last_touch_id_ = k.id;

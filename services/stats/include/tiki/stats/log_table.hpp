@@ -4,7 +4,9 @@
 // the code of a live match's summary, so that the two agree. When the ball is in play follows the
 // rules as the game controller applies them: at once after FORCE_START, after a kick-off, a
 // penalty or a free kick once the ball moved kInPlayDistance; a goal counts as a free kick's or a
-// penalty's when only the team that took it touched the ball since.
+// penalty's when only the team that took it touched the ball since. Kicks count only under a
+// command that lets the ball be played (the game controller's kicks come from the kicker, which
+// fires only then; the cameras take a placement's ball let go for a kick).
 #pragma once
 
 #include <cstdint>
@@ -32,7 +34,7 @@ class LogTable {
  private:
   enum class Origin { None, Kickoff, FreeKick, Penalty, ForceStart };
   void on_referee(std::span<const std::uint8_t> packet, double t);
-  void on_world(const gc::Truth& truth, double t);
+  void on_world(gc::Truth truth, double t);
 
   Physics physics_;
   BadInput& bad_;
@@ -53,6 +55,7 @@ class LogTable {
   Origin origin_ = Origin::None;
   gc::Team origin_team_ = gc::Team::Unknown;
   bool origin_team_only_ = false;
+  std::uint32_t kicks_seen_ = 0, kicks_left_out_ = 0;  // the world's kicks, those under no play command
   std::uint64_t vision_ = 0, referee_ = 0, other_ = 0;
 };
 

@@ -2,8 +2,10 @@
 // league coordinates, blue and yellow): decoded and filtered by tiki-vision's and
 // tiki-worldmodel's libraries; touches from the tracked positions (the cameras see no contact):
 // the ball within kTouchGap of a robot's body. A kick is what the world model detects (a ball
-// suddenly faster near a robot) and that has left the kicker kConfirmS later, by kLeftKicker:
-// a robot pushing the ball on (dribbling, a bump) is no kick, as the game controller counts them.
+// suddenly changed near a robot) that kConfirmS later has left the kicker by kLeftKicker, rolls
+// kOutrunsKicker faster than the kicker drives and faster than it came: a robot pushing the ball on
+// (dribbling, a bump, running into it) or a ball glancing off a robot is no kick, as the game
+// controller counts them (the kicker fired).
 #pragma once
 
 #include <cstdint>
@@ -24,6 +26,7 @@ namespace tiki::stats {
 inline constexpr double kTouchGap = 0.01;
 inline constexpr double kConfirmS = 0.1;    // s after the detection a kick is confirmed
 inline constexpr double kLeftKicker = 0.25;  // m between ball and kicker then (a 1.5 m/s pass: 0.26 m)
+inline constexpr double kOutrunsKicker = 0.5;  // m/s
 
 class LogWorld {
  public:
@@ -46,8 +49,10 @@ class LogWorld {
     double t;
     gc::Team team;
     int id;
+    double speed_before;  // m/s, the ball's in the world before the kick
   };
   std::optional<Pending> pending_;  // a kick detected, not yet confirmed
+  double ball_speed_ = 0;           // m/s, in the last world
   gc::Team last_kick_team_ = gc::Team::Unknown, last_touch_team_ = gc::Team::Unknown;
   int last_kick_id_ = -1, last_touch_id_ = -1;
 };
