@@ -345,7 +345,9 @@ json to_json(const tiki_msg_SkillState& m) {
           {"frame_id", m.frame_id},
           {"t_capture", m.t_capture},
           {"t_phase", m.t_phase},
-          {"t", m.t}};
+          {"t", m.t},
+          {"way", m.moving ? vec(m.way) : json(nullptr)},
+          {"goal", m.moving ? vec(m.goal) : json(nullptr)}};
 }
 
 json to_json(const tiki_msg_RobotCommand& m) {

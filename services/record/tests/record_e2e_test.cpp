@@ -6,16 +6,13 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "files.hpp"
 #include "proc.hpp"
-#include "ssl_gc_referee_message.pb.h"
-#include "ssl_vision_wrapper.pb.h"
+#include "camera_log.hpp"
 #include "tiki/common/dds.hpp"
 #include "tiki/common/loop.hpp"
 #include "tiki/common/udp.hpp"
@@ -26,65 +23,14 @@ using record::MessageType;
 
 namespace {
 
-constexpr int kCameras = 4;
 constexpr int kFrames = 600;  // per camera: 10 s at 60 Hz
-
-std::vector<std::uint8_t> bytes_of(const google::protobuf::Message& m) {
-  const std::string s = m.SerializeAsString();
-  return {s.begin(), s.end()};
-}
-
-struct Written {
-  std::vector<std::vector<std::uint8_t>> vision, referee;
-};
-
-Written make_log(const std::string& path) {
-  std::ifstream in(TIKI_FIXTURES_DIR "/grsim_detection.bin", std::ios::binary);
-  const std::string capture{std::istreambuf_iterator<char>(in), {}};
-  ssl::SSL_WrapperPacket packet;
-  EXPECT_TRUE(packet.ParseFromString(capture));
-  ssl::Referee ref;
-  ref.set_packet_timestamp(0);
-  ref.set_stage(ssl::Referee::NORMAL_FIRST_HALF);
-  ref.set_command(ssl::Referee::FORCE_START);
-  ref.set_command_counter(1);
-  ref.set_command_timestamp(0);
-  for (auto* team : {ref.mutable_yellow(), ref.mutable_blue()}) {
-    team->set_name("tiki");
-    team->set_score(0);
-    team->set_red_cards(0);
-    team->set_yellow_cards(0);
-    team->set_timeouts(4);
-    team->set_timeout_time(300'000'000);
-    team->set_goalkeeper(0);
-  }
-  Written w;
-  record::LogWriter log(path);
-  const std::int64_t t0 = 1'800'000'000'000'000'000;
-  for (int f = 0; f < kFrames; ++f) {
-    const std::int64_t t = t0 + f * 16'666'667LL;
-    if (f % 6 == 0) {
-      ref.set_packet_timestamp(static_cast<std::uint64_t>(t / 1000));
-      w.referee.push_back(bytes_of(ref));
-      log.write(t, MessageType::Refbox2013, w.referee.back());
-    }
-    for (int c = 0; c < kCameras; ++c) {
-      packet.mutable_detection()->set_camera_id(static_cast<std::uint32_t>(c));
-      packet.mutable_detection()->set_frame_number(static_cast<std::uint32_t>(f));
-      w.vision.push_back(bytes_of(packet));
-      log.write(t + c * 1'000'000LL, MessageType::Vision2014, w.vision.back());
-    }
-  }
-  log.close();
-  return w;
-}
 
 }  // namespace
 
 TEST(RecordEndToEnd, AReplayedLogIsRecordedWholeAndClosedCleanlyOnSigterm) {
   test::TempDir dir;
   const std::string played = dir.path + "/played.log", recorded = dir.path + "/recorded.log";
-  const Written w = make_log(played);
+  const test::CameraLog w = test::make_camera_log(played, TIKI_FIXTURES_DIR, kFrames);
 
   test::Proc rec({TIKI_RECORD_BINARY, "--file=" + recorded}, true);
   ASSERT_TRUE(rec.wait_line("recording", 20.0)) << "tiki-record started";

@@ -68,6 +68,11 @@ FrameCommands::Out FrameCommands::on_world(const tiki_msg_WorldState& world, dou
     ss.t_capture = world.t_capture;
     ss.t_phase = pr.skill.t_phase();
     ss.t = now;
+    ss.moving = !st.stop;
+    if (ss.moving) {
+      ss.way = {motion_.plan(r.id).way.x, motion_.plan(r.id).way.y};
+      ss.goal = {st.drive.target.x, st.drive.target.y};
+    }
     out.states.push_back(ss);
   }
   for (auto& c : out.commands) {

@@ -3,6 +3,8 @@
 // without one, with a stale one or a stale world state.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tiki/common/dds.hpp"
 #include "tiki/common/seq.hpp"
 #include "tiki/skills/frame_commands.hpp"
@@ -62,6 +64,11 @@ TEST(FrameCommands, EveryRobotOfTheStateStampedWithItsFrame) {
   EXPECT_EQ(out.states[1].intent_frame_id, 6u);
   EXPECT_EQ(out.states[1].frame_id, 7u);
   EXPECT_EQ(str(out.states[1].decider), "primary");
+  // Its way: to the intent's target, round robot 0 standing on the straight line at (0, 0).
+  EXPECT_TRUE(out.states[1].moving);
+  EXPECT_DOUBLE_EQ(out.states[1].goal.x, 3.0);
+  EXPECT_GT(std::abs(out.states[1].way.y), 0.18) << "beside robot 0: " << out.states[1].way.x << ", " << out.states[1].way.y;
+  EXPECT_FALSE(out.states[0].moving);
   const auto next = f.on_world(*world(8, 10.006, {0, 2, 5}), 10.02);
   ASSERT_EQ(next.commands.size(), 3u);
   EXPECT_EQ(next.commands[1].frame_id, 8u);

@@ -17,11 +17,12 @@ namespace {
 
 // A keyed topic's sample older than this at t is no longer shown (a robot's intent from long ago).
 constexpr double kKeyedShownS = 1.0;
+constexpr double kWorldRate = 30.0;  // world states kept a second: the page's smooth motion, half the memory
 
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 // The newest entry of s at or before t, or nullptr.
-const std::pair<double, nlohmann::json>* at(const std::vector<std::pair<double, nlohmann::json>>& s, double t) {
+const std::pair<double, std::string>* at(const std::vector<std::pair<double, std::string>>& s, double t) {
   auto it = std::upper_bound(s.begin(), s.end(), t, [](double v, const auto& e) { return v < e.first; });
   return it == s.begin() ? nullptr : &*std::prev(it);
 }
@@ -53,7 +54,13 @@ LogView::LogView(const std::string& log, const std::string& topics_log, tiki_msg
         world.set_geometry(**d.geometry);
         add("vision/geometry", to_json(**d.geometry), t);
       }
-      if (d.frame && world.add_frame(**d.frame)) add("world/state", to_json(*world.build(t)), t);
+      if (d.frame && world.add_frame(**d.frame)) {
+        auto w = world.build(t);
+        if (t - last_world_ >= 1.0 / kWorldRate - 1e-3) {  // a millisecond for the clock's jitter
+          add("world/state", to_json(*w), t);
+          last_world_ = t;
+        }
+      }
     } else if (m->type == record::MessageType::Refbox2013) {
       if (auto r = referee.decode(m->data, t, "log")) {
         world.set_referee(**r);
@@ -85,12 +92,13 @@ LogView::LogView(const std::string& log, const std::string& topics_log, tiki_msg
 
 void LogView::add(const std::string& topic, const nlohmann::json& sample, double t) {
   const std::string key = ViewState::key_of(topic);
+  const std::string text = sample.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   if (key.empty()) {
-    topics_[topic].emplace_back(t, sample);
+    topics_[topic].emplace_back(t, text);
   } else {
     const auto it = sample.find(key);
     if (it == sample.end()) return;
-    keyed_[topic][it->is_string() ? it->get<std::string>() : it->dump()].emplace_back(t, sample);
+    keyed_[topic][it->is_string() ? it->get<std::string>() : it->dump()].emplace_back(t, text);
   }
   ++samples_;
 }
@@ -99,7 +107,7 @@ nlohmann::json LogView::snapshot(double t) const {
   nlohmann::json topics = nlohmann::json::object(), age = nlohmann::json::object();
   for (const auto& [topic, s] : topics_) {
     if (const auto* e = at(s, t)) {
-      topics[topic] = e->second;
+      topics[topic] = nlohmann::json::parse(e->second);
       age[topic] = t - e->first;
     }
   }
@@ -107,7 +115,7 @@ nlohmann::json LogView::snapshot(double t) const {
     for (const auto& [key, s] : keys) {
       const auto* e = at(s, t);
       if (e == nullptr || t - e->first > kKeyedShownS) continue;
-      topics[topic][key] = e->second;
+      topics[topic][key] = nlohmann::json::parse(e->second);
       age[topic] = std::min(age.value(topic, 1e9), t - e->first);
     }
   }

@@ -29,12 +29,15 @@ class LogView {
   std::size_t samples() const { return samples_; }
 
  private:
-  using Series = std::vector<std::pair<double, nlohmann::json>>;  // by time
+  // By time; each sample kept as its JSON text (a match's world states as objects would take
+  // gigabytes).
+  using Series = std::vector<std::pair<double, std::string>>;
   void add(const std::string& topic, const nlohmann::json& sample, double t);
 
   std::map<std::string, Series> topics_;                       // topics with one sample
   std::map<std::string, std::map<std::string, Series>> keyed_;  // keyed topics, per key
   double begin_ = 0, end_ = 0;
+  double last_world_ = -1e9;  // s, the last world state kept (at most kWorldRate a second)
   std::size_t samples_ = 0;
 };
 
