@@ -12,7 +12,6 @@
 #include "tiki/common/clock.hpp"
 #include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
-#include "tiki/model/rules.hpp"
 #include "tiki/passsearch/search_io.hpp"
 #include "tiki/passsearch/shot_run_io.hpp"
 
@@ -42,8 +41,7 @@ int main(int argc, char** argv) {
   cfg.bind("w_refraction", w.refraction, "-", "weight of the refraction angle", true);
   cfg.bind("w_margin", w.margin, "1/s", "weight of the time margin", true);
   gs::ShotInput shot;       // the shot search from the ball (shot/map)
-  // Judged a little below the hardest kick tiki-skills gives (the limit less its kick_speed_margin).
-  shot.kick_speed = tiki::model::rules::kMaxBallSpeed - 1.0;
+  shot.kick_speed = gs::kShotKickSpeed;
   cfg.bind("shot_rays", shot.rays, "-", "rays across their goal mouth, all shards together (at most 64)", true);
   cfg.bind("shot_speed", shot.kick_speed, "m/s",
            "the shot's flat kick speed judged (at most what the skills kick: the rule's 6.5 less their margin)", true);

@@ -20,7 +20,6 @@ namespace tiki::decision::paper {
 namespace {
 
 constexpr double kAtBall = 0.35;  // m from the ball: the attacker has it at its feet
-constexpr double kShotSpeed = rules::kMaxBallSpeed - 1.0;  // m/s the decider's own search judges (as tiki-passsearch's)
 constexpr double kClearX = 0.25;   // of the half length behind the centre line: where the keeper clears to ...
 constexpr double kClearY = 0.6;    // ... and of the half width out towards the ball's wing
 constexpr double kAimHold = 0.15;  // m along the goal line the safe target may move before the aim follows
@@ -29,7 +28,7 @@ constexpr double kOpenHold = 0.5;  // of shot_open_angle: a shot under way goes 
 gpu_search::ShotInput shot_input(const Ctx& c) {
   gpu_search::ShotInput in;
   in.origin = c.ball;
-  in.kick_speed = kShotSpeed;
+  in.kick_speed = gpu_search::kShotKickSpeed;  // as tiki-passsearch's
   in.ball = c.ph.ball;
   in.their_params = c.ph.theirs;
   in.field = c.f.s.field;

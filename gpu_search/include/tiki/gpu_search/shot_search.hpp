@@ -7,8 +7,13 @@
 #include <vector>
 
 #include "tiki/gpu_search/pass_search.hpp"
+#include "tiki/model/rules.hpp"
 
 namespace tiki::gpu_search {
+
+// m/s: the shot tiki judges, a little below the hardest kick tiki-skills gives (the rules' limit
+// less its kick_speed_margin): tiki-passsearch's shot/map and the decider's own search.
+inline constexpr double kShotKickSpeed = model::rules::kMaxBallSpeed - 1.0;
 
 struct ShotInput {
   Vec2 origin;                     // m, the ball at the shooter

@@ -26,7 +26,7 @@ namespace tiki::stats {
 inline constexpr double kTouchGap = 0.01;
 inline constexpr double kConfirmS = 0.1;    // s after the detection a kick is confirmed
 inline constexpr double kLeftKicker = 0.25;  // m between ball and kicker then (a 1.5 m/s pass: 0.26 m)
-inline constexpr double kOutrunsKicker = 0.5;  // m/s
+inline constexpr double kOutrunsKicker = 0.5;  // m/s the ball rolls faster than its kicker drives then
 
 class LogWorld {
  public:
