@@ -45,6 +45,7 @@ set_tests_properties(plain_cmake_build PROPERTIES TIMEOUT 900)
 # From camera to radio packet through the whole stack: a program, not a test (README: benchmarks).
 add_executable(pipeline_bench bench/pipeline_bench.cpp)
 target_link_libraries(pipeline_bench PRIVATE tiki::common tiki::proto)
+target_include_directories(pipeline_bench PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
 target_compile_definitions(pipeline_bench PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            TIKI_NETNS_RUN="${TIKI_NETNS_RUN}")
 tiki_warnings(pipeline_bench)

@@ -27,6 +27,7 @@
 
 #include "ssl_simulation_robot_control.pb.h"
 #include "ssl_vision_wrapper.pb.h"
+#include "netns.hpp"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/dds.hpp"
 #include "tiki/common/loop.hpp"
@@ -275,14 +276,7 @@ std::map<std::string, Stats> run(const Run& r, double seconds, int domain, const
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (const char* ns = std::getenv("TIKI_NETNS"); ns == nullptr || std::string(ns) != "1") {
-    std::vector<char*> args{const_cast<char*>(TIKI_NETNS_RUN)};
-    for (int i = 0; i < argc; ++i) args.push_back(argv[i]);
-    args.push_back(nullptr);
-    execv(TIKI_NETNS_RUN, args.data());
-    std::perror("pipeline_bench: cannot enter a private network namespace");
-    return 1;
-  }
+  if (!test::in_private_netns(argc, argv, TIKI_NETNS_RUN)) return 1;
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const std::string logs = std::string(TIKI_BIN_DIR) + "/../logs/pipeline_bench";
   std::filesystem::create_directories(logs);

@@ -15,20 +15,14 @@
 
 #include "camera_log.hpp"
 #include "files.hpp"
+#include "netns.hpp"
 #include "proc.hpp"
 #include "tiki/record/log_file.hpp"
 
 using namespace tiki;
 
 int main(int argc, char** argv) {
-  if (const char* ns = std::getenv("TIKI_NETNS"); ns == nullptr || std::string(ns) != "1") {
-    std::vector<char*> args{const_cast<char*>(TIKI_NETNS_RUN)};
-    for (int i = 0; i < argc; ++i) args.push_back(argv[i]);
-    args.push_back(nullptr);
-    execv(TIKI_NETNS_RUN, args.data());
-    std::perror("record_soak: cannot enter a private network namespace");
-    return 1;
-  }
+  if (!test::in_private_netns(argc, argv, TIKI_NETNS_RUN)) return 1;
   const double seconds = argc > 1 ? std::atof(argv[1]) : 600.0;
   const int frames = static_cast<int>(seconds * 60);
   test::TempDir dir;

@@ -22,9 +22,24 @@ struct Robot {
   double x, y;
 };
 
+constexpr double kFrame = 1.0 / 60;
+constexpr double kT0 = 1000.0;  // s: the log's clock (Unix time in a real log)
+
+// A log written as it is read, on its own clock from kT0, with these robots standing still.
 class Log {
  public:
-  Log() : table_(load_physics(), bad_) {}
+  Log(std::vector<Robot> blue, std::vector<Robot> yellow)
+      : table_(load_physics(), bad_), blue_(std::move(blue)), yellow_(std::move(yellow)) {}
+
+  // Camera frames at 60 Hz until `until` s into the log, the ball where ball(s) puts it at s.
+  template <class Ball>
+  void frames(double until, Ball ball) {
+    for (; t_ < kT0 + until; t_ += kFrame) {
+      const auto [x, y] = ball(t_ - kT0);
+      vision(t_, x, y, blue_, yellow_);
+    }
+  }
+  void referee(R::Command command) { referee(t_, command); }
 
   // One camera frame at t: the ball (m) and the robots (m), as SSL-Vision sends them (mm).
   void vision(double t, double bx, double by, const std::vector<Robot>& blue, const std::vector<Robot>& yellow) {
@@ -97,11 +112,11 @@ class Log {
 
   BadInput bad_{"stats test"};
   stats::LogTable table_;
+  std::vector<Robot> blue_, yellow_;
+  double t_ = kT0;
   std::uint32_t frame_ = 0, counter_ = 0;
   R::Command command_ = R::HALT;
 };
-
-constexpr double kFrame = 1.0 / 60;
 
 // Distance covered s seconds after a kick at v (m/s) over length (m), braked to rest over the last
 // part at 10 m/s^2 (a receiver's dribbler takes the ball over a few frames).
@@ -113,7 +128,6 @@ double glide(double s, double v, double length) {
   const double b = std::min(s - cruise, v / kBrake);
   return length - braking + v * b - 0.5 * kBrake * b * b;
 }
-constexpr double kT0 = 1000.0;  // s: the log's clock (Unix time in a real log)
 
 }  // namespace
 
@@ -121,38 +135,29 @@ constexpr double kT0 = 1000.0;  // s: the log's clock (Unix time in a real log)
 // then passes a blue robot (a touch) on its way into blue's goal: a goal by regular play. Between
 // them the referee counts two fouls against blue and a card for yellow.
 TEST(LogTable, GoalsByKindFoulsCardsAndTheTimeInPlay) {
-  Log log;
-  const std::vector<Robot> blue = {{0, 2.88, 0.0}, {1, -4.0, 0.0}};
-  const std::vector<Robot> yellow = {{0, -1.88, 0.0}};
-  double t = kT0;
-  auto frames = [&](double until, auto ball) {
-    for (; t < kT0 + until; t += kFrame) {
-      const auto [x, y] = ball(t - kT0);
-      log.vision(t, x, y, blue, yellow);
-    }
-  };
-  log.referee(t, R::STOP);
-  frames(1.0, [](double) { return std::pair{3.0, 0.0}; });
-  log.referee(t, R::DIRECT_FREE_BLUE);
-  frames(1.5, [](double) { return std::pair{3.0, 0.0}; });
+  Log log({{0, 2.88, 0.0}, {1, -4.0, 0.0}}, {{0, -1.88, 0.0}});
+  log.referee(R::STOP);
+  log.frames(1.0, [](double) { return std::pair{3.0, 0.0}; });
+  log.referee(R::DIRECT_FREE_BLUE);
+  log.frames(1.5, [](double) { return std::pair{3.0, 0.0}; });
   // Kicked at 3 m/s from 1.5 s: over yellow's goal line (6 m) at 2.5 s.
-  frames(2.6, [](double s) { return std::pair{3.0 + 3.0 * (s - 1.5), 0.0}; });
+  log.frames(2.6, [](double s) { return std::pair{3.0 + 3.0 * (s - 1.5), 0.0}; });
   log.score[0] = 1;
-  log.referee(t, R::STOP);
+  log.referee(R::STOP);
   EXPECT_EQ(log.summary()["teams"]["blue"]["goals_by"]["free_kick"], 1) << log.summary().dump(2);
   const double in_play_first = log.summary()["in_play_s"].get<double>();
   EXPECT_NEAR(in_play_first, 2.6 - 1.5, 0.1);  // from the kick (0.05 m: 17 ms) to the STOP
 
   log.fouls[0] = 2;
   log.cards[1] = 1;
-  frames(3.0, [](double) { return std::pair{-2.0, 0.0}; });
-  log.referee(t, R::DIRECT_FREE_YELLOW);
-  frames(3.5, [](double) { return std::pair{-2.0, 0.0}; });
+  log.frames(3.0, [](double) { return std::pair{-2.0, 0.0}; });
+  log.referee(R::DIRECT_FREE_YELLOW);
+  log.frames(3.5, [](double) { return std::pair{-2.0, 0.0}; });
   // Kicked at 3 m/s towards blue's goal (-x), over blue robot 1 at -4 m, over the line at 4.83 s.
-  frames(4.9, [](double s) { return std::pair{-2.0 - 3.0 * (s - 3.5), 0.0}; });
+  log.frames(4.9, [](double s) { return std::pair{-2.0 - 3.0 * (s - 3.5), 0.0}; });
   log.score[1] = 1;
-  log.referee(t, R::STOP);
-  frames(5.0, [](double) { return std::pair{0.0, 0.0}; });
+  log.referee(R::STOP);
+  log.frames(5.0, [](double) { return std::pair{0.0, 0.0}; });
 
   const auto j = log.summary();
   EXPECT_EQ(j["source"], "tiki-stats");
@@ -177,23 +182,14 @@ TEST(LogTable, GoalsByKindFoulsCardsAndTheTimeInPlay) {
 
 // A pass: blue 0 kicks across to blue 1, who stops it at its front; then a pass that yellow takes.
 TEST(LogTable, APassCompletedByATeammateAndOneTakenByTheOpponent) {
-  Log log;
-  const std::vector<Robot> blue = {{0, -0.12, 0.0}, {1, 0.0, 2.0}};
-  const std::vector<Robot> yellow = {{0, 0.6, 0.9}};
-  double t = kT0;
-  auto frames = [&](double until, auto ball) {
-    for (; t < kT0 + until; t += kFrame) {
-      const auto [x, y] = ball(t - kT0);
-      log.vision(t, x, y, blue, yellow);
-    }
-  };
-  log.referee(t, R::FORCE_START);
-  frames(1.0, [](double) { return std::pair{0.0, 0.0}; });
+  Log log({{0, -0.12, 0.0}, {1, 0.0, 2.0}}, {{0, 0.6, 0.9}});
+  log.referee(R::FORCE_START);
+  log.frames(1.0, [](double) { return std::pair{0.0, 0.0}; });
   // Across to blue 1 at 2 m/s, taken at its front (y = 2 - 0.12) and held there.
-  frames(3.0, [](double s) { return std::pair{0.0, glide(s - 1.0, 2.0, 1.88)}; });
+  log.frames(3.0, [](double s) { return std::pair{0.0, glide(s - 1.0, 2.0, 1.88)}; });
   // Blue 1 passes on at 2 m/s, wide of the goal; it ends at yellow 0's body (0.12 m short of its
   // centre, 1.15 m away).
-  frames(5.0, [](double s) {
+  log.frames(5.0, [](double s) {
     const double ux = 0.6 / std::hypot(0.6, 0.98), uy = -0.98 / std::hypot(0.6, 0.98), d = glide(s - 3.0, 2.0, std::hypot(0.6, 0.98) - 0.12);
     return std::pair{ux * d, 1.88 + uy * d};
   });

@@ -91,15 +91,11 @@ LogView::LogView(const std::string& log, const std::string& topics_log, tiki_msg
 }
 
 void LogView::add(const std::string& topic, const nlohmann::json& sample, double t) {
-  const std::string key = ViewState::key_of(topic);
-  const std::string text = sample.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  if (key.empty()) {
-    topics_[topic].emplace_back(t, text);
-  } else {
-    const auto it = sample.find(key);
-    if (it == sample.end()) return;
-    keyed_[topic][it->is_string() ? it->get<std::string>() : it->dump()].emplace_back(t, text);
-  }
+  const auto key = ViewState::sample_key(topic, sample);
+  if (!key) return;
+  std::string text = sample.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  if (key->empty()) topics_[topic].emplace_back(t, std::move(text));
+  else keyed_[topic][*key].emplace_back(t, std::move(text));
   ++samples_;
 }
 

@@ -2,7 +2,10 @@
 
 namespace tiki::viewer {
 
-std::string ViewState::key_of(const std::string& topic) {
+namespace {
+
+// The sample's key field for a keyed topic ("" for a topic with one sample).
+std::string key_field(const std::string& topic) {
   if (topic == "system/status") return "instance";
   if (topic == "pass/map" || topic == "shot/map" || topic == "run/map") return "shard";
   if (topic == "decision/intent" || topic == "skills/state" || topic == "control/command" || topic == "radio/feedback") {
@@ -11,16 +14,22 @@ std::string ViewState::key_of(const std::string& topic) {
   return "";
 }
 
+}  // namespace
+
+std::optional<std::string> ViewState::sample_key(const std::string& topic, const nlohmann::json& sample) {
+  const std::string field = key_field(topic);
+  if (field.empty()) return "";
+  const auto it = sample.find(field);
+  if (it == sample.end()) return std::nullopt;
+  return it->is_string() ? it->get<std::string>() : it->dump();
+}
+
 void ViewState::on(const std::string& topic, const nlohmann::json& sample, double t) {
-  const std::string key = key_of(topic);
+  const auto key = sample_key(topic, sample);
+  if (!key) return;
   std::lock_guard<std::mutex> lock(m_);
-  if (key.empty()) {
-    topics_[topic] = sample;
-  } else {
-    const auto it = sample.find(key);
-    if (it == sample.end()) return;
-    topics_[topic][it->is_string() ? it->get<std::string>() : it->dump()] = sample;
-  }
+  if (key->empty()) topics_[topic] = sample;
+  else topics_[topic][*key] = sample;
   t_[topic] = t;
   ++updates_;
 }

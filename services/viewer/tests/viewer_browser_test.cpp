@@ -74,12 +74,18 @@ dds::Sample<tiki_msg_WorldState> world(std::uint64_t frame, double x3, double y3
   return w;
 }
 
+// A number of a report (NaN when missing or not a number: a page's report is input like any other).
+double number(const nlohmann::json& j, const char* key) {
+  return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+}
+
 // The newest report of a page that drew our robot 3 near (x, y) (within tolerance), else nothing.
 std::optional<nlohmann::json> drawn_at(const nlohmann::json& pages, double x, double y, double tolerance = 1e-3) {
   if (!pages.is_array()) return std::nullopt;
   for (const auto& p : pages) {
+    if (!p.is_object() || !p.contains("robots") || !p["robots"].is_array()) continue;
     for (const auto& r : p["robots"]) {
-      if (r["team"] == "ours" && r["id"] == 3 && std::hypot(r["x"].get<double>() - x, r["y"].get<double>() - y) < tolerance) {
+      if (r.value("team", "") == "ours" && number(r, "id") == 3 && std::hypot(number(r, "x") - x, number(r, "y") - y) < tolerance) {
         return p;
       }
     }
@@ -135,7 +141,7 @@ TEST(ViewerBrowser, ThePageDrawsTheRobotsWhereTheWorldStatePutsThemAndFollowsThe
   ASSERT_TRUE(follow(60)) << "the page never drew robot 3 at (1, 2): " << seen() << "\n" << viewer.output();
   bool theirs = false;
   for (const auto& r : (*report)["robots"]) {
-    theirs = theirs || (r["team"] == "theirs" && r["id"] == 5 && std::abs(r["x"].get<double>() + 2.0) < 1e-3);
+    theirs = theirs || (r.value("team", "") == "theirs" && number(r, "id") == 5 && std::abs(number(r, "x") + 2.0) < 1e-3);
   }
   EXPECT_TRUE(theirs) << report->dump();
 
@@ -149,9 +155,9 @@ TEST(ViewerBrowser, ThePageDrawsTheRobotsWhereTheWorldStatePutsThemAndFollowsThe
   ASSERT_TRUE(r && r->status == 200);
   const auto pages = nlohmann::json::parse(r->body, nullptr, false);
   ASSERT_TRUE(pages.is_array() && pages.size() == 1u) << r->body;
-  std::cout << "the page drew " << pages[0]["fps"].get<double>() << " world states a second\n";
-  EXPECT_GE(pages[0]["fps"].get<double>(), 30.0) << pages.dump();
-  EXPECT_GT(pages[0]["frame_id"].get<double>(), 0);
+  std::cout << "the page drew " << number(pages[0], "fps") << " world states a second\n";
+  EXPECT_GE(number(pages[0], "fps"), 30.0) << pages.dump();
+  EXPECT_GT(number(pages[0], "frame_id"), 0);
 }
 
 namespace {
@@ -222,7 +228,7 @@ TEST(ViewerBrowser, ALogIsShownWithPauseAndATimeSlider) {
       auto r = http.Get("/seen");
       if (r && r->status == 200) {
         auto p = drawn_at(nlohmann::json::parse(r->body, nullptr, false), x, 0.0, 0.05);
-        if (p && (*p)["replay_t"].is_number() && std::abs((*p)["replay_t"].get<double>() - t0 - t) < 0.02) return p;
+        if (p && std::abs(number(*p, "replay_t") - t0 - t) < 0.02) return p;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the page reports twice a second
     }
@@ -249,7 +255,7 @@ TEST(ViewerBrowser, ALogIsShownWithPauseAndATimeSlider) {
   while (!later && std::chrono::steady_clock::now() < end) {
     auto r = http.Get("/seen");
     auto pages = r ? nlohmann::json::parse(r->body, nullptr, false) : nlohmann::json();
-    if (pages.is_array() && !pages.empty() && pages[0]["replay_t"].is_number() && pages[0]["replay_t"].get<double>() > t0 + 3.3) {
+    if (pages.is_array() && !pages.empty() && number(pages[0], "replay_t") > t0 + 3.3) {
       later = pages[0];
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));

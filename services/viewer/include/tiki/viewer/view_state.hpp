@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -31,8 +32,9 @@ class ViewState {
   // last `within` seconds (nobody watching costs nothing), the rare state topics always.
   bool wanted(const std::string& topic, double now, double within = 2.0) const;
 
-  // The sample's key field for a keyed topic ("" for a topic with one sample).
-  static std::string key_of(const std::string& topic);
+  // The key a sample is kept under: "" for a topic with one sample, else the value of its key
+  // field (instance, shard or robot id); nothing when a keyed topic's sample lacks it.
+  static std::optional<std::string> sample_key(const std::string& topic, const nlohmann::json& sample);
 
  private:
   mutable std::mutex m_;
