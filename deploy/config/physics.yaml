@@ -23,6 +23,7 @@ ours:
   reaction_time: 0.1  # s: delay before a robot reacts
   dribbler_reach: 0  # m: extra reach when receiving with the dribbler
   chip_elevation: 0.7853981633974483  # rad: elevation of a chip kick above the ground
+  max_angular_accel: 30  # rad/s^2: turning acceleration
 theirs:
   radius: 0.09  # m: robot radius
   height: 0.15  # m: robot height (a chip above it passes)
@@ -32,3 +33,4 @@ theirs:
   reaction_time: 0.1  # s: delay before a robot reacts
   dribbler_reach: 0  # m: extra reach when receiving with the dribbler
   chip_elevation: 0.7853981633974483  # rad: elevation of a chip kick above the ground
+  max_angular_accel: 30  # rad/s^2: turning acceleration

@@ -8,7 +8,9 @@ keep_lost_s: 0.5  # s: how long an object not seen is kept
 max_prediction_s: 0.1  # s: the state is predicted to now, at most this far past the newest frame
 robot_noise_m: 0.003  # m: position noise of a robot's detection
 ball_noise_m: 0.003  # m: position noise of the ball's detection
-robot_accel_noise: 6  # m/s^2: how hard a robot may change its speed unannounced
+command_latency_s: 0  # s: from a command's issue to its effect on our robot: its set point predicts the robot from then
+command_accel_noise: 4  # m/s^2: what a robot following our set point does beyond it (the filter's process noise then)
+late_window_s: 0.1  # s: a camera frame captured this long before the newest is still fused; older ones are dropped
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: worldmodel  # -: instance name, unique per process (a standby needs its own)

@@ -1,6 +1,8 @@
 // tiki-worldmodel: vision/frame (+ game/referee, radio/feedback) -> world/state once per vision cycle.
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+
 #include "tiki/common/clock.hpp"
 #include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
@@ -20,14 +22,16 @@ int main(int argc, char** argv) {
            "the state is predicted to now, at most this far past the newest frame");
   cfg.bind("robot_noise_m", s.filter.robot_sigma_pos, "m", "position noise of a robot's detection");
   cfg.bind("ball_noise_m", s.filter.ball_sigma_pos, "m", "position noise of the ball's detection");
-  cfg.bind("robot_accel_noise", s.filter.robot_accel_noise, "m/s^2",
-           "how hard a robot may change its speed unannounced");
+  cfg.bind("command_latency_s", s.filter.command_latency_s, "s",
+           "from a command's issue to its effect on our robot: its set point predicts the robot from then");
+  cfg.bind("command_accel_noise", s.filter.command_accel_noise, "m/s^2",
+           "what a robot following our set point does beyond it (the filter's process noise then)");
+  cfg.bind("late_window_s", s.filter.late_window_s, "s",
+           "a camera frame captured this long before the newest is still fused; older ones are dropped");
   auto& physics = tiki::add_physics_param(cfg);
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     s.our_color = tiki::team_color(color());
-    const tiki::Physics phys = tiki::load_physics(physics());
-    s.ball = phys.ball;
-    s.ours = phys.ours;
+    s.set_physics(tiki::load_physics(physics()));
     tiki::worldmodel::WorldBuilder world(s);
 
     auto& p = svc.participant();
@@ -35,9 +39,11 @@ int main(int argc, char** argv) {
     tiki::dds::Reader<tiki_msg_RefereeState> referee(p, tiki::topics::game_referee);
     tiki::dds::Reader<tiki_msg_FieldGeometry> geometry(p, tiki::topics::vision_geometry);
     tiki::dds::Reader<tiki_msg_RobotFeedback> feedback(p, tiki::topics::radio_feedback);
+    tiki::dds::Reader<tiki_msg_RobotCommand> commands(p, tiki::topics::control_command);
     tiki::dds::Writer<tiki_msg_WorldState> out(p, tiki::topics::world_state);
 
     bool flipped = world.flipped();
+    tiki::model::BallParams logged = world.ball_params();
     spdlog::info("we are {}; attacking +x {}", color(), flipped ? "(league frame mirrored)" : "");
     svc.loop().on_data(referee, [&](auto& samples) {
       for (auto& r : samples) {
@@ -62,6 +68,11 @@ int main(int argc, char** argv) {
         if (f.valid()) world.set_feedback(*f);
       }
     });
+    svc.loop().on_data(commands, [&](auto& samples) {
+      for (auto& c : samples) {
+        if (c.valid()) world.set_command(*c);
+      }
+    });
     svc.loop().on_data(frames, [&](auto& samples) {
       for (auto& f : samples) {
         if (!f.valid()) continue;
@@ -69,6 +80,14 @@ int main(int argc, char** argv) {
           auto w = world.build(tiki::now_s());
           out.write(*w);
           svc.cycle_done(tiki::now_s() - w->t_capture);
+          const auto& b = world.ball_params();
+          if (std::abs(b.acc_roll - logged.acc_roll) > 0.05 * logged.acc_roll ||
+              std::abs(b.acc_slide - logged.acc_slide) > 0.05 * logged.acc_slide) {
+            spdlog::info("ball decelerations now: slide {:.2f}, roll {:.3f} m/s^2 (estimated from {} and {} "
+                         "windows of the vision)", b.acc_slide, b.acc_roll, world.ball_estimator().slide_fits(),
+                         world.ball_estimator().roll_fits());
+            logged = b;
+          }
         }
       }
     });

@@ -47,7 +47,8 @@ Fields robot_fields(model::RobotParams& r) {
           {"max_brake", &r.max_brake, "m/s^2", "braking deceleration"},
           {"reaction_time", &r.reaction_time, "s", "delay before a robot reacts"},
           {"dribbler_reach", &r.dribbler_reach, "m", "extra reach when receiving with the dribbler"},
-          {"chip_elevation", &r.chip_elevation, "rad", "elevation of a chip kick above the ground"}};
+          {"chip_elevation", &r.chip_elevation, "rad", "elevation of a chip kick above the ground"},
+          {"max_angular_accel", &r.max_angular_accel, "rad/s^2", "turning acceleration"}};
 }
 
 void read_section(const YAML::Node& node, const std::string& section, Fields fields,
@@ -105,7 +106,8 @@ Physics load_physics(const std::string& path) {
   }
   if (!(p.ball.k_switch > 0 && p.ball.k_switch <= 1)) throw ConfigError(path + ": ball.k_switch must be in (0, 1]");
   for (double v : {p.ball.acc_slide, p.ball.acc_roll, p.ball.gravity, p.ours.max_speed, p.ours.max_accel,
-                   p.ours.max_brake, p.theirs.max_speed, p.theirs.max_accel, p.theirs.max_brake}) {
+                   p.ours.max_brake, p.ours.max_angular_accel, p.theirs.max_speed, p.theirs.max_accel,
+                   p.theirs.max_brake, p.theirs.max_angular_accel}) {
     if (!(v > 0)) throw ConfigError(path + ": decelerations, speeds and accelerations must be > 0");
   }
   return p;

@@ -13,8 +13,7 @@ worldmodel::Settings world_settings(const Physics& p) {
   // Blue as "ours", never told a side: the world stays in league coordinates (not flipped).
   s.our_color = tiki_msg_TEAM_BLUE;
   s.default_defend_positive_x = false;
-  s.ball = p.ball;
-  s.ours = p.ours;
+  s.set_physics(p);
   return s;
 }
 

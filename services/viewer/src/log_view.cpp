@@ -38,8 +38,7 @@ LogView::LogView(const std::string& log, const std::string& topics_log, tiki_msg
   referee::Decoder referee(rs, bad);
   worldmodel::Settings ws;
   ws.our_color = our_color;
-  ws.ball = physics.ball;
-  ws.ours = physics.ours;
+  ws.set_physics(physics);
   worldmodel::WorldBuilder world(ws);
   begin_ = std::numeric_limits<double>::infinity();
   end_ = -begin_;

@@ -7,13 +7,12 @@
 
 namespace tiki::worldmodel {
 
-namespace {
-
-// Where the vision would put a ball at (p, z): on the ground plane along the camera's ray.
 Vec2 apparent(const Observation& o, Vec2 p, double z) {
   if (!o.has_camera || o.z > 0 || z <= 0 || o.camera_height <= z) return p;
   return o.camera + (p - o.camera) * (o.camera_height / (o.camera_height - z));
 }
+
+namespace {
 
 double residual2(const Observation& o, Vec2 p, double z) {
   double r = (apparent(o, p, z) - o.seen).norm2();
@@ -23,14 +22,16 @@ double residual2(const Observation& o, Vec2 p, double z) {
 
 // Least squares over a box of (direction, speed_xy, speed_z), coarse to fine: a grid, then finer
 // grids around the best point so far.
+constexpr int kRounds = 6;  // a coarse grid, then 5 halvings of the step: about 3,600 costs
+
 template <class Cost>
 void search(Cost cost, double d0, double d_span, double v_lo, double v_hi, double z_lo, double z_hi,
             double& best, double& bd, double& bv, double& bz) {
-  double dd = d_span / 16, dv = (v_hi - v_lo) / 48, dz = z_hi > z_lo ? (z_hi - z_lo) / 36 : 0;
+  double dd = d_span / 4, dv = (v_hi - v_lo) / 12, dz = z_hi > z_lo ? (z_hi - z_lo) / 9 : 0;
   double cd = d0, cv = 0.5 * (v_lo + v_hi), cz = 0.5 * (z_lo + z_hi);
   double sd = d_span, sv = 0.5 * (v_hi - v_lo), sz = 0.5 * (z_hi - z_lo);
   best = 1e18;
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < kRounds; ++round) {
     for (double d = cd - sd; d <= cd + sd + 1e-12; d += dd) {
       for (double v = std::max(v_lo, cv - sv); v <= std::min(v_hi, cv + sv) + 1e-12; v += dv) {
         for (double z = std::max(z_lo, cz - sz); z <= std::min(z_hi, cz + sz) + 1e-12;
@@ -42,7 +43,7 @@ void search(Cost cost, double d0, double d_span, double v_lo, double v_hi, doubl
     }
     cd = bd, cv = bv, cz = bz;
     sd = 2 * dd, sv = 2 * dv, sz = 2 * dz;
-    dd /= 4, dv /= 4, dz /= 4;
+    dd /= 2, dv /= 2, dz /= 2;
   }
 }
 

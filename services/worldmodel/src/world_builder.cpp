@@ -1,5 +1,6 @@
 #include "tiki/worldmodel/world_builder.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -14,20 +15,41 @@ namespace {
 
 double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
+constexpr std::size_t kControlsKept = 64;  // about a second of our commands per robot
+constexpr double kFreeBall = 0.3;          // m from every robot: the ball's motion is its own
+
 }  // namespace
+
+std::span<const Control> WorldBuilder::controls(bool blue, std::size_t id) const {
+  if (!ours(blue)) return {};
+  return controls_[id];
+}
+
+RobotMotion WorldBuilder::motion(bool blue, std::size_t id, double t) const {
+  const auto& track = (blue ? blue_ : yellow_)[id];
+  return track.at(t, controls(blue, id), ours(blue) ? settings_.ours : settings_.theirs, settings_.filter);
+}
+
+void WorldBuilder::measure_robot(bool blue, const tiki_msg_VisionRobot& r, double t) {
+  if (r.id >= model::kMaxRobotsPerTeam) return;
+  auto& track = (blue ? blue_ : yellow_)[r.id];
+  const double newest = std::max(t_newest_, t);
+  track.prune(newest, settings_.keep_lost_s, settings_.filter);
+  if (newest - t > settings_.filter.late_window_s) {
+    ++late_dropped_;
+    return;
+  }
+  track.measure({vec(r.pos), r.orientation, t}, controls(blue, r.id), ours(blue) ? settings_.ours : settings_.theirs,
+                settings_.filter);
+}
 
 bool WorldBuilder::add_frame(const tiki_msg_VisionFrame& f) {
   Camera& c = cameras_[f.camera_id];
   c.t_capture = f.t_capture;
   c.used = true;
+  for (const auto& r : view(f.robots_blue)) measure_robot(true, r, f.t_capture);
+  for (const auto& r : view(f.robots_yellow)) measure_robot(false, r, f.t_capture);
   t_newest_ = std::max(t_newest_, f.t_capture);
-  const FilterSettings& fs = settings_.filter;
-  for (const auto& r : view(f.robots_blue)) {
-    if (r.id < model::kMaxRobotsPerTeam) blue_[r.id].measure(vec(r.pos), r.orientation, f.t_capture, fs);
-  }
-  for (const auto& r : view(f.robots_yellow)) {
-    if (r.id < model::kMaxRobotsPerTeam) yellow_[r.id].measure(vec(r.pos), r.orientation, f.t_capture, fs);
-  }
   update_ball(f);
   for (const auto& [_, cam] : cameras_) {
     if (!cam.used && t_newest_ - cam.t_capture <= settings_.camera_timeout_s) return false;
@@ -35,19 +57,26 @@ bool WorldBuilder::add_frame(const tiki_msg_VisionFrame& f) {
   return true;
 }
 
+void WorldBuilder::set_command(const tiki_msg_RobotCommand& c) {
+  if (c.robot_id >= model::kMaxRobotsPerTeam || !std::isfinite(c.t_issued) || !std::isfinite(c.vel_forward) ||
+      !std::isfinite(c.vel_left) || !std::isfinite(c.vel_angular)) {
+    return;
+  }
+  auto& list = controls_[c.robot_id];
+  const Control k{c.t_issued + settings_.filter.command_latency_s, c.vel_forward, c.vel_left, c.vel_angular};
+  list.insert(std::upper_bound(list.begin(), list.end(), k.t, [](double t, const Control& x) { return t < x.t; }), k);
+  if (list.size() > kControlsKept) list.erase(list.begin());
+}
+
 double WorldBuilder::nearest_robot(Vec2 p, double t, int* who) const {
   double best = 1e9;
-  const bool we_are_blue = settings_.our_color == tiki_msg_TEAM_BLUE;
-  for (int team = 0; team < 2; ++team) {
-    const auto& tracks = team == 0 ? blue_ : yellow_;
-    const bool ours = (team == 0) == we_are_blue;
-    for (int id = 0; id < model::kMaxRobotsPerTeam; ++id) {
-      const RobotTrack& r = tracks[static_cast<std::size_t>(id)];
-      if (!r.initialised || t - r.t_seen > settings_.keep_lost_s) continue;
-      const double d = (r.pos_at(t) - p).norm();
+  for (bool blue : {true, false}) {
+    for (std::size_t id = 0; id < blue_.size(); ++id) {
+      if (!(blue ? blue_ : yellow_)[id].alive(t, settings_.keep_lost_s)) continue;
+      const double d = (motion(blue, id, t).pos - p).norm();
       if (d < best) {
         best = d;
-        if (who != nullptr) *who = ours ? id : -(id + 1);
+        if (who != nullptr) *who = ours(blue) ? static_cast<int>(id) : -(static_cast<int>(id) + 1);
       }
     }
   }
@@ -64,6 +93,12 @@ bool WorldBuilder::set_geometry(const tiki_msg_FieldGeometry& g) {
   }
   model::BallParams b = settings_.ball;
   apply_ball_models(b, g.ball_models);
+  vision_ball_model_ = g.ball_models.has_straight_two_phase;
+  if (!vision_ball_model_) {
+    const model::BallParams e = estimator_.estimate();
+    b.acc_roll = e.acc_roll;
+    b.acc_slide = e.acc_slide;
+  }
   const auto fields = [](const model::BallParams& p) {
     return std::array{p.acc_slide, p.acc_roll, p.k_switch, p.chip_damping_xy_first,
                       p.chip_damping_xy_others, p.chip_damping_z};
@@ -79,7 +114,7 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
   const model::BallParams& bp = ball_now_;
   // Several candidates: the one nearest the prediction while tracking, else the most confident.
   const bool tracking = ball_.initialised && f.t_capture - ball_.t_seen < settings_.keep_lost_s;
-  const Vec2 predicted = tracking ? ball_.pos_at(f.t_capture, bp) : Vec2{};
+  const Vec2 predicted = tracking ? ball_.at(f.t_capture, bp, settings_.filter).pos : Vec2{};
   const tiki_msg_VisionBall* pick = nullptr;
   double best = 1e9;
   for (const auto& b : balls) {
@@ -89,10 +124,15 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
       pick = &b;
     }
   }
-  if (!tracking) ball_.initialised = false;
+  if (!tracking) {
+    ball_.initialised = false;
+    ++ball_segment_;
+  }
+  const Camera& cam = cameras_[f.camera_id];
+  const Observation o{f.t_capture, vec(pick->pos), pick->z, cam.calibrated, cam.position, cam.height};
   int kicker = -100;
-  const double near = ball_.initialised ? nearest_robot(ball_.pos(), ball_.t, &kicker) : 1e9;
-  if (auto kick = ball_.measure(vec(pick->pos), f.t_capture, near, bp, settings_.filter)) {
+  const double near = ball_.initialised ? nearest_robot(ball_.pos(), ball_.t(), &kicker) : 1e9;
+  if (auto kick = ball_.measure(o, near, bp, settings_.filter)) {
     kicks_++;
     last_touch_ = kicker;
     t_kick_ = kick->t;
@@ -100,26 +140,40 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
     // The kick happened between the last detection before it and this one.
     fitting_ = true;
     since_kick_.clear();
-    t_kick0_ = kick->t - 0.5 * (kick->t - ball_t_before_);
+    t_kick0_ = kick->early ? 0.5 * (ball_t_before_ + ball_t_before2_) : 0.5 * (kick->t + ball_t_before_);
     p_kick0_ = kick->pos;
   }
+  ball_t_before2_ = ball_t_before_;
   ball_t_before_ = f.t_capture;
+  // The ball's own motion, for its decelerations: on the ground, away from every robot, not placed.
+  if (near < kFreeBall || ball_.flying() || pick->z > 0) {
+    ++ball_segment_;
+  } else if (!vision_ball_model_) {
+    estimator_.add(f.t_capture, o.seen, ball_segment_, ball_.sliding());
+    const model::BallParams e = estimator_.estimate();
+    ball_now_.acc_roll = e.acc_roll;
+    ball_now_.acc_slide = e.acc_slide;
+  }
   if (!fitting_) return;
-  const Camera& cam = cameras_[f.camera_id];
-  since_kick_.push_back({f.t_capture, vec(pick->pos), pick->z, cam.calibrated, cam.position, cam.height});
-  // Fitted once there are enough detections to tell, and again with twice as many (a better flight).
+  since_kick_.push_back(o);
+  // Fitted once there are enough detections to tell, and again with twice as many (a better start
+  // for the flight filter, which follows it from then: the height is seen only through the camera).
   if (since_kick_.size() != kChipFrames && since_kick_.size() != 2 * kChipFrames) return;
   if (since_kick_.size() == 2 * kChipFrames) fitting_ = false;
   const KickFit fit = fit_kick(since_kick_, t_kick0_, p_kick0_, bp, settings_.filter.ball_sigma_pos);
   if (!fit.chip) {
     fitting_ = false;
+    ball_.end_flight();
     return;
   }
-  if (!ball_.flight) chips_++;
-  const double speed = std::hypot(fit.speed_xy, fit.speed_z);
-  ball_.start_flight(model::ChipBall::kick(bp, p_kick0_, speed, std::atan2(fit.speed_z, fit.speed_xy),
-                                           fit.direction),
-                     t_kick0_);
+  if (!ball_.flying()) chips_++;
+  // The flight from the kick, through every detection since.
+  FlightFilter flight(p_kick0_, t_kick0_, fit);
+  for (const Observation& seen : since_kick_) {
+    flight.predict_to(seen.t, bp, settings_.filter);
+    flight.update(seen, settings_.filter);
+  }
+  ball_.start_flight(flight);
 }
 
 void WorldBuilder::set_referee(const tiki_msg_RefereeState& r) {
@@ -153,30 +207,29 @@ WorldSample WorldBuilder::build(double t_now) {
   const bool we_are_blue = settings_.our_color == tiki_msg_TEAM_BLUE;
   for (bool blue : {true, false}) {
     const auto& tracks = blue ? blue_ : yellow_;
-    const bool ours = blue == we_are_blue;
     for (std::size_t id = 0; id < blue_.size(); ++id) {
       const RobotTrack& tr = tracks[id];
-      if (!tr.initialised || t - tr.t_seen >= settings_.keep_lost_s) continue;
+      if (!tr.alive(t, settings_.keep_lost_s)) continue;
+      const RobotMotion m = motion(blue, id, t);
       tiki_msg_RobotState r{};
       r.id = static_cast<std::uint8_t>(id);
-      r.pos = fpos(tr.pos_at(t));
-      r.orientation = fang(tr.orientation_at(t));
-      r.vel = fpos(tr.vel());
-      r.angular_vel = tr.th.v;
-      r.visible = t_newest_ - tr.t_seen < 0.05;
+      r.pos = fpos(m.pos);
+      r.orientation = fang(m.orientation);
+      r.vel = fpos(m.vel);
+      r.angular_vel = m.angular_vel;
+      r.visible = t_newest_ - tr.t_seen() < 0.05;
       r.confidence = 1.0;
-      r.has_ball = ours && ball_in_dribbler_[id];
-      push(ours ? w->ours : w->theirs, r);
+      r.has_ball = ours(blue) && ball_in_dribbler_[id];
+      push(ours(blue) ? w->ours : w->theirs, r);
     }
   }
 
   // A ball out of sight in one of our dribblers is held there.
   if (!ball_.initialised || t_newest_ - ball_.t_seen > 0.05) {
-    const auto& mine = we_are_blue ? blue_ : yellow_;
     for (std::size_t id = 0; id < blue_.size(); ++id) {
-      if (!ball_in_dribbler_[id] || !mine[id].initialised) continue;
-      const double o = mine[id].orientation_at(t);
-      ball_.hold(mine[id].pos_at(t) + Vec2{std::cos(o), std::sin(o)} * (settings_.ours.radius + bp.radius),
+      if (!ball_in_dribbler_[id] || !(we_are_blue ? blue_ : yellow_)[id].alive(t, settings_.keep_lost_s)) continue;
+      const RobotMotion m = motion(we_are_blue, id, t);
+      ball_.hold(m.pos + Vec2{std::cos(m.orientation), std::sin(m.orientation)} * (settings_.ours.radius + bp.radius),
                  t);
       ball_.initialised = true;
       ball_.t_seen = t_newest_;
@@ -185,13 +238,11 @@ WorldSample WorldBuilder::build(double t_now) {
     }
   }
   if (ball_.initialised && t - ball_.t_seen < settings_.keep_lost_s) {
-    w->ball.pos = fpos(ball_.pos_at(t, bp));
-    w->ball.vel = fpos(ball_.vel_at(t, bp));
-    w->ball.z = ball_.height_at(t);
-    if (ball_.flying_at(t)) {
-      const double e = 1e-3;
-      w->ball.vz = (ball_.height_at(t + e) - ball_.height_at(t - e)) / (2 * e);
-    }
+    const Flight b = ball_.at(t, bp, settings_.filter);
+    w->ball.pos = fpos(b.pos);
+    w->ball.vel = fpos(b.vel);
+    w->ball.z = b.z;
+    w->ball.vz = b.vz;
     w->ball.visible = t_newest_ - ball_.t_seen < 0.05;
     w->ball.confidence = 1.0;
   }

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "tiki/common/seq.hpp"
+#include "tiki/model/ball_chip.hpp"
 #include "tiki/model/ball_flat.hpp"
 #include "tiki/worldmodel/world_builder.hpp"
 

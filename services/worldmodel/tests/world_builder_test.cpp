@@ -6,35 +6,12 @@
 
 #include "tiki/common/seq.hpp"
 #include "tiki/worldmodel/world_builder.hpp"
+#include "vision_frame.hpp"
 
 using namespace tiki;
+using test::Frame;
 
 namespace {
-
-struct Frame {
-  dds::Sample<tiki_msg_VisionFrame> s{&tiki_msg_VisionFrame_desc};
-  Frame(std::uint32_t cam, double t) {
-    s->camera_id = cam;
-    s->t_capture = t;
-  }
-  const tiki_msg_VisionFrame& operator*() const { return *s; }
-  Frame& ball(double x, double y) {
-    tiki_msg_VisionBall b{};
-    b.pos = {x, y};
-    b.confidence = 0.9;
-    push(s->balls, b);
-    return *this;
-  }
-  Frame& robot(bool blue, int id, double x, double y, double o) {
-    tiki_msg_VisionRobot r{};
-    r.id = static_cast<std::uint8_t>(id);
-    r.pos = {x, y};
-    r.orientation = o;
-    r.confidence = 1;
-    push(blue ? s->robots_blue : s->robots_yellow, r);
-    return *this;
-  }
-};
 
 worldmodel::Settings settings(tiki_msg_TeamColor ours, bool defend_positive_x) {
   worldmodel::Settings s;

@@ -19,11 +19,13 @@ struct RobotParamsT {
   T reaction_time = T(0.1);    // s before a robot of this class reacts to anything
   T dribbler_reach = T(0.0);   // m added to the reach when it receives with the dribbler
   T chip_elevation = T(0.78539816339744831);  // rad above the ground: its kicker's chip (45 deg)
+  T max_angular_accel = T(30.0);  // rad/s^2
 
   template <class U>
   TIKI_HD RobotParamsT<U> as() const {
     return {U(radius),    U(height),        U(max_speed),      U(max_accel),
-            U(max_brake), U(reaction_time), U(dribbler_reach), U(chip_elevation)};
+            U(max_brake), U(reaction_time), U(dribbler_reach), U(chip_elevation),
+            U(max_angular_accel)};
   }
 };
 

@@ -23,6 +23,10 @@ struct Observation {
   double camera_height = 0;  // ... and its height
 };
 
+// Where the vision would put a ball at (p, z) for this observation: on the ground plane along its
+// camera's ray (as it is when the vision reports the height itself or the camera is not known).
+Vec2 apparent(const Observation& o, Vec2 p, double z);
+
 struct KickFit {
   bool chip = false;
   double speed_xy = 0;    // m/s after the kick

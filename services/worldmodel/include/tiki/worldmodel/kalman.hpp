@@ -1,64 +1,50 @@
-// A constant-velocity Kalman filter on one coordinate (position and velocity), with white
-// acceleration noise. Robots use three (x, y, orientation: that one wraps), the ball two.
+// A linear Kalman filter over Eigen's fixed-size matrices: N states, M measured. The motion models
+// (robot_track.cpp, ball_track.cpp) move the mean themselves (a set point, the ball's two phases)
+// and give the step's Jacobian F and process noise Q; the caller computes the innovation, so that
+// an angle's can be wrapped.
 #pragma once
 
-#include <cmath>
+#include <Eigen/Dense>
 
 namespace tiki::worldmodel {
 
-struct Kalman1D {
-  double p = 0, v = 0;               // state: position, velocity
-  double pp = 1, pv = 0, vv = 1;     // covariance [[pp, pv], [pv, vv]]
-  bool wraps = false;                // an angle: innovations are wrapped into [-pi, pi]
+template <int N, int M>
+struct Kalman {
+  using State = Eigen::Matrix<double, N, 1>;
+  using Cov = Eigen::Matrix<double, N, N>;
+  using Meas = Eigen::Matrix<double, M, 1>;
+  using MeasCov = Eigen::Matrix<double, M, M>;
+  using Obs = Eigen::Matrix<double, M, N>;
 
-  void reset(double pos, double vel, double sigma_p, double sigma_v) {
-    p = pos;
-    v = vel;
-    pp = sigma_p * sigma_p;
-    pv = 0;
-    vv = sigma_v * sigma_v;
+  State x = State::Zero();
+  Cov P = Cov::Identity();
+
+  // The mean has been moved already; the covariance follows the linearised step.
+  void propagate(const Cov& F, const Cov& Q) { P = F * P * F.transpose() + Q; }
+  // Normalised squared innovation (chi-square with M degrees of freedom).
+  double nis(const Meas& y, const Obs& H, const MeasCov& R) const {
+    const MeasCov S = H * P * H.transpose() + R;
+    return y.dot(S.ldlt().solve(y));
   }
-  // Moves the state dt seconds ahead (dt >= 0) with acceleration noise sigma_a (m/s^2 or rad/s^2),
-  // plus a known acceleration accel over the step.
-  void predict(double dt, double sigma_a, double accel = 0) {
-    p += v * dt + 0.5 * accel * dt * dt;
-    v += accel * dt;
-    if (wraps) p = std::remainder(p, 2 * M_PI);
-    const double q = sigma_a * sigma_a;
-    const double dt2 = dt * dt;
-    const double npp = pp + 2 * dt * pv + dt2 * vv + q * dt2 * dt2 / 4;
-    const double npv = pv + dt * vv + q * dt2 * dt / 2;
-    vv += q * dt2;
-    pp = npp;
-    pv = npv;
-  }
-  double innovation(double z) const {
-    const double y = z - p;
-    return wraps ? std::remainder(y, 2 * M_PI) : y;
-  }
-  // Normalised squared innovation of a measurement with noise sigma_z (chi-square, 1 dof).
-  double nis(double z, double sigma_z) const {
-    const double y = innovation(z);
-    return y * y / (pp + sigma_z * sigma_z);
-  }
-  void update(double z, double sigma_z) {
-    const double y = innovation(z);
-    const double s = pp + sigma_z * sigma_z;
-    const double kp = pp / s, kv = pv / s;
-    p += kp * y;
-    v += kv * y;
-    if (wraps) p = std::remainder(p, 2 * M_PI);
-    const double npp = (1 - kp) * pp;
-    const double npv = (1 - kp) * pv;
-    vv -= kv * pv;
-    pp = npp;
-    pv = npv;
-  }
-  // The state dt seconds ahead without changing the filter.
-  double position_at(double dt, double accel = 0) const {
-    const double x = p + v * dt + 0.5 * accel * dt * dt;
-    return wraps ? std::remainder(x, 2 * M_PI) : x;
+  void update(const Meas& y, const Obs& H, const MeasCov& R) {
+    const MeasCov S = H * P * H.transpose() + R;
+    const Eigen::Matrix<double, N, M> K = P * H.transpose() * S.inverse();
+    x += K * y;
+    // Joseph form: stays symmetric and positive through many small-noise updates.
+    const Cov I_KH = Cov::Identity() - K * H;
+    P = I_KH * P * I_KH.transpose() + K * R * K.transpose();
   }
 };
+
+// Process noise of a constant-velocity step of dt under white acceleration of sigma_a, for one
+// axis: position i and velocity j of the state.
+template <int N>
+void add_white_accel(Eigen::Matrix<double, N, N>& Q, int i, int j, double dt, double sigma_a) {
+  const double q = sigma_a * sigma_a, dt2 = dt * dt;
+  Q(i, i) += q * dt2 * dt2 / 4;
+  Q(i, j) += q * dt2 * dt / 2;
+  Q(j, i) += q * dt2 * dt / 2;
+  Q(j, j) += q * dt2;
+}
 
 }  // namespace tiki::worldmodel

@@ -1,18 +1,25 @@
 // Camera frames -> one world state in our frame (we always attack +x). Every camera's frame feeds
-// the filters (tracks.hpp) in capture-time order; a state is published once per vision cycle,
-// predicted to the moment of publishing. Robots and the ball not seen are kept briefly, then dropped.
+// the filters (robot_track.hpp, ball_track.hpp) by capture time, late ones included; our robots'
+// commands feed their prediction; a state is published once per vision cycle, predicted to the
+// moment of publishing. Robots and the ball not seen are kept briefly, then dropped. Without a ball
+// model from the vision, the ball's decelerations are estimated from the vision (ball_estimator.hpp).
 #pragma once
 
 #include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "tiki/common/dds.hpp"
+#include "tiki/common/physics.hpp"
 #include "tiki/model/ball.hpp"
 #include "tiki/model/robot.hpp"
+#include "tiki/worldmodel/ball_estimator.hpp"
+#include "tiki/worldmodel/ball_track.hpp"
 #include "tiki/worldmodel/chip.hpp"
-#include "tiki/worldmodel/tracks.hpp"
+#include "tiki/worldmodel/robot_track.hpp"
 
 namespace tiki::worldmodel {
 
@@ -26,23 +33,37 @@ struct Settings {
   double max_prediction_s = 0.1;  // the state is predicted at most this far past the newest frame
   FilterSettings filter;
   model::BallParams ball;    // the physics file's ball, until the vision sends its ball models
-  model::RobotParams ours;   // the physics file's robots of ours (radius: a ball at a dribbler)
+  model::RobotParams ours;   // the physics file's robot classes: their limits bound the filters
+  model::RobotParams theirs;
+
+  // The physics file's ball and robot classes.
+  void set_physics(const Physics& p) {
+    ball = p.ball;
+    ours = p.ours;
+    theirs = p.theirs;
+  }
 };
 
 class WorldBuilder {
  public:
-  explicit WorldBuilder(Settings s) : settings_(s), ball_now_(s.ball) {}
+  explicit WorldBuilder(Settings s) : settings_(s), ball_now_(s.ball), estimator_(s.ball) {}
 
   // Adds a camera frame. True when every live camera has sent a frame since the last build():
   // the moment to publish, once per vision cycle.
   bool add_frame(const tiki_msg_VisionFrame& f);
   void set_referee(const tiki_msg_RefereeState& r);
   void set_feedback(const tiki_msg_RobotFeedback& f);
+  // A command we sent one of our robots: its set point predicts the robot from its effect on.
+  void set_command(const tiki_msg_RobotCommand& c);
   // The cameras' positions (calibration), for seeing a ball in the air as the cameras do, and the
   // ball models the vision sends (they replace the configured ball's, flat and chip alike). True
   // when the ball model in use changed.
   bool set_geometry(const tiki_msg_FieldGeometry& g);
   const model::BallParams& ball_params() const { return ball_now_; }
+  // The ball's decelerations as estimated from the vision (used while it sends no ball model).
+  const BallEstimator& ball_estimator() const { return estimator_; }
+  // Detections dropped as older than the late window.
+  std::uint64_t late_dropped() const { return late_dropped_; }
 
   // The state, in our frame, predicted to t_now (host clock; at most max_prediction_s past the
   // newest frame).
@@ -61,22 +82,31 @@ class WorldBuilder {
     double height = 0;  // m
   };
   void update_ball(const tiki_msg_VisionFrame& f);
+  void measure_robot(bool blue, const tiki_msg_VisionRobot& r, double t);
   double nearest_robot(Vec2 p, double t, int* team_id) const;
+  bool ours(bool blue) const { return blue == (settings_.our_color == tiki_msg_TEAM_BLUE); }
+  std::span<const Control> controls(bool blue, std::size_t id) const;
+  RobotMotion motion(bool blue, std::size_t id, double t) const;
 
   Settings settings_;
-  model::BallParams ball_now_;  // settings_.ball with the vision's ball models applied
+  model::BallParams ball_now_;  // settings_.ball with the vision's ball models or the estimate applied
+  BallEstimator estimator_;
+  bool vision_ball_model_ = false;  // the vision sends the ball's decelerations
+  std::uint64_t ball_segment_ = 0;  // changes whenever the ball's free motion was disturbed
+  std::uint64_t late_dropped_ = 0;
   std::map<std::uint32_t, Camera> cameras_;
   std::optional<bool> referee_defend_positive_x_;
   std::array<RobotTrack, model::kMaxRobotsPerTeam> blue_{}, yellow_{};
   BallTrack ball_;
   std::array<bool, model::kMaxRobotsPerTeam> ball_in_dribbler_{};
+  std::array<std::vector<Control>, model::kMaxRobotsPerTeam> controls_;  // ours, by effect time
   double t_newest_ = -1e9;
   std::uint64_t frame_id_ = 0;
   std::uint64_t kicks_ = 0, chips_ = 0;
   // Detections since the last kick, until they tell a chip from a flat kick.
   std::vector<Observation> since_kick_;
   bool fitting_ = false;
-  double ball_t_before_ = 0;  // capture time of the ball's previous detection
+  double ball_t_before_ = 0, ball_t_before2_ = 0;  // capture times of the ball's two previous detections
   static constexpr std::size_t kChipFrames = 8;  // detections fitted after a kick
   double t_kick0_ = 0;
   Vec2 p_kick0_;
