@@ -1,8 +1,10 @@
 // tiki-worldmodel: vision/frame (+ game/referee, radio/feedback) -> world/state once per vision cycle.
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include <cmath>
 
+#include "tiki/common/bad_input.hpp"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/physics.hpp"
 #include "tiki/common/service.hpp"
@@ -68,15 +70,24 @@ int main(int argc, char** argv) {
         if (f.valid()) world.set_feedback(*f);
       }
     });
+    tiki::BadInput bad("worldmodel");
     svc.loop().on_data(commands, [&](auto& samples) {
       for (auto& c : samples) {
-        if (c.valid()) world.set_command(*c);
+        if (c.valid() && !world.set_command(*c)) {
+          bad.drop("command", fmt::format("robot {}: an unknown id or a value that is not a number", c->robot_id));
+        }
       }
     });
+    std::uint64_t late = 0;
     svc.loop().on_data(frames, [&](auto& samples) {
       for (auto& f : samples) {
         if (!f.valid()) continue;
-        if (world.add_frame(*f)) {
+        const bool cycle = world.add_frame(*f);
+        for (; late < world.late_dropped(); ++late) {
+          bad.drop("late frame", fmt::format("camera {}: captured more than {} s before the newest frame",
+                                             f->camera_id, s.filter.late_window_s));
+        }
+        if (cycle) {
           auto w = world.build(tiki::now_s());
           out.write(*w);
           svc.cycle_done(tiki::now_s() - w->t_capture);

@@ -127,11 +127,12 @@ std::optional<Kick> BallTrack::measure(const Observation& o, double nearest_robo
     sliding_ = true;
     switch_speed_ = ball.k_switch * v_kick.norm();
     t_seen = t_kick_ = o.t;
-    t_kick_mid_ = 0.5 * (t_before + o.t);
     outliers_ = 0;
-    // The detection before already strayed from the ball at rest: the kick came before that one.
+    // Between the detection before and this one; or, when that one had strayed from the ball's
+    // path already, between it and the one before it.
     const bool early = last_innovation_ > kStrayed * sp;
-    return Kick{o.t, v_kick.norm(), early ? pos_before_last_ : before, early};
+    t_kick0_ = early ? 0.5 * (t_before_last_ + t_before) : 0.5 * (t_before + o.t);
+    return Kick{o.t, t_kick0_, v_kick.norm(), early ? pos_before_last_ : before};
   }
   const double nis = ground_nis(z, sp);
   if (!flight_ && std::sqrt(nis) > s.gate_sigma && d > s.gate_min) {
@@ -143,13 +144,14 @@ std::optional<Kick> BallTrack::measure(const Observation& o, double nearest_robo
   outliers_ = 0;
   last_innovation_ = d;
   pos_before_last_ = pos();
+  t_before_last_ = t_before;
   // In the air the ground filter follows where the ball seems to be: the bank's other hypothesis.
   kf_.update({z.x - kf_.x(0), z.y - kf_.x(1)}, position_of(), noise(sp));
   t_seen = std::max(t_seen, o.t);
   // The kick's speed is known better once a few detections followed it (the first saw the ball
   // only part of a frame after the kick): where sliding ends follows it.
   if (sliding_ && o.t - t_kick_ < kKickRefine) {
-    switch_speed_ = ball.k_switch * (vel().norm() + ball.acc_slide * (o.t - t_kick_mid_));
+    switch_speed_ = ball.k_switch * (vel().norm() + ball.acc_slide * (o.t - t_kick0_));
   }
   return std::nullopt;
 }

@@ -57,15 +57,16 @@ bool WorldBuilder::add_frame(const tiki_msg_VisionFrame& f) {
   return true;
 }
 
-void WorldBuilder::set_command(const tiki_msg_RobotCommand& c) {
+bool WorldBuilder::set_command(const tiki_msg_RobotCommand& c) {
   if (c.robot_id >= model::kMaxRobotsPerTeam || !std::isfinite(c.t_issued) || !std::isfinite(c.vel_forward) ||
       !std::isfinite(c.vel_left) || !std::isfinite(c.vel_angular)) {
-    return;
+    return false;
   }
   auto& list = controls_[c.robot_id];
   const Control k{c.t_issued + settings_.filter.command_latency_s, c.vel_forward, c.vel_left, c.vel_angular};
   list.insert(std::upper_bound(list.begin(), list.end(), k.t, [](double t, const Control& x) { return t < x.t; }), k);
   if (list.size() > kControlsKept) list.erase(list.begin());
+  return true;
 }
 
 double WorldBuilder::nearest_robot(Vec2 p, double t, int* who) const {
@@ -135,16 +136,11 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
   if (auto kick = ball_.measure(o, near, bp, settings_.filter)) {
     kicks_++;
     last_touch_ = kicker;
-    t_kick_ = kick->t;
-    kick_speed_ = kick->speed;
-    // The kick happened between the last detection before it and this one.
     fitting_ = true;
     since_kick_.clear();
-    t_kick0_ = kick->early ? 0.5 * (ball_t_before_ + ball_t_before2_) : 0.5 * (kick->t + ball_t_before_);
+    t_kick0_ = kick->t0;
     p_kick0_ = kick->pos;
   }
-  ball_t_before2_ = ball_t_before_;
-  ball_t_before_ = f.t_capture;
   // The ball's own motion, for its decelerations: on the ground, away from every robot, not placed.
   if (near < kFreeBall || ball_.flying() || pick->z > 0) {
     ++ball_segment_;

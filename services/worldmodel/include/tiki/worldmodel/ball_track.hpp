@@ -21,9 +21,9 @@ using model::Vec2;
 
 struct Kick {
   double t;        // capture time the kick was seen at
+  double t0;       // when it most likely happened
   double speed;    // m/s right after it
   Vec2 pos;        // where
-  bool early;      // it came before the detection ahead of this one (that one had strayed already)
 };
 
 class BallTrack {
@@ -58,12 +58,13 @@ class BallTrack {
   double ground_nis(Vec2 z, double sigma) const;
 
   KF kf_;
-  double t_ = -1e9, t_kick_ = -1e9, t_kick_mid_ = -1e9;  // the kick's detection, and its likely moment
+  double t_ = -1e9, t_kick_ = -1e9, t_kick0_ = -1e9;  // the kick's detection, and its likely moment
   bool sliding_ = false;     // after a kick, until the speed falls to switch_speed_; rolling otherwise
   double switch_speed_ = 0;  // m/s
   int outliers_ = 0, flight_outliers_ = 0;
-  double last_innovation_ = 0;  // m, of the latest fused detection, and the position before it
-  Vec2 pos_before_last_;
+  double last_innovation_ = 0;  // m, of the latest fused detection; where the filter expected it,
+  Vec2 pos_before_last_;        // and the capture time of the detection before it
+  double t_before_last_ = -1e9;
   std::optional<FlightFilter> flight_;
   double w_ground_ = 0, w_flight_ = 0;  // the hypotheses' fading sums of likelihoods since the flight began
 };

@@ -1,8 +1,9 @@
 // A robot's track: a full-state Kalman filter per hypothesis (position, heading, their velocities)
 // and up to a few hypotheses per id. Our robots' prediction follows the set points we sent them
 // (control/command, from their effect time on), within their class's acceleration and braking;
-// theirs, and ours without a recent command, keep their velocity under the class's largest
-// acceleration as process noise (a manoeuvre may come at any moment). Camera frames are fused by
+// theirs, ours without a recent command and ours not following it (bumped: their position NIS
+// stays high) keep their velocity under the class's largest acceleration as process noise (a
+// manoeuvre may come at any moment). Camera frames are fused by
 // capture time: a late frame rolls the filter back to where it belongs and replays what came after.
 // A detection far from every hypothesis starts a new one (an id swap, a robot put back, a camera
 // seeing it elsewhere); the one whose detections keep being likely wins, not the first.
@@ -50,7 +51,7 @@ class RobotFilter {
   };
   // How well a detection fits (late ones against the state just before them).
   Fit fit(const RobotDetection& d, std::span<const Control> controls, const model::RobotParams& limits,
-             const FilterSettings& s) const;
+          const FilterSettings& s) const;
   // Fuses a detection; false when it is older than the late window and was dropped.
   bool update(const RobotDetection& d, std::span<const Control> controls, const model::RobotParams& limits,
               const FilterSettings& s);

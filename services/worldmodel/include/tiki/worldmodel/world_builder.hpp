@@ -54,7 +54,8 @@ class WorldBuilder {
   void set_referee(const tiki_msg_RefereeState& r);
   void set_feedback(const tiki_msg_RobotFeedback& f);
   // A command we sent one of our robots: its set point predicts the robot from its effect on.
-  void set_command(const tiki_msg_RobotCommand& c);
+  // False (and dropped) for an unknown robot id or a value that is not a number.
+  bool set_command(const tiki_msg_RobotCommand& c);
   // The cameras' positions (calibration), for seeing a ball in the air as the cameras do, and the
   // ball models the vision sends (they replace the configured ball's, flat and chip alike). True
   // when the ball model in use changed.
@@ -106,12 +107,10 @@ class WorldBuilder {
   // Detections since the last kick, until they tell a chip from a flat kick.
   std::vector<Observation> since_kick_;
   bool fitting_ = false;
-  double ball_t_before_ = 0, ball_t_before2_ = 0;  // capture times of the ball's two previous detections
   static constexpr std::size_t kChipFrames = 8;  // detections fitted after a kick
   double t_kick0_ = 0;
   Vec2 p_kick0_;
   int last_touch_ = -100;     // our id, -(their id + 1), -100 unknown (as BallState says)
-  double t_kick_ = 0, kick_speed_ = 0;
 };
 
 }  // namespace tiki::worldmodel
