@@ -18,10 +18,12 @@ add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-record tiki-st
 # nor is slowed by them.
 set_tests_properties(match_rig_test PROPERTIES RUN_SERIAL TRUE)
 
-# A stronger decider takes the robots over and gives them back (exclusive ownership).
-tiki_test(decider_takeover_test NETNS TIMEOUT 120 SOURCES decider_takeover_test.cpp LIBS tiki::common)
+# A stronger decider takes the robots over and gives them back (exclusive ownership); a standby
+# takes over from a killed primary within 100 ms, twenty times: alone, as the timing is the test.
+tiki_test(decider_takeover_test NETNS TIMEOUT 240 SOURCES decider_takeover_test.cpp LIBS tiki::common)
 target_compile_definitions(decider_takeover_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(decider_takeover_test tiki-decision tiki-decision-baseline)
+set_tests_properties(decider_takeover_test PROPERTIES RUN_SERIAL TRUE)
 
 # Garbage and a second sender on the vision and referee groups: one source, one field, quiet logs.
 tiki_test(vision_flood_test NETNS TIMEOUT 60 SOURCES vision_flood_test.cpp LIBS tiki::common tiki::proto)
@@ -57,3 +59,13 @@ add_dependencies(pipeline_bench tiki-vision tiki-worldmodel tiki-passsearch tiki
 tiki_test(replay_stack_test NETNS TIMEOUT 120 SOURCES replay_stack_test.cpp LIBS tiki::common tiki::proto tiki::record)
 target_compile_definitions(replay_stack_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(replay_stack_test tiki-sim tiki-record tiki-replay tiki-vision tiki-worldmodel)
+
+# The paper's Table 1 over whole matches against the baseline: a program, not a test (README).
+add_executable(match_bench bench/match_bench.cpp)
+target_link_libraries(match_bench PRIVATE tiki::gc tiki::stats)
+target_include_directories(match_bench PRIVATE ${CMAKE_SOURCE_DIR}/services/common/tests)
+target_compile_definitions(match_bench PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+                           TIKI_NETNS_RUN="${TIKI_NETNS_RUN}" TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
+tiki_warnings(match_bench)
+add_dependencies(match_bench tiki-launch tiki-sim tiki-gc tiki-record tiki-viewer tiki-vision tiki-referee
+                 tiki-worldmodel tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio)

@@ -1,13 +1,17 @@
-// A decider is swappable while the stack runs, in a private network namespace: tiki-decision owns
+// Deciders are swappable while the stack runs, in a private network namespace: tiki-decision owns
 // the robots' intents; tiki-decision-baseline started with a higher ownership strength takes them
-// over within 100 ms of its first decision; stopped, the first one has them back. The world states
-// come from the test (a built scene at 100 Hz), so nothing but the two deciders runs.
+// over within 100 ms of its first decision; stopped, the first one has them back. A standby takes
+// over within 100 ms when the primary is killed (kill -9: it says nothing), twenty times over. The
+// world states come from the test (a built scene at 100 Hz), so nothing but the deciders runs.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "proc.hpp"
 #include "tiki/common/clock.hpp"
@@ -48,37 +52,58 @@ void fill_scene(tiki_msg_WorldState& w) {
   push(w.theirs, t);
 }
 
+// The test's side of the stack: world states at 100 Hz, and when each decider's intents arrived.
+struct Bench {
+  dds::Participant p{kDomain};
+  dds::Writer<tiki_msg_WorldState> world{p, topics::world_state};
+  dds::Reader<tiki_msg_RobotIntent> intents{p, topics::decision_intent};
+  dds::Reader<tiki_msg_DecisionDebug> debug{p, topics::decision_debug};
+  Loop loop{p};
+  dds::Sample<tiki_msg_WorldState> w{topics::world_state.descriptor};
+  std::map<std::string, double> first_intent, last_intent;  // by decider: when they arrived (host s)
+  std::map<std::string, double> first_decided;              // by decider: its first decision (host s)
+  std::map<std::string, std::vector<double>> arrivals;      // by decider: every intent's arrival
+
+  Bench() {
+    fill_scene(*w);
+    loop.every(0.01, [this] {
+      ++w->frame_id;
+      w->t_capture = w->t_state = now_s();
+      world.write(*w);
+    });
+    loop.on_data(intents, [this](std::vector<dds::Sample<tiki_msg_RobotIntent>>& samples) {
+      for (auto& s : samples) {
+        if (!s.valid()) continue;
+        const std::string who = str(s->decider);
+        first_intent.emplace(who, now_s());
+        last_intent[who] = now_s();
+        arrivals[who].push_back(now_s());
+      }
+    });
+    loop.on_data(debug, [this](std::vector<dds::Sample<tiki_msg_DecisionDebug>>& samples) {
+      for (auto& s : samples) {
+        if (s.valid()) first_decided.emplace(str(s->decider), s->t_decided);
+      }
+    });
+  }
+  // The first of a decider's intents that arrived after t, if any.
+  std::optional<double> first_after(const std::string& who, double t) const {
+    const auto it = arrivals.find(who);
+    if (it == arrivals.end()) return std::nullopt;
+    const auto a = std::upper_bound(it->second.begin(), it->second.end(), t);
+    if (a == it->second.end()) return std::nullopt;
+    return *a;
+  }
+};
+
 }  // namespace
 
 TEST(DeciderTakeover, AStrongerDeciderTakesOverWithin100msAndGivesBackWhenStopped) {
-  dds::Participant p(kDomain);
-  dds::Writer<tiki_msg_WorldState> world(p, topics::world_state);
-  dds::Reader<tiki_msg_RobotIntent> intents(p, topics::decision_intent);
-  dds::Reader<tiki_msg_DecisionDebug> debug(p, topics::decision_debug);
-  Loop loop(p);
-
-  dds::Sample<tiki_msg_WorldState> w(topics::world_state.descriptor);
-  fill_scene(*w);
-  loop.every(0.01, [&] {
-    ++w->frame_id;
-    w->t_capture = w->t_state = now_s();
-    world.write(*w);
-  });
-  std::map<std::string, double> first_intent, last_intent;  // by decider: when they arrived (host s)
-  std::map<std::string, double> first_decided;              // by decider: its first decision (host s)
-  loop.on_data(intents, [&](std::vector<dds::Sample<tiki_msg_RobotIntent>>& samples) {
-    for (auto& s : samples) {
-      if (!s.valid()) continue;
-      const std::string who = str(s->decider);
-      first_intent.emplace(who, now_s());
-      last_intent[who] = now_s();
-    }
-  });
-  loop.on_data(debug, [&](std::vector<dds::Sample<tiki_msg_DecisionDebug>>& samples) {
-    for (auto& s : samples) {
-      if (s.valid()) first_decided.emplace(str(s->decider), s->t_decided);
-    }
-  });
+  Bench b;
+  auto& loop = b.loop;
+  auto& first_intent = b.first_intent;
+  auto& last_intent = b.last_intent;
+  auto& first_decided = b.first_decided;
 
   auto primary = decider("tiki-decision", "primary", 10);
   ASSERT_TRUE(loop.run_until([&] { return first_intent.count("primary") != 0; }, 20)) << primary.output();
@@ -105,4 +130,37 @@ TEST(DeciderTakeover, AStrongerDeciderTakesOverWithin100msAndGivesBackWhenStoppe
   EXPECT_LT(back, 0.1);
   primary.signal(SIGTERM);
   EXPECT_TRUE(primary.wait_exit(10).has_value());
+}
+
+TEST(DeciderFailover, AStandbyTakesOverWithin100msOfAKill9TwentyTimes) {
+  Bench b;
+  auto standby = decider("tiki-decision", "standby", 5);
+  ASSERT_TRUE(b.loop.run_until([&] { return b.first_intent.count("standby") != 0; }, 20)) << standby.output();
+  std::vector<double> failover;
+  for (int k = 0; k < 20; ++k) {
+    auto primary = decider("tiki-decision", "primary", 10);
+    // The primary owns the robots once its intents arrive and the standby's no longer do.
+    const double started = now_s();
+    ASSERT_TRUE(b.loop.run_until(
+        [&] {
+          const auto mine = b.first_after("primary", started);
+          return mine && now_s() - *mine > 0.1 && b.last_intent["standby"] < *mine;
+        },
+        20))
+        << primary.output();
+    const double killed = now_s();
+    primary.signal(SIGKILL);
+    ASSERT_TRUE(b.loop.run_until([&] { return b.first_after("standby", killed).has_value(); }, 5));
+    failover.push_back(*b.first_after("standby", killed) - killed);
+    ASSERT_TRUE(primary.wait_exit(5).has_value());
+  }
+  std::sort(failover.begin(), failover.end());
+  const double p50 = failover[failover.size() / 2], worst = failover.back();
+  std::printf("failover after kill -9, %zu tries: p50 %.1f ms, worst %.1f ms\n", failover.size(), p50 * 1000,
+              worst * 1000);
+  RecordProperty("failover_p50_ms", static_cast<int>(p50 * 1000));
+  RecordProperty("failover_worst_ms", static_cast<int>(worst * 1000));
+  EXPECT_LT(worst, 0.1);
+  standby.signal(SIGTERM);
+  EXPECT_TRUE(standby.wait_exit(10).has_value());
 }

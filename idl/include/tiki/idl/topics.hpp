@@ -71,11 +71,12 @@ inline constexpr Topic<tiki_msg_RunMap> run_map{
 inline constexpr Topic<tiki_msg_DecisionDebug> decision_debug{
     "decision/debug", &tiki_msg_DecisionDebug_desc, stream()};
 // Exclusive ownership: the strongest decider owns each robot's intent. Liveliness is asserted by
-// writing, so a decider that dies or stops writing for lease_s loses its robots to the standby.
+// writing (every world state, 60 Hz), so a decider that dies or stops writing for three frames
+// loses its robots to the standby: the failover stays within 100 ms.
 inline constexpr Topic<tiki_msg_RobotIntent> decision_intent{
     "decision/intent", &tiki_msg_RobotIntent_desc,
     {Reliability::Reliable, Durability::Volatile, 1, 0.0, Ownership::Exclusive,
-     Liveliness::ManualByTopic, 0.5}};
+     Liveliness::ManualByTopic, 0.05}};
 // State per robot (keyed by robot): a decider that starts late gets every robot's skill at once,
 // and a phase change (a kick left, a pass caught) is never lost.
 inline constexpr Topic<tiki_msg_SkillState> skills_state{
