@@ -25,7 +25,8 @@ target_compile_definitions(decider_takeover_test PRIVATE TIKI_BIN_DIR="${CMAKE_R
 add_dependencies(decider_takeover_test tiki-decision tiki-decision-baseline)
 set_tests_properties(decider_takeover_test PROPERTIES RUN_SERIAL TRUE)
 
-# Garbage and a second sender on the vision and referee groups: one source, one field, quiet logs.
+# Garbage at 10,000 a second on the vision and referee groups and the simulator's ports, and a second
+# sender: one source, one field, a robot still driven, quiet logs.
 tiki_test(vision_flood_test NETNS TIMEOUT 60 SOURCES vision_flood_test.cpp LIBS tiki::common tiki::proto)
 target_compile_definitions(vision_flood_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
                            TIKI_PEERS_DIR="${CMAKE_SOURCE_DIR}/idl/tests/fixtures/peers")

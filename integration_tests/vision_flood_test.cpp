@@ -1,9 +1,11 @@
-// A venue network's garbage, in a private network namespace: while tiki-sim sends vision and this
-// test stands in for the game controller, another socket floods the vision and referee groups with
-// random bytes and truncated and bit-flipped real packets, and a second sender replays another
-// simulator's real packets (grSim's, as a Division B field). What a user checks: one field for the
-// whole run, no frame from the second sender, frames from tiki-sim throughout, the referee on its
-// game controller, every process alive, the drops counted, a few log lines a second at most.
+// A venue network's garbage, in a private network namespace: while tiki-sim sends vision, this
+// test stands in for the game controller and drives blue robot 1 on a circle through the
+// simulator's robot port, another socket floods the vision and referee groups and the simulator's
+// ports with random bytes and truncated and bit-flipped real packets, 10,000 a second for 10 s, and
+// a second sender replays another simulator's real packets (grSim's, as a Division B field). What a
+// user checks: one field for the whole run, no frame from the second sender, frames from tiki-sim
+// throughout, the referee on its game controller, the robot still driving as told, every process
+// alive, the drops counted, a few log lines a second at most.
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -11,12 +13,16 @@
 
 #include <fstream>
 #include <iterator>
+#include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 
 #include "proc.hpp"
 #include "ssl_gc_referee_message.pb.h"
+#include "ssl_simulation_control.pb.h"
+#include "ssl_simulation_robot_control.pb.h"
 #include "ssl_vision_wrapper.pb.h"
 #include "tiki/common/clock.hpp"
 #include "tiki/common/dds.hpp"
@@ -29,10 +35,13 @@ using Bytes = std::vector<std::uint8_t>;
 
 namespace {
 
-constexpr double kFloodS = 3.0;
+constexpr double kFloodS = 10.0;
 constexpr int kPerMs = 10;  // flood datagrams per millisecond: 10,000 a second
 const Endpoint kVisionSim{"224.5.23.2", 10020}, kVisionReal{"224.5.23.2", 10006},
     kReferee{"224.5.23.1", 10003};
+// tiki-sim's simulation-protocol ports: its control, blue's and yellow's robots.
+const Endpoint kSimControl{"127.0.0.1", 10300}, kSimBlue{"127.0.0.1", 10301}, kSimYellow{"127.0.0.1", 10302};
+constexpr double kDriveSpeed = 0.5, kDriveTurn = 1.0;  // robot 1's circle: m/s forward, rad/s
 
 Bytes fixture(const std::string& name) {
   std::ifstream f(std::string(TIKI_PEERS_DIR) + "/" + name, std::ios::binary);
@@ -87,6 +96,17 @@ struct Log {
   }
 };
 
+ssl::RobotControl drive_robot1() {
+  ssl::RobotControl c;
+  auto* r = c.add_robot_commands();
+  r->set_id(1);
+  auto* v = r->mutable_move_command()->mutable_local_velocity();
+  v->set_forward(static_cast<float>(kDriveSpeed));
+  v->set_left(0);
+  v->set_angular(static_cast<float>(kDriveTurn));
+  return c;
+}
+
 }  // namespace
 
 TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
@@ -114,6 +134,8 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
 
   std::map<std::string, std::size_t> frames_by_source;
   double last_real_frame = 0, max_real_gap = 0, flood_start = 1e18, flood_end = 1e18;
+  std::optional<tiki_msg_Vec2> robot1;  // where tiki-sim's vision last saw blue 1 ...
+  double robot1_path = 0;               // ... and how far it went during the flood
   loop.on_data(frames, [&](std::vector<dds::Sample<tiki_msg_VisionFrame>>& samples) {
     for (auto& s : samples) {
       if (!s.valid()) continue;
@@ -121,6 +143,13 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
       frames_by_source[src]++;
       if (src == second_source) continue;
       const double now = steady_s();
+      for (const auto& r : view(s->robots_blue)) {
+        if (r.id != 1) continue;
+        if (robot1 && now > flood_start && now < flood_end) {
+          robot1_path += std::hypot(r.pos.x - robot1->x, r.pos.y - robot1->y);
+        }
+        robot1 = r.pos;
+      }
       if (now > flood_start && last_real_frame > 0) {
         max_real_gap = std::max(max_real_gap, now - last_real_frame);
       }
@@ -164,6 +193,9 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
   });
   const std::uint32_t counter = 1;  // a game controller repeats its command
   loop.every(0.1, [&] { gc.send_to(bytes_of(referee_packet("tiki-test-gc", counter)), kReferee); });
+  auto team = UdpSocket::bound("127.0.0.1", 0);  // our radio's place: robot 1 on its circle, 60 Hz
+  const Bytes drive = bytes_of(drive_robot1());
+  loop.every(1.0 / 60, [&] { team.send_to(drive, kSimBlue); });
 
   // Before the flood: frames from tiki-sim, its field, our game controller.
   ASSERT_TRUE(loop.run_until([&] {
@@ -187,6 +219,13 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
     replay.push_back(bytes_of(w));
   }
   const Bytes referee_real = bytes_of(referee_packet("rogue-gc", 7));
+  // For the simulator's ports: real commands of their kinds. Only garbage that no longer reads as
+  // one is sent there (a command that does read is input, not garbage: it would move robots).
+  ssl::SimulatorCommand teleport;
+  auto* tb = teleport.mutable_control()->mutable_teleport_ball();
+  tb->set_x(1.0F);
+  tb->set_y(1.0F);
+  const Bytes sim_control_real = bytes_of(teleport), sim_robots_real = drive;
   std::mt19937 rng(20);
   auto garbage = [&](const Bytes& real) {
     Bytes b = real;
@@ -203,7 +242,16 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
   };
   std::map<std::string, std::uint64_t> sent;  // by port
   std::map<std::string, std::uint64_t> errors_before;
-  for (const auto& name : {"vision", "referee"}) errors_before[name] = seen[name].errors;
+  for (const auto& name : {"vision", "referee", "sim"}) errors_before[name] = seen[name].errors;
+  auto sim_garbage = [&](const Endpoint& to) {
+    for (;;) {
+      Bytes b = garbage(to.port == kSimControl.port ? sim_control_real : sim_robots_real);
+      const bool reads = to.port == kSimControl.port
+                             ? ssl::SimulatorCommand().ParseFromArray(b.data(), static_cast<int>(b.size()))
+                             : ssl::RobotControl().ParseFromArray(b.data(), static_cast<int>(b.size()));
+      if (!reads) return b;
+    }
+  };
 
   flood_start = steady_s();
   flood_end = flood_start + kFloodS;
@@ -213,9 +261,14 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
     const double until = std::min(now, flood_end);
     for (; flood_sent_until < until; flood_sent_until += 1e-3) {
       for (int i = 0; i < kPerMs; ++i) {
-        const int k = static_cast<int>(rng() % 3);
-        const Endpoint& to = k == 0 ? kVisionSim : k == 1 ? kVisionReal : kReferee;
-        flood.send_to(garbage(k == 2 ? referee_real : vision_real[rng() % 4]), to);
+        const int k = static_cast<int>(rng() % 6);
+        const Endpoint& to = k == 0   ? kVisionSim
+                             : k == 1 ? kVisionReal
+                             : k == 2 ? kReferee
+                             : k == 3 ? kSimControl
+                             : k == 4 ? kSimBlue
+                                      : kSimYellow;
+        flood.send_to(k >= 3 ? sim_garbage(to) : garbage(k == 2 ? referee_real : vision_real[rng() % 4]), to);
         sent[std::to_string(to.port)]++;
       }
     }
@@ -228,7 +281,8 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
   // The flood, then a status from each written after it (once a second), so its counts hold it all.
   const double flood_end_unix = now_s() + kFloodS;
   ASSERT_TRUE(loop.run_until([&] {
-    return seen["vision"].t > flood_end_unix + 0.1 && seen["referee"].t > flood_end_unix + 0.1;
+    return seen["vision"].t > flood_end_unix + 0.1 && seen["referee"].t > flood_end_unix + 0.1 &&
+           seen["sim"].t > flood_end_unix + 0.1;
   }, kFloodS + 10));
   for (auto& [_, l] : procs) l.drain();
 
@@ -243,6 +297,10 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
   RecordProperty("max_frame_gap_ms", static_cast<int>(max_real_gap * 1000));
   RecordProperty("frames_second_sender", static_cast<int>(frames_by_source[second_source]));
   EXPECT_EQ(referee_sources, std::set<std::string>{"tiki-test-gc"});
+  // Play went on: robot 1 drove its circle all along (its path as long as told, within a third).
+  RecordProperty("robot1_path_m", std::to_string(robot1_path));
+  EXPECT_GT(robot1_path, 0.67 * kDriveSpeed * kFloodS);
+  EXPECT_LT(robot1_path, 1.33 * kDriveSpeed * kFloodS);
   // Every process alive.
   for (auto& [name, l] : procs) {
     EXPECT_TRUE(seen[name].alive) << name;
@@ -259,6 +317,11 @@ TEST(VisionFlood, OneSourceOneFieldAndQuietLogs) {
   RecordProperty("vision_datagrams", static_cast<int>(sent["10020"] + replayed));
   RecordProperty("referee_drops", static_cast<int>(referee_drops));
   RecordProperty("referee_datagrams", static_cast<int>(sent["10003"]));
+  const std::uint64_t sim_sent = sent["10300"] + sent["10301"] + sent["10302"];
+  const std::uint64_t sim_drops = seen["sim"].errors - errors_before["sim"];
+  EXPECT_GE(sim_drops, sim_sent / 2) << sim_sent << " sent";
+  RecordProperty("sim_drops", static_cast<int>(sim_drops));
+  RecordProperty("sim_datagrams", static_cast<int>(sim_sent));
   // A few log lines a second per process, none of them protobuf's own, no field change.
   for (auto& [name, l] : procs) {
     const double per_s = static_cast<double>(l.count(flood_start, flood_end + 0.5)) / (kFloodS + 0.5);

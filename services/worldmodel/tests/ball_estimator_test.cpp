@@ -1,5 +1,6 @@
 // The ball's decelerations estimated from noisy detections on carpets that are not the nominal
-// one: rolling, sliding then rolling, before enough evidence, balls that jump, balls that stop.
+// one: rolling, sliding then rolling, before enough evidence, balls that jump, balls that stop, a
+// roll the caller took for a slide.
 #include "tiki/worldmodel/ball_estimator.hpp"
 
 #include <gtest/gtest.h>
@@ -53,8 +54,9 @@ struct Vision {
     return ball(b, v_min, v_max, kicked, {8 * u(rng) - 4, 6 * u(rng) - 3});
   }
 
-  // Feeds `ball` for `duration` s (lying still after its stop), in the current segment.
-  void watch(BallEstimator& est, const FlatBall& ball, double duration) {
+  // Feeds `ball` for `duration` s (lying still after its stop), in the current segment; said to
+  // slide where it does, or all along when the caller's filter is wrong about it.
+  void watch(BallEstimator& est, const FlatBall& ball, double duration, bool said_sliding = false) {
     struct Seen {
       double t;
       Vec2 pos;
@@ -65,7 +67,7 @@ struct Vision {
       const int cameras = u(rng) < 0.3 ? 2 : 1;
       for (int c = 0; c < cameras; ++c) {
         const Vec2 p = ball.position(s);
-        seen.push_back({t + s, {p.x + noise(rng), p.y + noise(rng)}, ball.sliding_at(s)});
+        seen.push_back({t + s, {p.x + noise(rng), p.y + noise(rng)}, said_sliding || ball.sliding_at(s)});
       }
     }
     for (std::size_t i = 1; i < seen.size(); ++i)
@@ -169,5 +171,22 @@ TEST(BallEstimator, StopInsideWindow) {
     vision.disturb();
   }
   report("StopInsideWindow", est);
+  EXPECT_NEAR(est.estimate().acc_roll, 0.45, 0.045);
+}
+
+// A ball deflected off a robot may roll where the caller's filter expects a slide: the fits say
+// what phase it is in, not the flag.
+TEST(BallEstimator, ARollSaidToSlideCountsAsRolling) {
+  const BallParams truth = carpet(kNominal.acc_slide, 0.45);
+  BallEstimator est(kNominal);
+  Vision vision(7);
+  for (int i = 0; i < 8; ++i) {
+    const FlatBall b = vision.ball(truth, 1.5, 3.0, false);
+    vision.watch(est, b, b.t_stop, true);
+    vision.disturb();
+  }
+  report("ARollSaidToSlideCountsAsRolling", est);
+  EXPECT_EQ(est.slide_fits(), 0);
+  EXPECT_EQ(est.estimate().acc_slide, kNominal.acc_slide);
   EXPECT_NEAR(est.estimate().acc_roll, 0.45, 0.045);
 }
