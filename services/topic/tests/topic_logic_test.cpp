@@ -28,7 +28,7 @@ TEST(Qos, SummariesSayWhatDiffers) {
   EXPECT_EQ(qos_summary(topics::game_referee.qos), "reliable, transient-local, keep-last 1");
   EXPECT_EQ(qos_summary(topics::control_command.qos), "best-effort, volatile, keep-last 1, deadline 100 ms");
   EXPECT_EQ(qos_summary(topics::decision_intent.qos),
-            "reliable, volatile, keep-last 1, exclusive, manual liveliness 500 ms");
+            "reliable, volatile, keep-last 1, exclusive, manual liveliness 50 ms");
 }
 
 TEST(Rate, SteadyStreamBeforeAndAfterTheWindowFills) {
