@@ -31,27 +31,30 @@ constexpr int kMinFits = 5;          // per phase, before the estimate replaces 
 
 BallEstimator::BallEstimator(const model::BallParams& nominal) : nominal_(nominal) {}
 
-void BallEstimator::add(double t, Vec2 pos, std::uint64_t segment, bool sliding) {
-  if (!window_.empty() && (segment != segment_ || sliding != sliding_)) close_window();
+bool BallEstimator::add(double t, Vec2 pos, std::uint64_t segment, bool sliding) {
+  bool fitted = false;
+  if (!window_.empty() && (segment != segment_ || sliding != sliding_)) fitted = close_window();
   segment_ = segment;
   sliding_ = sliding;
   if (window_.empty()) t_min_ = t_max_ = t;
   t_min_ = std::min(t_min_, t);
   t_max_ = std::max(t_max_, t);
   window_.push_back({t, pos});
-  if (t_max_ - t_min_ >= (sliding_ ? kSliding : kRolling).max_span) close_window();
+  if (t_max_ - t_min_ >= (sliding_ ? kSliding : kRolling).max_span) fitted = close_window() || fitted;
+  return fitted;
 }
 
-void BallEstimator::close_window() {
-  if (const auto acc = fit()) {
-    // The phase is told by the deceleration found, not by the caller's flag alone: a ball deflected
-    // off a robot may roll where its filter expects a slide. Sliding and rolling differ tenfold.
-    Phase& p = *acc > std::sqrt(nominal_.acc_slide * nominal_.acc_roll) ? slide_ : roll_;
-    p.recent.push_back(*acc);
-    if (p.recent.size() > kRecent) p.recent.pop_front();
-    ++p.fits;
-  }
+bool BallEstimator::close_window() {
+  const auto acc = fit();
   window_.clear();
+  if (!acc) return false;
+  // The phase is told by the deceleration found, not by the caller's flag alone: a ball deflected
+  // off a robot may roll where its filter expects a slide. Sliding and rolling differ tenfold.
+  Phase& p = *acc > std::sqrt(nominal_.acc_slide * nominal_.acc_roll) ? slide_ : roll_;
+  p.recent.push_back(*acc);
+  if (p.recent.size() > kRecent) p.recent.pop_front();
+  ++p.fits;
+  return true;
 }
 
 // x(t) and y(t) as quadratics about the window's middle time: the deceleration is the acceleration

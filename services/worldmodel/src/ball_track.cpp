@@ -132,7 +132,7 @@ std::optional<Kick> BallTrack::measure(const Observation& o, double nearest_robo
     // path already, between it and the one before it.
     const bool early = last_innovation_ > kStrayed * sp;
     t_kick0_ = early ? 0.5 * (t_before_last_ + t_before) : 0.5 * (t_before + o.t);
-    return Kick{o.t, t_kick0_, v_kick.norm(), early ? pos_before_last_ : before};
+    return Kick{t_kick0_, early ? pos_before_last_ : before};
   }
   const double nis = ground_nis(z, sp);
   if (!flight_ && std::sqrt(nis) > s.gate_sigma && d > s.gate_min) {

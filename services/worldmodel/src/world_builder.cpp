@@ -144,8 +144,7 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
   // The ball's own motion, for its decelerations: on the ground, away from every robot, not placed.
   if (near < kFreeBall || ball_.flying() || pick->z > 0) {
     ++ball_segment_;
-  } else if (!vision_ball_model_) {
-    estimator_.add(f.t_capture, o.seen, ball_segment_, ball_.sliding());
+  } else if (!vision_ball_model_ && estimator_.add(f.t_capture, o.seen, ball_segment_, ball_.sliding())) {
     const model::BallParams e = estimator_.estimate();
     ball_now_.acc_roll = e.acc_roll;
     ball_now_.acc_slide = e.acc_slide;

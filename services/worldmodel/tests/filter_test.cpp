@@ -10,6 +10,7 @@
 #include "tiki/model/ball_chip.hpp"
 #include "tiki/model/ball_flat.hpp"
 #include "tiki/worldmodel/world_builder.hpp"
+#include "vision_frame.hpp"
 
 using namespace tiki;
 using worldmodel::Vec2;
@@ -242,15 +243,7 @@ struct KickScene {
   double t = 0;
   Vec2 camera{1.5, 1.0};
   explicit KickScene(bool calibrated) {
-    dds::Sample<tiki_msg_FieldGeometry> g(&tiki_msg_FieldGeometry_desc);
-    tiki_msg_CameraCalibration c{};
-    c.camera_id = 0;
-    c.has_derived_position = calibrated;
-    c.derived_x = camera.x;
-    c.derived_y = camera.y;
-    c.derived_z = 4.0;
-    push(g->cameras, c);
-    w.set_geometry(*g);
+    w.set_geometry(*test::camera_geometry(camera.x, camera.y, 4.0, calibrated));
     for (; t < 0.5; t += kDt) see({noise(), noise()}, 0, false);
   }
   void see(Vec2 p, double z, bool report_z) {

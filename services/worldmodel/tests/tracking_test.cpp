@@ -178,14 +178,7 @@ struct Chip {
   const model::BallParams ball{};
   const model::ChipBall chip = model::ChipBall::kick(ball, {0, 0}, 4.0, std::numbers::pi / 4, 0.0);
   Chip() {
-    dds::Sample<tiki_msg_FieldGeometry> g(&tiki_msg_FieldGeometry_desc);
-    tiki_msg_CameraCalibration c{};
-    c.has_derived_position = true;
-    c.derived_x = camera.x;
-    c.derived_y = camera.y;
-    c.derived_z = 4.0;
-    push(g->cameras, c);
-    w.set_geometry(*g);
+    w.set_geometry(*test::camera_geometry(camera.x, camera.y, 4.0, true));
     for (; t < 0.5; t += kDt) see({0, 0}, 0);
     t_kick = t - kDt / 2;
   }

@@ -1,4 +1,5 @@
-// A camera frame built up detection by detection, for the world model's tests.
+// A camera frame built up detection by detection, and a geometry with one camera's calibration,
+// for the world model's tests.
 #pragma once
 
 #include <cstdint>
@@ -33,5 +34,18 @@ struct Frame {
     return *this;
   }
 };
+
+// Camera 0 above (x, y) at height, its position known when calibrated.
+inline dds::Sample<tiki_msg_FieldGeometry> camera_geometry(double x, double y, double height, bool calibrated) {
+  dds::Sample<tiki_msg_FieldGeometry> g(&tiki_msg_FieldGeometry_desc);
+  tiki_msg_CameraCalibration c{};
+  c.camera_id = 0;
+  c.has_derived_position = calibrated;
+  c.derived_x = x;
+  c.derived_y = y;
+  c.derived_z = height;
+  push(g->cameras, c);
+  return g;
+}
 
 }  // namespace tiki::test

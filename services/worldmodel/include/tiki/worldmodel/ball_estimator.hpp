@@ -20,8 +20,9 @@ class BallEstimator {
   // wall, not in the air). segment: changes whenever the ball's motion was disturbed (kick, touch,
   // placed): detections of different segments are never fitted together. sliding: the caller's
   // filter says the ball is in its sliding phase after a kick (else rolling). Detections may repeat
-  // an instant (several cameras) and arrive slightly out of time order.
-  void add(double t, model::Vec2 pos, std::uint64_t segment, bool sliding);
+  // an instant (several cameras) and arrive slightly out of time order. True when a window was
+  // fitted and accepted: only then can the estimate change.
+  bool add(double t, model::Vec2 pos, std::uint64_t segment, bool sliding);
   // nominal with acc_roll and acc_slide replaced by their estimates once each has enough evidence
   // (each independently); the other fields are nominal's.
   model::BallParams estimate() const;
@@ -38,7 +39,7 @@ class BallEstimator {
     int fits = 0;
     double value(double nominal) const;
   };
-  void close_window();
+  bool close_window();
   std::optional<double> fit() const;
 
   model::BallParams nominal_;

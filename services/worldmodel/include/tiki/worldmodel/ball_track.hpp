@@ -20,10 +20,8 @@ namespace tiki::worldmodel {
 using model::Vec2;
 
 struct Kick {
-  double t;        // capture time the kick was seen at
-  double t0;       // when it most likely happened
-  double speed;    // m/s right after it
-  Vec2 pos;        // where
+  double t0;  // when it most likely happened
+  Vec2 pos;   // where
 };
 
 class BallTrack {

@@ -89,7 +89,6 @@ class RobotTrack {
   double t_seen() const { return best_ >= 0 ? hyps_[static_cast<std::size_t>(best_)].t_seen : -1e9; }
   RobotMotion at(double t_to, std::span<const Control> controls, const model::RobotParams& limits,
                  const FilterSettings& s) const;
-  std::size_t hypotheses() const { return hyps_.size(); }
   // Drops hypotheses not seen for keep_lost_s.
   void prune(double t, double keep_lost_s, const FilterSettings& s);
 
