@@ -115,10 +115,16 @@ TEST(DeciderTakeover, AStrongerDeciderTakesOverWithin100msAndGivesBackWhenStoppe
   const double takeover = first_intent["stronger"] - first_decided["stronger"];
   RecordProperty("takeover_ms", static_cast<int>(takeover * 1000));
   EXPECT_LT(takeover, 0.1) << "its first decision, then its first intent to arrive";
-  // From then on the robots are the stronger decider's: the primary's intents no longer arrive.
+  // From then on the robots are the stronger decider's: the primary's intents no longer arrive
+  // (but for a frame should a stall of the stronger one outlast the lease).
   const double owned_at = now_s();
   loop.run_until([] { return false; }, 0.5);
-  EXPECT_LT(last_intent["primary"], owned_at) << "the primary's intents still arrived";
+  const auto since = [&](const std::string& who) {
+    const auto& a = b.arrivals[who];
+    return a.end() - std::upper_bound(a.begin(), a.end(), owned_at);
+  };
+  EXPECT_LE(since("primary"), 3) << "the primary's intents still arrived";
+  EXPECT_GE(since("stronger"), 3 * 40) << "three robots at 100 Hz for 0.5 s";
 
   // Stopped (SIGTERM: it leaves cleanly), the primary has the robots back at once.
   stronger.signal(SIGTERM);
@@ -139,15 +145,19 @@ TEST(DeciderFailover, AStandbyTakesOverWithin100msOfAKill9TwentyTimes) {
   std::vector<double> failover;
   for (int k = 0; k < 20; ++k) {
     auto primary = decider("tiki-decision", "primary", 10);
-    // The primary owns the robots once its intents arrive and the standby's no longer do.
+    // The primary owns the robots once its intents arrive and the standby's have not for 0.1 s. (A
+    // stall of either side longer than the lease hands the robots to the standby for a frame; the
+    // primary has them back with its next intent, so ownership is judged on the newest arrivals.)
     const double started = now_s();
     ASSERT_TRUE(b.loop.run_until(
         [&] {
-          const auto mine = b.first_after("primary", started);
-          return mine && now_s() - *mine > 0.1 && b.last_intent["standby"] < *mine;
+          const double t = now_s();
+          return b.first_after("primary", started) && t - b.last_intent["primary"] < 0.05 &&
+                 t - b.last_intent["standby"] > 0.1;
         },
         20))
-        << primary.output();
+        << "try " << k << ": the primary's newest intent " << now_s() - b.last_intent["primary"]
+        << " s ago, the standby's " << now_s() - b.last_intent["standby"] << " s ago";
     const double killed = now_s();
     primary.signal(SIGKILL);
     ASSERT_TRUE(b.loop.run_until([&] { return b.first_after("standby", killed).has_value(); }, 5));
