@@ -70,3 +70,22 @@ target_compile_definitions(match_bench PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUT
 tiki_warnings(match_bench)
 add_dependencies(match_bench tiki-launch tiki-sim tiki-gc tiki-record tiki-viewer tiki-vision tiki-referee
                  tiki-worldmodel tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio)
+
+# Each of a team's processes killed (-9) in turn during a match: the robots stop within 100 ms, the
+# launcher restarts the process, play resumes within 2 s. Eighteen processes fill both cores: alone.
+tiki_test(crash_restart_test NETNS TIMEOUT 300 SOURCES crash_restart_test.cpp LIBS tiki::common)
+target_compile_definitions(crash_restart_test PRIVATE
+  TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
+add_dependencies(crash_restart_test tiki-launch tiki-sim tiki-gc tiki-record tiki-viewer tiki-vision tiki-referee
+                 tiki-worldmodel tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio)
+set_tests_properties(crash_restart_test PROPERTIES RUN_SERIAL TRUE)
+
+# The venue layout (deploy/stacks/venue-*.yaml) on three hosts in their own namespaces on a bridge,
+# a fourth for the simulated field: it plays, a shard dies and rejoins, the GPU host's link is cut
+# and comes back. As many processes as a match: alone.
+tiki_test(venue_test NETNS TIMEOUT 300 SOURCES venue_test.cpp LIBS tiki::common)
+target_compile_definitions(venue_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(venue_test tiki-launch tiki-sim tiki-gc tiki-viewer tiki-vision tiki-referee tiki-worldmodel
+                 tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio tiki-topic)
+set_tests_properties(venue_test PROPERTIES RUN_SERIAL TRUE)

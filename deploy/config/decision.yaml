@@ -27,5 +27,5 @@ kick_deadline_margin: 1.2  # s: a free kick leaves this long before its time run
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball and both robot classes (arrival times, passing power, SBIP)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: decision  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

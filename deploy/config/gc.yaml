@@ -47,5 +47,5 @@ end_with_match: false  # -: exit (code 0) once the match is over (POST_GAME)
 summary: ""  # path: write the match summary (JSON) here on exit
 domain: 0  # -: DDS domain id of our team's stack
 # instance: gc  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

@@ -8,5 +8,5 @@ stop_grace_s: 3  # s: how long processes get to exit after SIGTERM before SIGKIL
 extra_args: ""  # -: arguments added to processes for this run: NAME:ARG ARG...[;NAME:ARG...]
 domain: 0  # -: DDS domain id of our team's stack
 # instance: launch  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

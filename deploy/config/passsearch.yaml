@@ -34,5 +34,5 @@ zone_min_depth: 1  # m: least depth of a row with the ball deep in their half (l
 zone_margin: 0.2  # m: zones keep this far from the touch lines and defense areas (live)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: passsearch  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

@@ -16,7 +16,7 @@ send_on: set  # -: set: a packet as soon as one world state's commands are all i
 set_wait_s: 0.002  # s: send_on set: a set still incomplete this long after its first command goes out anyway (live)
 resend_s: 0.05  # s: send_on set: nothing sent for this long, the timer sends (stale robots get stops) (live)
 rate_hz: 100  # Hz: the send timer's rate: every packet with send_on tick, the watchdog with send_on set
-command_timeout_s: 0.1  # s: a robot whose newest command is older than this is sent a stop (live)
+command_timeout_s: 0.08  # s: a robot whose newest command is older than this is sent a stop (live)
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): commands faster than the robots' top speed (ours.max_speed, plus speed_margin_mps) or kicking harder than ball.max_speed are dropped; a chip is sent at ours.chip_elevation
 speed_margin_mps: 1  # m/s: commands up to this much faster than the robots' top speed still pass (a controller may briefly ask more than a robot can do; the robot clips it) (live)
 max_angular_radps: 10  # rad/s: commands turning faster than this are dropped (live)
@@ -26,5 +26,5 @@ charge_in_halt: false  # -: and may go on charging during HALT (serial) (live)
 response_timeout_s: 1  # s: no reply from the simulator or the robots for this long: degraded (0: never; grsim sends none) (live)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: radio  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

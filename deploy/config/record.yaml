@@ -13,5 +13,5 @@ topic_domains: ""  # -: comma-separated DDS domains whose topics go into topics_
 topics: all  # -: comma-separated topic names recorded into topics_file (all: every one)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: record  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

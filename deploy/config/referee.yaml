@@ -9,5 +9,5 @@ defend_positive_x: false  # -: our half until the game controller says (blue_tea
 source_timeout_s: 5  # s: the game controller followed silent this long: another may take over
 domain: 0  # -: DDS domain id of our team's stack
 # instance: referee  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

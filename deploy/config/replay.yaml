@@ -10,5 +10,5 @@ referee_port: 10003  # UDP port: referee port
 interface: lo  # -: network interface the groups are joined and sent on
 domain: 0  # -: DDS domain id of our team's stack
 # instance: replay  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

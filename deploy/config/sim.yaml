@@ -35,6 +35,7 @@ goal_friction: 0.5  # -: share of its speed along a goal's inside wall the ball 
 goal_wall_thickness_m: 0.02  # m: thickness of the goals' back and side walls (and posts)
 goal_height_m: 0.155  # m: height of the goals' walls: a ball above it flies over
 command_latency_s: 0  # s: robot command latency: a command takes effect this long (simulated time) after it arrived
+command_timeout_s: 0.1  # s: a robot told nothing for this long (simulated time) stops, as its firmware would (0: it keeps its last command for ever, as grSim does)
 camera_count: 4  # -: cameras (1..8; 4: quadrants in grSim's numbering)
 camera_overlap_m: 0.3  # m: width of the band around a split line that both cameras see
 camera_height_m: 4  # m: camera height above the field
@@ -56,5 +57,5 @@ vision_port: 10020  # -: vision multicast port (simulators use 10020)
 vision_interface: lo  # -: interface vision is sent on
 domain: 0  # -: DDS domain id of our team's stack
 # instance: sim  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

@@ -22,5 +22,5 @@ crash_margin: 0.5  # m/s: the closing speed on another robot at contact stays th
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: skills  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

@@ -9,5 +9,5 @@ our_color: blue  # -: whose view of the log: blue or yellow
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball and robots for rebuilding a log's world
 domain: 0  # -: DDS domain id of our team's stack
 # instance: viewer  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

@@ -7,5 +7,5 @@ interface: lo  # -: network interface to join the group on
 source_timeout_s: 1  # s: the vision source followed silent this long: another sender may take over
 domain: 0  # -: DDS domain id of our team's stack
 # instance: vision  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

@@ -14,5 +14,5 @@ late_window_s: 0.1  # s: a camera frame captured this long before the newest is 
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
 domain: 0  # -: DDS domain id of our team's stack
 # instance: worldmodel  # -: instance name, unique per process (a standby needs its own)
-# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback)
+# dds_config: <deploy>/cyclonedds/loopback.xml  # path: Cyclone DDS configuration (the default stays on loopback); several files, comma-separated, are merged in order (a venue's network, then DDS Security)
 log_level: info  # -: trace, debug, info, warn or error

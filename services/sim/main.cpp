@@ -93,6 +93,10 @@ int main(int argc, char** argv) {
   cfg.bind("goal_height_m", w.goal.height, "m", "height of the goals' walls: a ball above it flies over");
   cfg.bind("command_latency_s", w.command_latency, "s",
            "robot command latency: a command takes effect this long (simulated time) after it arrived");
+  w.command_timeout = 0.1;  // what tiki's firmware does (firmware/core: RobotConfig::command_timeout_s)
+  cfg.bind("command_timeout_s", w.command_timeout, "s",
+           "a robot told nothing for this long (simulated time) stops, as its firmware would (0: it "
+           "keeps its last command for ever, as grSim does)");
 
   cfg.bind("camera_count", v.camera_count, "-", "cameras (1..8; 4: quadrants in grSim's numbering)");
   cfg.bind("camera_overlap_m", v.overlap, "m", "width of the band around a split line that both cameras see");

@@ -176,7 +176,14 @@ Participant::Participant(std::uint32_t domain_id, const std::string& config_path
     std::lock_guard lock(r.mutex);
     auto it = r.domains.find(domain_id);
     if (it == r.domains.end()) {
-      const std::string uri = "file://" + config_path;
+      // Comma-separated files, which Cyclone merges in order.
+      std::string uri;
+      for (std::size_t at = 0; at <= config_path.size();) {
+        const auto comma = std::min(config_path.find(',', at), config_path.size());
+        const std::string file = config_path.substr(at, comma - at);
+        if (!file.empty()) uri += (uri.empty() ? "" : ",") + (file.rfind("file://", 0) == 0 ? file : "file://" + file);
+        at = comma + 1;
+      }
       dds_entity_t d = dds_create_domain(domain_id, uri.c_str());
       check(d, ("create domain with " + config_path).c_str());
       r.domains[domain_id] = {d, 1};

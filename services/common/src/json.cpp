@@ -306,6 +306,8 @@ json to_json(const tiki_msg_DecisionDebug& m) {
           {"zones", list(m.zones, rect)},
           {"zone_best", list(m.zone_best, vec)},
           {"pass_map_fresh", m.pass_map_fresh},
+          {"pass_shards", m.pass_shards},
+          {"pass_shard_count", m.pass_shard_count},
           {"shot_map_fresh", m.shot_map_fresh},
           {"run_map_fresh", m.run_map_fresh},
           {"degraded", m.degraded}};
@@ -398,7 +400,8 @@ json to_json(const tiki_msg_SimTruth& m) {
                      {"orientation", r.orientation},
                      {"vel", vec(r.vel)},
                      {"angular_vel", r.angular_vel},
-                     {"ball_contact", r.ball_contact}};
+                     {"ball_contact", r.ball_contact},
+                     {"commanded_stop", r.commanded_stop}};
            })},
           {"kicks", m.kicks},
           {"last_kick_team", name_of(m.last_kick_team)},

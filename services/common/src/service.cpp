@@ -131,7 +131,8 @@ int run_service(Config& config, int argc, char** argv, const std::function<void(
                               "instance name, unique per process (a standby needs its own)");
   config.per_process("instance");
   auto& dds_config = config.add("dds_config", dds::default_config_path(), "path",
-                                "Cyclone DDS configuration (the default stays on loopback)");
+                                "Cyclone DDS configuration (the default stays on loopback); several files, "
+                                "comma-separated, are merged in order (a venue's network, then DDS Security)");
   auto& log_level = config.add("log_level", "info", "-", "trace, debug, info, warn or error");
   if (!config.load(argc, argv)) {
     std::fprintf(stderr, "tiki-%s: %s\n", config.name().c_str(), config.error().c_str());

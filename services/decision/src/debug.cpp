@@ -39,6 +39,8 @@ void to_msg(const Debug& d, const std::string& decider, const tiki_msg_WorldStat
     push(out.zone_best, msg(i < d.zone_best.size() ? d.zone_best[i] : model::Vec2{}));
   }
   out.pass_map_fresh = d.pass_map_fresh;
+  out.pass_shards = d.pass_shards;
+  out.pass_shard_count = d.pass_shard_count;
   out.shot_map_fresh = d.shot_map_fresh;
   out.run_map_fresh = d.run_map_fresh;
   out.degraded = d.degraded;

@@ -64,6 +64,10 @@ void PaperPlay::observe(const Frame& f) {
   st_.best = best_pass(c, passer != nullptr ? passer->id : -1);
 
   debug_.pass_map_fresh = fresh[0];
+  if (st_.pass != nullptr) {
+    debug_.pass_shards = st_.pass->shards;
+    debug_.pass_shard_count = st_.pass->shard_count;
+  }
   debug_.shot_map_fresh = fresh[1];
   debug_.run_map_fresh = fresh[2];
   debug_.degraded = st_.degraded;

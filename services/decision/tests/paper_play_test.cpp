@@ -490,6 +490,8 @@ TEST(Debug, TheAccountSaysWhatWasDecided) {
   EXPECT_TRUE(m->has_pass);
   EXPECT_EQ(m->pass.receiver_id, 2);
   EXPECT_TRUE(m->pass_map_fresh);
+  EXPECT_EQ(m->pass_shards, 1);  // the one shard the rig's map has, of one
+  EXPECT_EQ(m->pass_shard_count, 1);
   EXPECT_TRUE(m->shot_map_fresh);
   EXPECT_FALSE(m->run_map_fresh);
   EXPECT_EQ(str(m->phase), "running");

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include <fmt/format.h>
@@ -21,6 +22,8 @@
 extern char** environ;
 
 namespace tiki::launch {
+
+namespace fs = std::filesystem;
 
 double Backoff::on_exit(double lifetime_s) {
   if (lifetime_s >= policy_.reset_after_s) next_ = policy_.first_s;
@@ -87,11 +90,16 @@ bool Supervisor::spawn(Proc& p, double now) {
   const ProcessSpec& s = *p.spec;
   std::vector<std::string> args;
   args.push_back(s.path);
+  // "{log_dir}" in an argument names the launcher's log folder (e.g. for a match summary),
+  // "{stack_dir}" the stack file's folder (e.g. for a DDS configuration beside it).
+  const std::string stack_dir =
+      (stack_.file.empty() ? fs::current_path() : fs::absolute(stack_.file).parent_path()).lexically_normal();
   for (std::string a : s.args) {
-    // "{log_dir}" in an argument names the launcher's log folder (e.g. for a match summary).
-    for (auto at = a.find("{log_dir}"); at != std::string::npos; at = a.find("{log_dir}", at)) {
-      a.replace(at, 9, log_dir_);
-      at += log_dir_.size();
+    for (const auto& [key, value] : {std::pair<std::string, std::string>{"{log_dir}", log_dir_}, {"{stack_dir}", stack_dir}}) {
+      for (auto at = a.find(key); at != std::string::npos; at = a.find(key, at)) {
+        a.replace(at, key.size(), value);
+        at += value.size();
+      }
     }
     args.push_back(std::move(a));
   }

@@ -353,6 +353,20 @@ TEST(Supervisor, EnvironmentIsPassed) {
   sup.stop_all(1.0);
 }
 
+TEST(Supervisor, StackDirIsSubstitutedInArguments) {
+  TempDir dir;
+  Stack s = sh_stack({{"beside", "echo \"config at $0\"; exec sleep 30"}});
+  s.file = dir.path + "/stacks/../stacks/venue.yaml";  // the folder need not exist to be named
+  s.processes[0].args.push_back("--dds_config={stack_dir}/venue.xml");
+  Supervisor sup(s, dir.path);
+  sup.start_all(steady_s());
+  ASSERT_TRUE(tick_until(sup, [&] {
+    return read_file(dir.path + "/beside.log").find("config at --dds_config=" + dir.path + "/stacks/venue.xml") !=
+           std::string::npos;
+  }, 5));
+  sup.stop_all(1.0);
+}
+
 TEST(Supervisor, LogDirIsSubstitutedInArguments) {
   TempDir dir;
   // sh -c SCRIPT ARG0: the argument after the script becomes $0.

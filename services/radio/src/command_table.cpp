@@ -1,5 +1,6 @@
 #include "tiki/radio/command_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -63,6 +64,12 @@ CommandTable::Accepted CommandTable::accept(const tiki_msg_RobotCommand& cmd, do
     e.pending_kick_speed = cmd.kick_speed;
   }
   return a;
+}
+
+bool CommandTable::stop_due(double now_s) const {
+  return std::any_of(robots_.begin(), robots_.end(), [&](const Entry& e) {
+    return e.known && !e.stale && now_s - e.received > limits_.command_timeout_s;
+  });
 }
 
 CommandTable::Tick CommandTable::tick(double now_s) {

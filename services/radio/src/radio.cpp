@@ -150,8 +150,8 @@ void Radio::on_reply(std::span<const std::uint8_t> bytes) {
 
 void Radio::tick() {
   const double now = clock_.steady();
-  if (reactive() && last_send_ >= 0 && now - last_send_ < settings_.resend_s) {
-    receive(now);  // a packet went out lately: only the replies and the health
+  if (reactive() && last_send_ >= 0 && now - last_send_ < settings_.resend_s && !table_.stop_due(now)) {
+    receive(now);  // a packet went out lately and no stop is due: only the replies and the health
     update_health(now);
     return;
   }

@@ -229,7 +229,8 @@ TEST(RadioEndToEnd, CommandsFeedbackKicksAndStops) {
   EXPECT_EQ(kicks_since(rig, mark, 3, &angle), 1);
   EXPECT_FLOAT_EQ(angle, 45.0F);
 
-  // Silence: zero-velocity packets within 100 ms of the last command's age passing 0.1 s.
+  // Silence: zero-velocity packets within 100 ms of the last command, once that is 80 ms old (the
+  // radio's command_timeout_s).
   rig.writing = false;
   const double t_last = rig.t_last_write;
   mark = rig.packets.size();
@@ -241,12 +242,10 @@ TEST(RadioEndToEnd, CommandsFeedbackKicksAndStops) {
     }
     return t_stop.has_value();
   }, 2)) << "robot 3 was never stopped";
-  const double after_timeout = *t_stop - (t_last + 0.1);
-  std::printf("measured: stop %.1f ms after the last command, %.1f ms after the timeout\n",
-              (*t_stop - t_last) * 1e3, after_timeout * 1e3);
-  RecordProperty("stop_after_timeout_ms", static_cast<int>(std::lround(after_timeout * 1e3)));
-  EXPECT_GE(after_timeout, -0.005) << "stopped before the command was stale";
-  EXPECT_LE(after_timeout, 0.1);
+  std::printf("measured: stop %.1f ms after the last command\n", (*t_stop - t_last) * 1e3);
+  RecordProperty("stop_after_last_command_ms", static_cast<int>(std::lround((*t_stop - t_last) * 1e3)));
+  EXPECT_GE(*t_stop - t_last, 0.08 - 0.005) << "stopped before the command was stale";
+  EXPECT_LE(*t_stop - t_last, 0.1);
   // It stays stopped.
   const std::size_t stopped_at = rig.packets.size();
   rig.run_for(0.2);

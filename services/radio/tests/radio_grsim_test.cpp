@@ -120,7 +120,7 @@ TEST(RadioGrSim, CommandsInGrSimUnitsAtTheRateAndStopsOnSilence) {
   }
   EXPECT_EQ(kicks, 1);
 
-  // Silence: a stop within 100 ms of the timeout.
+  // Silence: a stop within 100 ms of the last command, once that is 80 ms old (command_timeout_s).
   writing = false;
   const double last = t_last;
   const std::size_t from = packets.size();
@@ -131,9 +131,8 @@ TEST(RadioGrSim, CommandsInGrSimUnitsAtTheRateAndStopsOnSilence) {
     }
     return t_stop.has_value();
   }, 2));
-  const double after_timeout = *t_stop - (last + 0.1);
-  std::printf("measured: grSim stop %.1f ms after the timeout\n", after_timeout * 1e3);
-  EXPECT_GE(after_timeout, -0.005);
-  EXPECT_LE(after_timeout, 0.1);
+  std::printf("measured: grSim stop %.1f ms after the last command\n", (*t_stop - last) * 1e3);
+  EXPECT_GE(*t_stop - last, 0.08 - 0.005);
+  EXPECT_LE(*t_stop - last, 0.1);
   EXPECT_EQ(unparsable, 0);
 }

@@ -238,7 +238,8 @@ TEST(RadioSerial, CommandsFeedbackStopsAndHaltOverAPseudoTerminal) {
     }).has_value();
   }, 2)) << "robot 3 not driving after the HALT";
 
-  // Silence: robot 3 gets a stop within 100 ms of its command's age passing 0.1 s.
+  // Silence: robot 3 gets a stop within 100 ms of its last command, once that is 80 ms old (the
+  // radio's command_timeout_s).
   rig.run_for(0.2);
   rig.writing = false;
   const double t_last = rig.t_last_write;
@@ -249,10 +250,8 @@ TEST(RadioSerial, CommandsFeedbackStopsAndHaltOverAPseudoTerminal) {
   }, 2)) << "robot 3 was never stopped";
   const double t_stop =
       rig.heard[*rig.find(mark, [](const Heard& h) { return h.robot(3) != nullptr && h.robot(3)->stop; })].t;
-  const double after_timeout = t_stop - (t_last + 0.1);
-  std::printf("measured: stop on the line %.1f ms after the last command, %.1f ms after the "
-              "timeout\n", (t_stop - t_last) * 1e3, after_timeout * 1e3);
-  EXPECT_GE(after_timeout, -0.005) << "stopped before the command was stale";
-  EXPECT_LE(after_timeout, 0.1);
+  std::printf("measured: stop on the line %.1f ms after the last command\n", (t_stop - t_last) * 1e3);
+  EXPECT_GE(t_stop - t_last, 0.08 - 0.005) << "stopped before the command was stale";
+  EXPECT_LE(t_stop - t_last, 0.1);
   EXPECT_EQ(rig.bad_frames, 0);
 }

@@ -1,6 +1,7 @@
 // tiki-radio's logic (Radio) without DDS, sockets or a real clock: a fake link records what goes out
 // and can fail; the test's clock moves only when told. The send tick, staleness, HALT at once, the
 // bounds from the physics file, live settings, replies to feedback, and the link's health.
+#include <optional>
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -129,7 +130,7 @@ TEST(Radio, StaleCommandBecomesAStop) {
   rig.t += 0.05;
   rig.radio->tick();
   EXPECT_FALSE(Rig::is_stop(*rig.last(3)));
-  rig.t += 0.1;  // past command_timeout_s (0.1 s) since the command
+  rig.t += 0.1;  // past command_timeout_s (0.08 s) since the command
   rig.radio->tick();
   EXPECT_TRUE(Rig::is_stop(*rig.last(3)));
   EXPECT_EQ(rig.latencies.back(), -1.0);  // only stops went out
@@ -325,4 +326,23 @@ TEST(Radio, PeerErrorsAreLoggedOncePerKind) {
     rig.radio->on_datagram(proto::to_bytes(r), from_port(10301));
   }
   EXPECT_EQ(rig.radio->reported_errors(), std::set<std::string>{"VELOCITY_TYPE"});
+}
+
+// Sending on sets, the watchdog timer stops a robot on its first tick past command_timeout_s, not
+// at the next resend: the stop leaves within 100 ms of the last command.
+TEST(Radio, AStaleRobotsStopLeavesOnTheFirstTickPastTheTimeout) {
+  Rig rig(Settings{});
+  rig.radio->on_command(in_set(3, 7, 1, 1009.995));
+  ASSERT_EQ(rig.link.sent.size(), 1u);
+  const double t_last = rig.t;
+  std::optional<double> stopped;
+  for (int i = 0; i < 20 && !stopped; ++i) {
+    rig.t += 0.01;  // the 100 Hz timer
+    rig.radio->tick();
+    if (rig.last(3) != nullptr && Rig::is_stop(*rig.last(3))) stopped = rig.t - t_last;
+  }
+  ASSERT_TRUE(stopped.has_value());
+  EXPECT_GT(*stopped, Settings{}.command_timeout_s);
+  EXPECT_LE(*stopped, Settings{}.command_timeout_s + 0.01 + 1e-9);
+  EXPECT_LE(*stopped, 0.1);
 }

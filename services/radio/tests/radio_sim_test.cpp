@@ -132,7 +132,7 @@ TEST(RadioSim, CommandsReachTiKiSimAndSilenceStopsTheRobot) {
   // tiki-sim answers for each of its blue robots; tiki-radio publishes them all.
   ASSERT_TRUE(loop.run_until([&] { return feedback_ids.size() >= 6; }, 3));
 
-  // Silence.
+  // Silence: a stop within 100 ms of the last command, once that is 80 ms old (command_timeout_s).
   writing = false;
   const double last = t_last;
   const std::size_t from = sent.size();
@@ -143,13 +143,13 @@ TEST(RadioSim, CommandsReachTiKiSimAndSilenceStopsTheRobot) {
     }
     return t_stop.has_value();
   }, 2));
-  const double after_timeout = *t_stop - (last + 0.1);
+  const double after_last = *t_stop - last;
   loop.run_for(1.0);
   const auto rest = speed(robot0, 0.2);
-  std::printf("measured: stop to tiki-sim %.1f ms after the timeout; robot 0 at %.3f m/s 1 s "
-              "later\n", after_timeout * 1e3, rest ? *rest : -1.0);
-  EXPECT_GE(after_timeout, -0.005);
-  EXPECT_LE(after_timeout, 0.1);
+  std::printf("measured: stop to tiki-sim %.1f ms after the last command; robot 0 at %.3f m/s 1 s "
+              "later\n", after_last * 1e3, rest ? *rest : -1.0);
+  EXPECT_GE(after_last, 0.08 - 0.005);
+  EXPECT_LE(after_last, 0.1);
   ASSERT_TRUE(rest.has_value());
   EXPECT_LT(*rest, 0.05);
   EXPECT_EQ(sim_errors, 0);

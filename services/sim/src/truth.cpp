@@ -28,6 +28,8 @@ dds::Sample<tiki_msg_SimTruth> ground_truth(const World& world, double t_host) {
     t.vel = {r.vel.x, r.vel.y};
     t.angular_vel = r.angular;
     t.ball_contact = r.ball_contact;
+    const RobotCommand& c = r.command;
+    t.commanded_stop = c.v1 == 0 && c.v2 == 0 && c.angular == 0 && c.kick_speed == 0 && c.dribbler == 0;
     push(s->robots, t);
   }
   s->kicks = static_cast<std::uint32_t>(world.kicks());

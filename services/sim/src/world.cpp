@@ -160,6 +160,7 @@ bool World::in_goal(Vec2 p) const {
 }
 
 void World::command(Robot& r, const RobotCommand& c) {
+  r.commanded_at = time_;
   if (config_.command_latency <= 0) {
     r.command = c;
     return;
@@ -176,6 +177,9 @@ void World::apply_due_commands() {
     while (!r.pending.empty() && r.pending.front().first <= time_ + 1e-9) {
       r.command = r.pending.front().second;
       r.pending.pop_front();
+    }
+    if (config_.command_timeout > 0 && r.pending.empty() && time_ - r.commanded_at > config_.command_timeout) {
+      r.command = RobotCommand{};  // the watchdog: wheels, kicker and dribbler stop
     }
   }
 }

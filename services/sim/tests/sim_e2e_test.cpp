@@ -43,7 +43,8 @@ struct Seen {
 }  // namespace
 
 TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
-  test::Proc sim({TIKI_SIM_BINARY, "--domain=0"});
+  // Commands sent once are kept, as grSim keeps them (no robot watchdog).
+  test::Proc sim({TIKI_SIM_BINARY, "--domain=0", "--command_timeout_s=0"});
   ASSERT_GT(sim.pid(), 0);
 
   dds::Participant participant(0);
@@ -226,7 +227,7 @@ TEST(SimEndToEnd, CommandsMoveRobotsAndTeleportsShowInVision) {
 TEST(SimEndToEnd, GrSimPacketsWithVisionAndCommandLatency) {
   constexpr double kVisionLatency = 0.1, kCommandLatency = 0.2;  // s
   test::Proc sim({TIKI_SIM_BINARY, "--domain=0", "--vision_latency_s=0.1",
-                  "--command_latency_s=0.2"});
+                  "--command_latency_s=0.2", "--command_timeout_s=0"});
   ASSERT_GT(sim.pid(), 0);
   dds::Participant participant(0);
   Loop loop(participant);

@@ -557,3 +557,31 @@ TEST(CommandLatency, DelaysTheStartOfMotion) {
     EXPECT_NEAR(stopping, latency, 1e-9);
   }
 }
+
+// The robots' own watchdog: told nothing for command_timeout, a robot stops as its firmware would;
+// a robot that keeps being told keeps going; a new command after the stop drives it again.
+TEST(CommandTimeout, ARobotToldNothingStopsAsItsFirmwareWould) {
+  WorldConfig c = empty_field();
+  c.command_timeout = 0.1;
+  World w(c);
+  Robot& r = only_robot(w, {0, 0}, 0.0);
+  RobotCommand go = local(1.0, 0, 0);
+  go.dribbler = 100;
+  w.command(r, go);
+  double stopped = -1.0;
+  for (int i = 0; i < 200 && stopped < 0; ++i) {
+    w.step();
+    if (r.command.v1 == 0 && r.command.dribbler == 0) stopped = w.time();
+  }
+  EXPECT_NEAR(stopped, 0.1, w.dt() + 1e-9) << "the command in effect became a stop";
+  run(w, 1.0);
+  EXPECT_LT(r.vel.norm(), 1e-9) << "and the robot came to rest";
+  // Told every 50 ms, it never stops.
+  w.command(r, go);
+  for (int i = 0; i < 40; ++i) {
+    run(w, 0.05);
+    w.command(r, go);
+    ASSERT_EQ(r.command.v1, 1.0) << "at " << w.time() << " s";
+  }
+  EXPECT_GT(r.vel.norm(), 0.9);
+}

@@ -37,7 +37,9 @@ std::string default_config_path();
 // Throws std::runtime_error with the DDS error text when rc < 0.
 dds_return_t check(dds_return_t rc, const char* what);
 
-// One participant on one domain, configured explicitly (never from Cyclone's built-in defaults).
+// One participant on one domain, configured explicitly (never from Cyclone's built-in defaults):
+// config_path is a file, or several comma-separated that Cyclone merges in order (a venue's network,
+// then DDS Security). The first participant of a domain in the process sets its configuration.
 class Participant {
  public:
   explicit Participant(std::uint32_t domain_id, const std::string& config_path = default_config_path());

@@ -33,6 +33,7 @@ struct Debug {
   std::vector<model::RectT<double>> zones;
   std::vector<model::Vec2> zone_best;
   bool pass_map_fresh = false, shot_map_fresh = false, run_map_fresh = false;
+  std::uint16_t pass_shards = 0, pass_shard_count = 0;  // in the fresh pass map: answered, of how many
   std::uint32_t degraded = 0;
 
   const RoleNote* role_of(int robot) const {

@@ -65,6 +65,8 @@ class CommandTable {
   // What to send at steady time now_s. A pending kick goes out here, and only here. While halted
   // every robot gets a stop (halt set), fresh or not.
   Tick tick(double now_s);
+  // Whether a robot's command has timed out since the last tick (its stop is due now).
+  bool stop_due(double now_s) const;
 
   // Robots heard of so far.
   std::size_t size() const;

@@ -31,7 +31,9 @@ struct Settings {
   double set_wait_s = 0.002;        // an incomplete set goes out this long after its first command
   double resend_s = 0.05;           // "set": nothing sent this long, the timer sends (stops, HALT)
   double rate_hz = 100.0;           // the timer's rate ("tick": every robot's command this often)
-  double command_timeout_s = 0.1;   // a robot whose newest command is older is sent a stop
+  // A robot whose newest command is older is sent a stop: with the 100 Hz watchdog the stop leaves
+  // within 100 ms of the last command (8 frames missed at 100 Hz).
+  double command_timeout_s = 0.08;
   // Commands may ask this much more than the robots' top speed (physics ours.max_speed): a
   // controller may briefly ask more than a robot can do, and the robot clips it itself.
   double speed_margin_mps = 1.0;

@@ -113,7 +113,8 @@ struct GoalWall {
   Vec2 closest(Vec2 p) const;
 };
 
-// What a robot was last told to do (it keeps doing it until told otherwise, as simulators do).
+// What a robot was last told to do (it keeps doing it until told otherwise, as simulators do, or
+// until its own watchdog stops it: WorldConfig::command_timeout).
 struct RobotCommand {
   enum class Frame : std::uint8_t { Local, Global };
   Frame frame = Frame::Local;
@@ -133,6 +134,7 @@ struct Robot {
   Vec2 vel;              // m/s, field frame
   double angular = 0.0;  // rad/s
   RobotCommand command;  // in effect now
+  double commanded_at = 0.0;  // s (simulation time): when the last command arrived
   // Commands received and not yet in effect (command latency): simulation time due, command.
   std::deque<std::pair<double, RobotCommand>> pending;
   // The last command received (the one a new partial command updates).
@@ -166,6 +168,9 @@ struct WorldConfig {
   // m/s: contacts closing slower than this do not bounce (a robot pressed on a wall rests on it).
   double bounce_min_speed = 0.1;
   double command_latency = 0.0;  // s (simulation time) from a command's arrival to its effect
+  // s (simulation time): a robot told nothing for longer stops, as a real robot's firmware does
+  // (0: it keeps its last command for ever, as grSim and the ER-Force simulator do).
+  double command_timeout = 0.0;
   int robots_per_team = 6;
   double step_hz = 200.0;
   bool blue_on_positive_half = false;  // false: blue defends the -x goal
