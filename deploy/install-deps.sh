@@ -13,6 +13,8 @@ packages=(
   # tiki-viewer's web server, and the browser its test and screenshot run in (headless).
   libcpp-httplib-dev chromium
   iproute2 util-linux procps
+  # DDS Security's certificates, governance and permissions (deploy/security/make-certs.sh).
+  openssl
   # The robot firmware's cross build and its tests on an emulated Cortex-M7 (firmware/).
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev qemu-system-arm
 )

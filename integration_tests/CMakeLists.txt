@@ -89,3 +89,9 @@ target_compile_definitions(venue_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTP
 add_dependencies(venue_test tiki-launch tiki-sim tiki-gc tiki-viewer tiki-vision tiki-referee tiki-worldmodel
                  tiki-passsearch tiki-decision tiki-decision-baseline tiki-skills tiki-radio tiki-topic)
 set_tests_properties(venue_test PROPERTIES RUN_SERIAL TRUE)
+
+# DDS Security (deploy/security/make-certs.sh): without our certificates nothing reaches the radio
+# nor is read; a host whose permissions lack a topic cannot write it.
+tiki_test(dds_security_test NETNS TIMEOUT 120 SOURCES dds_security_test.cpp LIBS tiki::common tiki::proto)
+target_compile_definitions(dds_security_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+add_dependencies(dds_security_test tiki-radio)

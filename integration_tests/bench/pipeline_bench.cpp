@@ -7,8 +7,10 @@
 // that answers that frame, matched by the frame ids the stages stamp; a radio packet answers the
 // frame whose command for robot 0 it carries (every frame's command differs, as robot 0 turns).
 //
-// Three runs: the radio sending as soon as a frame's command set is complete, without and with the
-// pass search, and the same stack with the radio on a fixed 100 Hz timer, as the reference.
+// Four runs: the radio sending as soon as a frame's command set is complete, without and with the
+// pass search; the same stack with the radio on a fixed 100 Hz timer, as the reference; and the
+// first run with DDS Security, each process with its venue host's identity (make-certs.sh), for
+// what authentication, access control and encryption cost.
 //   build/bin/pipeline_bench [SECONDS_PER_RUN]   (default 10)
 #include <fcntl.h>
 #include <spawn.h>
@@ -92,6 +94,9 @@ struct Run {
   std::string name;
   bool search = false;
   std::string send_on = "set";
+  // DDS Security's certificates (deploy/security/make-certs.sh's folder): every process with its
+  // venue host's identity; empty: none.
+  std::string security;
 };
 
 // The scene at time t: robots on circles of 0.3 m, turning; the ball rolling slowly.
@@ -147,9 +152,17 @@ Stats stats(std::vector<double> v) {
 std::map<std::string, Stats> run(const Run& r, double seconds, int domain, const std::string& logs) {
   const std::string bin = TIKI_BIN_DIR, dom = "--domain=" + std::to_string(domain);
   std::vector<std::unique_ptr<Child>> stack;
+  const std::string plain = dds::default_config_path();
+  auto config = [&](const std::string& host) {
+    return r.security.empty() ? plain : plain + "," + r.security + "/" + host + ".xml";
+  };
+  const std::map<std::string, std::string> host_of = {{"vision", "vision"},   {"worldmodel", "vision"},
+                                                      {"passsearch", "gpu"},  {"decision", "ai"},
+                                                      {"skills", "ai"},       {"radio", "ai"}};
   auto start = [&](const std::string& name, std::vector<std::string> args) {
     args.insert(args.begin(), bin + "/tiki-" + name);
     args.push_back(dom);
+    args.push_back("--dds_config=" + config(host_of.at(name)));
     stack.push_back(std::make_unique<Child>(args, logs + "/" + r.name + "-" + name + ".log"));
     if (!stack.back()->started()) std::fprintf(stderr, "pipeline_bench: cannot start tiki-%s\n", name.c_str());
   };
@@ -161,7 +174,7 @@ std::map<std::string, Stats> run(const Run& r, double seconds, int domain, const
   start("radio", {"--backend=sim", "--our_color=blue", "--sim_blue_port=" + std::to_string(kRadioPort),
                   "--send_on=" + r.send_on, "--response_timeout_s=0"});
 
-  dds::Participant part(static_cast<std::uint32_t>(domain));
+  dds::Participant part(static_cast<std::uint32_t>(domain), config("ai"));
   dds::Reader<tiki_msg_WorldState> world(part, topics::world_state);
   dds::Reader<tiki_msg_PassMap> maps(part, topics::pass_map);
   dds::Reader<tiki_msg_RobotIntent> intents(part, topics::decision_intent);
@@ -280,9 +293,15 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const std::string logs = std::string(TIKI_BIN_DIR) + "/../logs/pipeline_bench";
   std::filesystem::create_directories(logs);
-  const std::vector<Run> runs = {{"reacting, without the pass search", false, "set"},
-                                 {"reacting, with the pass search", true, "set"},
-                                 {"reference: radio on a fixed 100 Hz timer", false, "tick"}};
+  const std::string security = logs + "/security";
+  if (std::system((std::string(TIKI_DEPLOY_DIR) + "/security/make-certs.sh " + security + " >/dev/null").c_str()) != 0) {
+    std::fprintf(stderr, "pipeline_bench: cannot make the DDS Security certificates\n");
+    return 1;
+  }
+  const std::vector<Run> runs = {{"reacting, without the pass search", false, "set", ""},
+                                 {"reacting, with the pass search", true, "set", ""},
+                                 {"reference: radio on a fixed 100 Hz timer", false, "tick", ""},
+                                 {"reacting, with DDS Security", false, "set", security}};
   std::vector<std::map<std::string, Stats>> results;
   int domain = 60;
   for (const auto& r : runs) results.push_back(run(r, seconds, domain++, logs));
@@ -305,6 +324,9 @@ int main(int argc, char** argv) {
   std::printf("\ncapture to radio packet without the search: p99 %.2f ms (target 5 ms: %s); the fixed-rate "
               "reference %.2f ms, %.1f times as long\n", reactive.p99, reactive.p99 <= 5.0 ? "met" : "NOT met",
               reference.p99, reactive.p99 > 0 ? reference.p99 / reactive.p99 : 0.0);
+  const auto& secured = results[3]["radio packet"];
+  std::printf("DDS Security (authenticated, access-controlled, encrypted) costs %+.2f ms at p50, %+.2f ms at "
+              "p99 (p99 %.2f ms)\n", secured.p50 - reactive.p50, secured.p99 - reactive.p99, secured.p99);
   std::printf("process logs: %s\n", logs.c_str());
   return reactive.n > 0 ? 0 : 1;
 }
