@@ -1,10 +1,10 @@
 // The whole rig plays a match to its end, in a private network namespace: the match stack (tiki-sim,
 // tiki-gc, two teams: tiki-decision against tiki-decision-baseline) with two one-minute halves. What
 // a user checks: the game controller reaches POST_GAME on its own (no set piece stalls it) and the
-// stack stops with the match, both
-// teams kicked the ball, and the summary's possession rates add up to the share of time the ball
-// was in play (every instant of play goes to the team that reaches the ball first); and the match's
-// log gives the same table (tiki-stats).
+// stack stops with the match, both teams kicked the ball, no process died, every robot command blue
+// sent was computed from a camera frame captured at most 0.1 s before, and the summary's possession
+// rates add up to the share of time the ball was in play (every instant of play goes to the team
+// that reaches the ball first); and the match's log gives the same table (tiki-stats).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -41,6 +41,19 @@ TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
       commands = s->command_counter;
     }
   });
+  // Every robot command blue sends is fresh: computed from a camera frame captured just before.
+  dds::Reader<tiki_msg_RobotCommand> robot_commands(d1, topics::control_command);
+  std::size_t sent = 0, stale = 0;
+  double oldest = 0;  // s from the camera's capture to the command, at worst
+  loop.on_data(robot_commands, [&](std::vector<dds::Sample<tiki_msg_RobotCommand>>& samples) {
+    for (auto& c : samples) {
+      if (!c.valid() || c->t_capture <= 0) continue;
+      ++sent;
+      const double age = c->t_issued - c->t_capture;
+      oldest = std::max(oldest, age);
+      if (age > 0.1) ++stale;  // older than the radio would send (its command timeout)
+    }
+  });
   ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_FIRST_HALF; }, 60))
       << launch.output();
   ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_SECOND_HALF; }, 400))
@@ -48,11 +61,17 @@ TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
   ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_POST_GAME; }, 400))
       << "stage " << stage << " after " << commands << " commands";
   RecordProperty("commands", static_cast<int>(commands));
+  RecordProperty("robot_commands", static_cast<int>(sent));
+  RecordProperty("oldest_robot_command_ms", static_cast<int>(oldest * 1000));
+  EXPECT_GT(sent, 10000u);
+  EXPECT_EQ(stale, 0u) << "of " << sent << " robot commands; the oldest " << oldest << " s after its frame";
 
   // The match over, the game controller ends and the stack stops with it.
   const auto exit_status = launch.wait_exit(30);
   ASSERT_TRUE(exit_status.has_value()) << launch.output();
   EXPECT_TRUE(WIFEXITED(*exit_status) && WEXITSTATUS(*exit_status) == 0) << launch.output();
+  // No process died on the way: the launcher restarted none.
+  EXPECT_NE(launch.output().find(" processes, 0 restarts"), std::string::npos) << launch.output();
   std::ifstream summary_file(dir.path + "/summary.json");
   ASSERT_TRUE(summary_file) << "no summary in " << dir.path;
   const auto j = nlohmann::json::parse(summary_file);
