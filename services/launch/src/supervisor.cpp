@@ -63,7 +63,11 @@ std::string fmt_s(double s) { return fmt::format("{:g}", s); }
 }  // namespace
 
 Supervisor::Supervisor(Stack stack, std::string log_dir, BackoffPolicy backoff, double silent_after_s)
-    : stack_(std::move(stack)), log_dir_(std::move(log_dir)), policy_(backoff),
+    : stack_(std::move(stack)),
+      log_dir_(std::move(log_dir)),
+      stack_dir_((stack_.file.empty() ? fs::current_path() : fs::absolute(stack_.file).parent_path())
+                     .lexically_normal()),
+      policy_(backoff),
       silent_after_s_(silent_after_s), host_(hostname()) {
   procs_.reserve(stack_.processes.size());
   for (const auto& spec : stack_.processes) {
@@ -92,10 +96,9 @@ bool Supervisor::spawn(Proc& p, double now) {
   args.push_back(s.path);
   // "{log_dir}" in an argument names the launcher's log folder (e.g. for a match summary),
   // "{stack_dir}" the stack file's folder (e.g. for a DDS configuration beside it).
-  const std::string stack_dir =
-      (stack_.file.empty() ? fs::current_path() : fs::absolute(stack_.file).parent_path()).lexically_normal();
   for (std::string a : s.args) {
-    for (const auto& [key, value] : {std::pair<std::string, std::string>{"{log_dir}", log_dir_}, {"{stack_dir}", stack_dir}}) {
+    for (const auto& [key, value] : {std::pair<std::string, std::string>{"{log_dir}", log_dir_},
+                                     {"{stack_dir}", stack_dir_}}) {
       for (auto at = a.find(key); at != std::string::npos; at = a.find(key, at)) {
         a.replace(at, key.size(), value);
         at += value.size();

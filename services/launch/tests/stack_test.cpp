@@ -353,30 +353,20 @@ TEST(Supervisor, EnvironmentIsPassed) {
   sup.stop_all(1.0);
 }
 
-TEST(Supervisor, StackDirIsSubstitutedInArguments) {
+// "{log_dir}" becomes the launcher's log folder and "{stack_dir}" the stack file's folder.
+TEST(Supervisor, LogDirAndStackDirAreSubstitutedInArguments) {
   TempDir dir;
-  Stack s = sh_stack({{"beside", "echo \"config at $0\"; exec sleep 30"}});
+  // sh -c SCRIPT ARG0 ARG1: the arguments after the script become $0 and $1.
+  Stack s = sh_stack({{"where", "echo \"summary at $0, config at $1\"; exec sleep 30"}});
   s.file = dir.path + "/stacks/../stacks/venue.yaml";  // the folder need not exist to be named
-  s.processes[0].args.push_back("--dds_config={stack_dir}/venue.xml");
-  Supervisor sup(s, dir.path);
-  sup.start_all(steady_s());
-  ASSERT_TRUE(tick_until(sup, [&] {
-    return read_file(dir.path + "/beside.log").find("config at --dds_config=" + dir.path + "/stacks/venue.xml") !=
-           std::string::npos;
-  }, 5));
-  sup.stop_all(1.0);
-}
-
-TEST(Supervisor, LogDirIsSubstitutedInArguments) {
-  TempDir dir;
-  // sh -c SCRIPT ARG0: the argument after the script becomes $0.
-  Stack s = sh_stack({{"where", "echo \"summary at $0\"; exec sleep 30"}});
   s.processes[0].args.push_back("{log_dir}/summary.json");
-  Supervisor with_arg(s, dir.path);
-  with_arg.start_all(steady_s());
-  ASSERT_TRUE(tick_until(with_arg, [&] {
-    return read_file(dir.path + "/where.log").find("summary at " + dir.path + "/summary.json") !=
-           std::string::npos;
+  s.processes[0].args.push_back("--dds_config={stack_dir}/venue.xml");
+  Supervisor with_args(s, dir.path);
+  with_args.start_all(steady_s());
+  ASSERT_TRUE(tick_until(with_args, [&] {
+    return read_file(dir.path + "/where.log")
+               .find("summary at " + dir.path + "/summary.json, config at --dds_config=" + dir.path +
+                     "/stacks/venue.xml") != std::string::npos;
   }, 5));
-  with_arg.stop_all(1.0);
+  with_args.stop_all(1.0);
 }

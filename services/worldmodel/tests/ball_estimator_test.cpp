@@ -80,6 +80,15 @@ struct Vision {
     ++segment;
     t += pause;
   }
+  // `balls` random balls one after another, each fed until `after_stop` s past its stop.
+  void watch_balls(BallEstimator& est, const BallParams& truth, int balls, double v_min, double v_max, bool kicked,
+                   double after_stop = 0, bool said_sliding = false) {
+    for (int i = 0; i < balls; ++i) {
+      const FlatBall b = ball(truth, v_min, v_max, kicked);
+      watch(est, b, b.t_stop + after_stop, said_sliding);
+      disturb();
+    }
+  }
 };
 
 void report(const char* test, const BallEstimator& est) {
@@ -94,11 +103,7 @@ TEST(BallEstimator, RollingOnSlowerCarpet) {
   const BallParams truth = carpet(kNominal.acc_slide, 0.45);
   BallEstimator est(kNominal);
   Vision vision(1);
-  for (int i = 0; i < 6; ++i) {
-    const FlatBall b = vision.ball(truth, 1.5, 3.0, false);
-    vision.watch(est, b, b.t_stop);
-    vision.disturb();
-  }
+  vision.watch_balls(est, truth, 6, 1.5, 3.0, false);
   report("RollingOnSlowerCarpet", est);
   EXPECT_NEAR(est.estimate().acc_roll, 0.45, 0.045);
   EXPECT_EQ(est.estimate().acc_slide, kNominal.acc_slide);
@@ -109,11 +114,7 @@ TEST(BallEstimator, SlidingThenRolling) {
   const BallParams truth = carpet(3.6, 0.4);
   BallEstimator est(kNominal);
   Vision vision(2);
-  for (int i = 0; i < 10; ++i) {
-    const FlatBall b = vision.ball(truth, 4.0, 6.0, true);
-    vision.watch(est, b, b.t_stop);
-    vision.disturb();
-  }
+  vision.watch_balls(est, truth, 10, 4.0, 6.0, true);
   report("SlidingThenRolling", est);
   EXPECT_GE(est.slide_fits(), 5);
   EXPECT_NEAR(est.estimate().acc_slide, 3.6, 0.36);
@@ -165,11 +166,7 @@ TEST(BallEstimator, StopInsideWindow) {
   const BallParams truth = carpet(kNominal.acc_slide, 0.45);
   BallEstimator est(kNominal);
   Vision vision(6);
-  for (int i = 0; i < 12; ++i) {  // slow balls: most of their windows see the stop
-    const FlatBall b = vision.ball(truth, 0.6, 1.5, false);
-    vision.watch(est, b, b.t_stop + 2.0);
-    vision.disturb();
-  }
+  vision.watch_balls(est, truth, 12, 0.6, 1.5, false, 2.0);  // slow balls: most windows see the stop
   report("StopInsideWindow", est);
   EXPECT_NEAR(est.estimate().acc_roll, 0.45, 0.045);
 }
@@ -180,11 +177,7 @@ TEST(BallEstimator, ARollSaidToSlideCountsAsRolling) {
   const BallParams truth = carpet(kNominal.acc_slide, 0.45);
   BallEstimator est(kNominal);
   Vision vision(7);
-  for (int i = 0; i < 8; ++i) {
-    const FlatBall b = vision.ball(truth, 1.5, 3.0, false);
-    vision.watch(est, b, b.t_stop, true);
-    vision.disturb();
-  }
+  vision.watch_balls(est, truth, 8, 1.5, 3.0, false, 0, true);
   report("ARollSaidToSlideCountsAsRolling", est);
   EXPECT_EQ(est.slide_fits(), 0);
   EXPECT_EQ(est.estimate().acc_slide, kNominal.acc_slide);

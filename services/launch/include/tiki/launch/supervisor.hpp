@@ -107,6 +107,7 @@ class Supervisor {
 
   Stack stack_;
   std::string log_dir_;
+  std::string stack_dir_;  // the stack file's folder, for "{stack_dir}" in arguments
   BackoffPolicy policy_;
   double silent_after_s_;
   std::string host_;
