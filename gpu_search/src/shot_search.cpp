@@ -36,6 +36,12 @@ ShotResult finish_shot(const ShotInput& in, const shot_run::ShotScene& sc, const
   ShotResult out;
   const int n = sc.count;
   out.ray_margin.assign(margins, margins + n);
+  for (int i = 0; i < n; ++i) {
+    if (margins[i] > out.latest_margin) {
+      out.latest_margin = margins[i];
+      out.latest_target = shot_run::shot_target(sc, sc.first + i);
+    }
+  }
   // The widest run of safe rays; its middle is the target.
   int best_from = -1, best_len = 0;
   for (int i = 0; i < n;) {

@@ -24,6 +24,7 @@ constexpr double kClearX = 0.25;   // of the half length behind the centre line:
 constexpr double kClearY = 0.6;    // ... and of the half width out towards the ball's wing
 constexpr double kAimHold = 0.15;  // m along the goal line the safe target may move before the aim follows
 constexpr double kOpenHold = 0.5;  // of shot_open_angle: a shot under way goes on while this much stays open
+constexpr double kHopeless = -0.3;  // s: a forced shot the opponents reach this much sooner is a pass instead
 
 gpu_search::ShotInput shot_input(const Ctx& c) {
   gpu_search::ShotInput in;
@@ -99,15 +100,18 @@ PaperPlay::Shot judge_shot(const Ctx& c) {
   s.target = r.target;
   s.open_angle = r.open_angle;
   s.margin = r.margin;
+  s.latest_target = r.latest_target;
+  s.latest_margin = r.latest_margin;
   s.ok = r.found && r.open_angle >= c.t.shot_open_angle && r.margin >= c.t.shot_margin;
   return s;
 }
 
-std::optional<Cand> best_pass(const Ctx& c, int passer) {
+std::optional<Cand> best_pass(const Ctx& c, int passer, bool stay_in_shot_zone) {
   if (c.st.pass == nullptr) return std::nullopt;
   std::optional<Cand> flat, chip;
   auto take = [&](const Cand& p) {
     if (p.receiver_id == passer || c.player(p.receiver_id) == nullptr) return;
+    if (stay_in_shot_zone && backwards_from_shot_zone(c, p)) return;
     if (model::distance(vec(p.receive_point), c.ball) < c.t.pass_min_distance) return;
     if (!std::isfinite(p.receive_point.x) || !std::isfinite(p.receive_point.y) || !std::isfinite(p.score) ||
         !std::isfinite(p.margin) || !std::isfinite(p.kick_speed) || !std::isfinite(p.direction)) {
@@ -125,6 +129,12 @@ std::optional<Cand> best_pass(const Ctx& c, int passer) {
 
 bool pass_good(const Ctx& c, const Cand& p) {
   return p.score >= c.t.pass_min_score && p.margin >= c.t.pass_min_margin;
+}
+
+bool in_shot_zone(const Ctx& c, Vec2 p) { return model::distance(p, c.f.s.field.their_goal()) < c.t.shot_zone; }
+
+bool backwards_from_shot_zone(const Ctx& c, const Cand& p) {
+  return in_shot_zone(c, c.ball) && !in_shot_zone(c, vec(p.receive_point));
 }
 
 double refraction(Vec2 from, Vec2 at, Vec2 to) {
@@ -199,14 +209,23 @@ void attack(Ctx& c, const Robot& attacker, Intents& out, Debug& dbg) {
     return;
   }
   if (!st.held) {
-    const auto cand = best_pass(c, attacker.id);
+    const auto cand = best_pass(c, attacker.id, true);
     if (cand && pass_good(c, *cand)) {
       st.held = cand;
       st.held_frames = 0;
     }
   }
-  // After keep_max_s at the ball, the best kick there is, whatever its score.
+  // After keep_max_s at the ball, the best kick there is, whatever its score: in the shot zone
+  // the shot the opponents reach latest, elsewhere the best pass.
   const bool forced = st.keeping && at_ball && c.f.now - st.keep_since > c.t.keep_max_s;
+  if (!st.held && forced && in_shot_zone(c, c.ball) && shot.latest_margin > kHopeless) {
+    st.keeping = false;
+    out.push_back(kick_at(c, attacker, shot.latest_target, tiki_msg_KICK_FLAT, 0));
+    dbg.choice = tiki_msg_CHOICE_SHOOT;
+    dbg.reason = fmt("kept too long in the shot zone: shot where they are latest, margin %.2f s, open %.2f rad",
+                     shot.latest_margin, shot.open_angle);
+    return;
+  }
   if (!st.held && forced) {
     const auto cand = best_pass(c, attacker.id);
     if (cand) {
@@ -243,7 +262,7 @@ void attack(Ctx& c, const Robot& attacker, Intents& out, Debug& dbg) {
     st.keep_since = c.f.now;
   }
   if (!at_ball) st.keep_since = c.f.now;  // the clock runs at the ball only
-  const auto cand = best_pass(c, attacker.id);
+  const auto cand = best_pass(c, attacker.id, true);
   const Vec2 toward = cand ? vec(cand->receive_point) : field.their_goal();
   const Vec2 d = toward - st.keep_from;
   Vec2 target = st.keep_from + (d.norm() > 1e-6 ? d.unit() : Vec2{1, 0}) * c.t.dribble_distance;

@@ -47,9 +47,14 @@ std::vector<int> assign(Ctx& c, const std::vector<const Robot*>& robots, const s
 // The shooting decision from the ball: shot/map's rays when fresh, else a small search of our own.
 PaperPlay::Shot judge_shot(const Ctx& c);
 // The pass map's best pass by the chip rule (a chip only when it beats the best flat by the
-// margin); passer's passes to itself left out.
-std::optional<Cand> best_pass(const Ctx& c, int passer);
+// margin); passer's passes to itself left out, and with stay_in_shot_zone those that would take
+// the ball out of the shot zone.
+std::optional<Cand> best_pass(const Ctx& c, int passer, bool stay_in_shot_zone = false);
 bool pass_good(const Ctx& c, const Cand& p);
+// Within shot_zone of their goal.
+bool in_shot_zone(const Ctx& c, Vec2 p);
+// The ball is in the shot zone and the pass would take it out of it.
+bool backwards_from_shot_zone(const Ctx& c, const Cand& p);
 // The paper's refraction angle (rad): at `at`, between where the ball comes from (`from`) and
 // where it is sent (`to`), as the pass search scores it. 0: sent straight back the way it came;
 // a robot kicks only with its front, so only a small angle can be redirected in one touch.

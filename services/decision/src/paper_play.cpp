@@ -268,6 +268,7 @@ std::function<Decider(Settings)> declare_paper(Config& cfg) {
   cfg.bind("redirect_max_angle", t->redirect_max_angle, "rad", "the receiver redirects at the goal in one touch when the refraction angle (ball's origin to target, at the receiver) is smaller");
   cfg.bind("dribble_distance", t->dribble_distance, "m", "how far a kept ball is taken (the rules allow 1 m)");
   cfg.bind("keep_max_s", t->keep_max_s, "s", "keeping the ball this long at the feet: the best kick there is");
+  cfg.bind("shot_zone", t->shot_zone, "m", "a ball this near their goal is kept for a shot (up to keep_max_s), not passed out of this distance");
   cfg.bind("role_hysteresis", t->role_hysteresis, "s", "a role's holder keeps it unless another arrives this much sooner");
   cfg.bind("runner_hysteresis", t->runner_hysteresis, "-", "a runner keeps its point unless the zone's best scores this much more");
   cfg.bind("mark_gap", t->mark_gap, "m", "a marker's distance from its opponent, towards the ball");

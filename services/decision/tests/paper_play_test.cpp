@@ -58,13 +58,13 @@ struct Rig {
     r.margin.assign(32, margin);
     shot = r;
   }
-  Intents decide() {
+  Intents decide(double now = 10.0) {
     if (pass) pass->frame_id = sc.world->frame_id + 1;
     if (shot) shot->frame_id = sc.world->frame_id + 1;
     if (run) run->frame_id = sc.world->frame_id + 1;
     const Maps m{pass ? &*pass : nullptr, shot ? &*shot : nullptr, run ? &*run : nullptr};
     ++sc.world->frame_id;
-    return d.decide(*sc.world, &sc.ref, m, 10.0);
+    return d.decide(*sc.world, &sc.ref, m, now);
   }
 };
 
@@ -199,6 +199,45 @@ TEST(Attack, NoOptionKeepsTheBallWithinTheRulesMetre) {
   EXPECT_EQ(k.kind, tiki_msg_INTENT_DRIBBLE_TO);
   EXPECT_LT(model::distance(target(k), r.sc.ball()), model::rules::kMaxDribbleDistance);
   EXPECT_EQ(r.d.debug().choice, tiki_msg_CHOICE_KEEP);
+}
+
+TEST(Attack, NearTheirGoalTheBallIsKeptForAShotRatherThanPassedBackOutOfTheZone) {
+  // 3 m from their goal, no shot yet: the best pass goes back 3 m, out of the shot zone. The
+  // attacker keeps the ball (a shot may open) for keep_max_s, then passes; a pass within the zone
+  // (a cut-back across the goal) goes at once.
+  const Tactics t;
+  Rig r({3.0, -0.5}, {{2.75, -0.5}, {0.0, -1.5}, {4.0, 1.0}}, kWall);
+  r.rays(-1.0);
+  r.passes({cand(tiki_msg_KICK_FLAT, 2, {0.0, -1.5}, 0.5, 0.8, {3.0, -0.5})});
+  double now = 10.0;
+  for (; now < 10.0 + t.keep_max_s - 0.05; now += 1.0 / 60) {
+    const auto v = r.decide(now);
+    ASSERT_EQ(of(v, 1).kind, tiki_msg_INTENT_DRIBBLE_TO) << "at " << now - 10.0 << " s";
+    EXPECT_GT(target(of(v, 1)).x, 3.0) << "towards their goal";
+    ASSERT_EQ(r.d.debug().choice, tiki_msg_CHOICE_KEEP);
+    r.sc.world->ours._buffer[1].pos = msg(Vec2{2.75, -0.5});  // at the ball throughout
+  }
+  const auto late = r.decide(10.0 + t.keep_max_s + 0.1);
+  EXPECT_EQ(of(late, 2).kind, tiki_msg_INTENT_RECEIVE) << "kept too long, no ray nearly safe: the pass after all";
+  // The same with a ray their keeper reaches only 0.1 s before the ball: kept too long, that shot.
+  Rig r3({3.0, -0.5}, {{2.75, -0.5}, {0.0, -1.5}, {4.0, 1.0}}, kWall);
+  r3.rays(-1.0);
+  r3.shot->margin[20] = -0.1;
+  r3.passes({cand(tiki_msg_KICK_FLAT, 2, {0.0, -1.5}, 0.5, 0.8, {3.0, -0.5})});
+  r3.decide(10.0);
+  r3.decide(10.5);
+  const auto shot = r3.decide(10.0 + t.keep_max_s + 0.1);
+  ASSERT_EQ(of(shot, 1).kind, tiki_msg_INTENT_KICK);
+  EXPECT_NEAR(target(of(shot, 1)).x, kField.half_length(), 1e-9);
+  EXPECT_GT(target(of(shot, 1)).y, 0.0) << "ray 20 of 32 is left of the middle";
+  EXPECT_EQ(r3.d.debug().choice, tiki_msg_CHOICE_SHOOT);
+  EXPECT_NE(of(shot, 2).kind, tiki_msg_INTENT_RECEIVE);
+  Rig r2({3.0, -0.5}, {{2.75, -0.5}, {0.0, -1.5}, {4.0, 1.0}}, kWall);
+  r2.rays(-1.0);
+  r2.passes({cand(tiki_msg_KICK_FLAT, 3, {4.0, 1.0}, 0.4, 0.8, {3.0, -0.5}),
+             cand(tiki_msg_KICK_FLAT, 2, {0.0, -1.5}, 0.5, 0.8, {3.0, -0.5})});
+  const auto v2 = r2.decide();
+  EXPECT_EQ(of(v2, 3).kind, tiki_msg_INTENT_RECEIVE) << "within the zone: passed at once";
 }
 
 TEST(Attack, APassIsHeldUntilInvalidForSeveralFrames) {

@@ -35,6 +35,10 @@ struct ShotResult {
   Vec2 target;                     // m, on their goal line: the middle of the widest safe run
   double margin = 0;               // s, first opponent minus ball at the goal line, on that ray
   double open_angle = 0;           // rad, as seen from the origin, of the widest safe run
+  // The ray the opponents reach latest, safe or not (where a shot that must go goes), and its
+  // margin; -1e9 when every ball stops short.
+  Vec2 latest_target;
+  double latest_margin = -1e9;
   std::vector<double> ray_margin;  // s per searched ray, from ray_first on (-1e9: the ball stops
                                    // short; 1e9: nobody gets there)
 };

@@ -37,6 +37,8 @@ struct Tactics {
                                    // angle is smaller (the ball meets its front)
   double dribble_distance = 0.7;   // m a kept ball is taken (the rules allow 1 m)
   double keep_max_s = 1.0;         // s of keeping before the best kick there is is taken anyway
+  double shot_zone = 3.5;          // m from their goal: a ball this near is kept for a shot (up to
+                                   // keep_max_s) rather than passed out of this zone
   double role_hysteresis = 0.4;    // s: a role's holder keeps it unless another arrives this much sooner
   double runner_hysteresis = 0.05; // a runner keeps its point unless the zone's best beats it by this
   double mark_gap = 0.35;          // m from the marked opponent, towards the ball
@@ -62,6 +64,8 @@ class PaperPlay : public Play {
     bool found = false;             // some target is safe
     model::Vec2 target;
     double open_angle = 0, margin = 0;
+    model::Vec2 latest_target;      // the ray the opponents reach latest, safe or not ...
+    double latest_margin = -1e9;    // ... and its margin (-1e9: no ray reaches the goal)
   };
   struct State {
     // This frame.
