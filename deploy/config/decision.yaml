@@ -17,6 +17,7 @@ lane_tolerance: 0.2  # rad: the pass map still holds the held pass's lane within
 redirect_max_angle: 1.1  # rad: the receiver redirects at the goal in one touch when the refraction angle (ball's origin to target, at the receiver) is smaller
 dribble_distance: 0.7  # m: how far a kept ball is taken (the rules allow 1 m)
 keep_max_s: 1  # s: keeping the ball this long at the feet: the best kick there is
+shot_zone: 3.5  # m: a ball this near their goal is kept for a shot (up to keep_max_s), not passed out of this distance
 role_hysteresis: 0.4  # s: a role's holder keeps it unless another arrives this much sooner
 runner_hysteresis: 0.05  # -: a runner keeps its point unless the zone's best scores this much more
 mark_gap: 0.35  # m: a marker's distance from its opponent, towards the ball

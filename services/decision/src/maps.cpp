@@ -58,6 +58,19 @@ std::optional<double> ZoneGrid::score_at(model::Vec2 p) const {
   return scores[k];
 }
 
+std::optional<std::pair<model::Vec2, double>> ZoneGrid::best_clear_of(model::Vec2 q, double clear) const {
+  std::optional<std::pair<model::Vec2, double>> out;
+  for (int iy = 0; iy < ny; ++iy) {
+    for (int ix = 0; ix < nx; ++ix) {
+      const std::size_t k = static_cast<std::size_t>(iy) * nx + ix;
+      if (k >= scores.size()) return out;
+      const model::Vec2 p = area.min + model::Vec2{ix * step, iy * step};
+      if (model::distance(p, q) >= clear && (!out || scores[k] > out->second)) out = {{p, scores[k]}};
+    }
+  }
+  return out;
+}
+
 bool RunMapMerger::add(const tiki_msg_RunMap& m) {
   if (m.shard_count == 0 || m.shard >= m.shard_count || !finite(vec(m.ball))) return false;
   std::vector<ZoneGrid> zones;

@@ -1,5 +1,6 @@
-// Off-the-ball running (the paper): one robot per zone at the zone's best point of run/map; zones
-// IV and III (nearer their goal) first; the zone holding the pass point is left to the receiver.
+// Off-the-ball running (the paper): one robot per zone at the zone's best point of run/map at
+// least a metre from the ball (a runner by the ball blocks the attacker's kick and its shot);
+// zones IV and III (nearer their goal) first; the zone holding the pass point is left to the receiver.
 // A runner keeps its point while the point still scores within runner_hysteresis of the zone's
 // best, so that it does not jitter between nearly equal cells; the zones move with the ball, so
 // a point left outside its zone follows. Without run/map (or a zone's shard): spots ahead of the
@@ -14,6 +15,7 @@ namespace tiki::decision::paper {
 namespace {
 
 constexpr int kOrder[kZones] = {3, 2, 1, 0};  // IV, III, II, I
+constexpr double kBallClear = 1.0;  // m: a runner's point leaves the attacker room (and its shot)
 
 // Where a runner of zone `index` stands when run/map says nothing: in front of the ball, wide.
 Vec2 fallback_spot(const Ctx& c, int index) {
@@ -43,8 +45,10 @@ std::vector<Slot> runner_slots(Ctx& c, const Vec2* skip, Debug& dbg) {
     Vec2 p;
     if (z != nullptr) {
       if (skip != nullptr && z->area.contains(*skip)) continue;  // the receiver's zone
-      const auto kept = held ? z->score_at(*held) : std::nullopt;
-      p = kept && *kept >= z->best_score - c.t.runner_hysteresis ? *held : z->best;
+      const auto best = z->best_clear_of(c.ball, kBallClear);
+      if (!best) continue;  // the whole zone is about the ball
+      const auto kept = held && model::distance(*held, c.ball) >= kBallClear ? z->score_at(*held) : std::nullopt;
+      p = kept && *kept >= best->second - c.t.runner_hysteresis ? *held : best->first;
     } else {
       p = fallback_spot(c, index);
       if (skip != nullptr && model::distance(p, *skip) < 1.5) continue;

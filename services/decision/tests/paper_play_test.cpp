@@ -381,6 +381,36 @@ TEST(Running, TheZonesFollowTheBall) {
   for (const auto& [z, p] : b) EXPECT_LT(model::distance(p, best[z - 1] + shift), 1e-9) << "zone " << z;
 }
 
+TEST(Running, ARunnerStaysAMetreFromTheBall) {
+  // Deep in their half the zones lie about the ball: zone IV's best point is 0.3 m from it, in
+  // the attacker's way. Its runner takes the zone's best point at least a metre from the ball.
+  const Vec2 ball{3.8, 0.3};
+  Rig r(ball, {{3.55, 0.3}, {2.0, 2.0}, {2.0, -2.0}, {1.0, 0.0}}, {{5.9, 0.0}});
+  RunGrid g;
+  g.shards = g.shard_count = 1;
+  g.ball = ball;
+  const Vec2 best[4] = {{2.0, 2.5}, {2.0, -2.5}, {3.0, 2.0}, {3.9, 0.0}};
+  for (int i = 0; i < 4; ++i) g.zones[i] = zone(i, best[i]);
+  ZoneGrid& iv = *g.zones[3];
+  iv.area = {{3.0, -1.0}, {4.0, 0.0}};  // 11 by 11 points, 0.1 m apart
+  iv.scores.assign(121, 0.0f);
+  iv.scores[10 * 11 + 9] = 1.0f;        // (3.9, 0.0): the best, by the ball
+  iv.scores[2 * 11 + 4] = 0.5f;         // (3.4, -0.8): the best a metre off
+  r.run = g;
+  r.decide();
+  bool seen = false;
+  for (const auto& n : r.d.debug().roles) {
+    if (n.role != tiki_msg_ROLE_RUNNER) continue;
+    EXPECT_GE(model::distance(n.target, ball), 1.0) << "zone " << n.zone;
+    if (n.zone == 4) {
+      seen = true;
+      EXPECT_NEAR(n.target.x, 3.4, 1e-9);
+      EXPECT_NEAR(n.target.y, -0.8, 1e-9);
+    }
+  }
+  EXPECT_TRUE(seen) << "zone IV has a runner";
+}
+
 TEST(Running, WithThreeRobotsTheRunnersGoToZonesThreeAndFour) {
   Rig r(kBall, {{-0.25, 0.0}, {-1.0, 2.0}, {-1.0, -2.0}}, {{5.9, 0.0}});
   RunGrid g;

@@ -33,10 +33,10 @@ struct KickResult {
   double speed = 0;
   double kicked_after = -1;  // s of simulated time from the intent to the kick
 };
-KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8.0) {
+KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8.0, Vec2 ball = {0, 0}) {
   SimLoop loop;
   loop.world().add_robot(sim::Team::Blue, 1, start, heading);
-  place_ball(loop.world(), {0, 0});
+  place_ball(loop.world(), ball);
   KickResult res;
   std::uint64_t kicked_at = 0;
   Vec2 kicked_from;  // where the ball was when it was kicked (a held ball moves with the robot)
@@ -49,7 +49,7 @@ KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8
       res.kicked_state = true;
     }
   }, [&](const sim::World& w) {
-    if (w.kicks() == 0 && w.ball().pos.norm() > 1e-3) res.touched_early = true;
+    if (w.kicks() == 0 && model::distance(w.ball().pos, ball) > 1e-3) res.touched_early = true;
     if (w.kicks() > 0 && kicked_at == 0) {
       kicked_at = w.steps();
       res.kicked_after = w.time();
@@ -232,6 +232,22 @@ TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
   const KickResult k = kick_from(target.unit() * 0.4, 0.0, target);
   EXPECT_LT(k.off_line, 2 * kDeg);
   EXPECT_FALSE(k.touched_early);
+}
+
+TEST(SkillsSim, ABallByTheirDefenseAreaIsShotAtTheGoal) {
+  // The ball 0.38 m before their defense area (the robot may not come nearer it than
+  // defense_margin): the kick still reaches it and leaves on its line at the goal.
+  for (const Vec2 ball : {Vec2{3.82, 0.34}, Vec2{3.85, -1.0}, Vec2{4.5, 2.3}}) {
+    const Vec2 target{6.0, -0.6};
+    const Vec2 start = ball - (target - ball).unit() * 0.6 + Vec2{0.0, 0.3};
+    const KickResult k = kick_from(start, (target - ball).angle(), target, 4.0, ball);
+    EXPECT_GT(k.kicked_after, 0.0) << ball.x << ", " << ball.y << ": kicked";
+    EXPECT_LT(k.kicked_after, 1.5) << ball.x << ", " << ball.y;
+    EXPECT_LT(k.off_line, 2 * kDeg) << ball.x << ", " << ball.y;
+    EXPECT_FALSE(k.touched_early);
+    std::printf("ball at (%.2f, %.2f): kicked after %.2f s, %.1f degrees off its line\n", ball.x, ball.y,
+                k.kicked_after, k.off_line / kDeg);
+  }
 }
 
 TEST(SkillsSim, ABallHeldAtTheFrontIsTurnedWithAndKicked) {

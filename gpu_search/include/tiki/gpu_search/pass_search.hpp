@@ -56,7 +56,9 @@ struct Grid {
 //         - goal_distance * w_goal_distance - refraction * w_refraction (higher is better).
 struct Weights {
   double time = 1.0;           // per s of teammate interception time
-  double shot_angle = 1.0;     // per (open angle / pi)
+  // per (open angle / pi): 8, 0.1 rad more of their goal open weighs as much as 0.25 s of ball
+  // travel; at 1 the open angle hardly counted, and the receivers tiki chose seldom had a shot
+  double shot_angle = 8.0;
   // per (distance to their goal centre / field diagonal): 6, a metre nearer their goal weighs as
   // much as 0.4 s of ball travel; at 2 (0.13 s) short safe passes, backwards as often as not,
   // outscored those that gain ground in matches

@@ -53,6 +53,8 @@ struct ZoneGrid {
   std::vector<float> scores;     // nx * ny, x fastest
   // The score of the grid point nearest p; nullopt outside the area.
   std::optional<double> score_at(model::Vec2 p) const;
+  // The best grid point at least `clear` from q, and its score; nullopt when there is none.
+  std::optional<std::pair<model::Vec2, double>> best_clear_of(model::Vec2 q, double clear) const;
 };
 
 struct RunGrid {
