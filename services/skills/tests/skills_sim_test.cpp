@@ -235,8 +235,8 @@ TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
 }
 
 TEST(SkillsSim, ABallByTheirDefenseAreaIsShotAtTheGoal) {
-  // The ball 0.38 m before their defense area (the robot may not come nearer it than
-  // defense_margin): the kick still reaches it and leaves on its line at the goal.
+  // Balls lying just before and beside their defense area (the robot may not come nearer it than
+  // defense_margin): the kick still reaches each and it leaves on its line at the goal.
   for (const Vec2 ball : {Vec2{3.82, 0.34}, Vec2{3.85, -1.0}, Vec2{4.5, 2.3}}) {
     const Vec2 target{6.0, -0.6};
     const Vec2 start = ball - (target - ball).unit() * 0.6 + Vec2{0.0, 0.3};
