@@ -5,4 +5,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/deploy/build.sh"
 cd "$root/build"
+# Without arguments, all but the long tests (label "long": a whole match, about half an hour);
+# arguments go to ctest instead (`-L long`: only those, `-R NAME`: some).
+[ $# -gt 0 ] || set -- -LE long
 ctest --output-on-failure -j "${TIKI_TEST_JOBS:-2}" "$@"

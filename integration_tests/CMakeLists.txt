@@ -8,7 +8,8 @@ add_dependencies(skeleton_test tiki-launch tiki-sim tiki-gc tiki-record tiki-vie
 
 # A whole match to its end (two one-minute halves): POST_GAME, a table that adds up, and the same
 # table from the match's log.
-tiki_test(match_rig_test NETNS TIMEOUT 900 SOURCES match_rig_test.cpp LIBS tiki::common)
+tiki_test(match_rig_test NETNS TIMEOUT 900 SOURCES match_rig_test.cpp LIBS tiki::common
+          ARGS --gtest_filter=MatchRig.TwoOneMinute*)
 target_compile_definitions(match_rig_test PRIVATE
   TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   TIKI_MATCH_STACK="${TIKI_DEPLOY_DIR}/stacks/match.yaml")
@@ -17,6 +18,11 @@ add_dependencies(match_rig_test tiki-launch tiki-sim tiki-gc tiki-record tiki-st
 # Eighteen processes with 22 robots fill both cores: alone, so that it neither slows the timed tests
 # nor is slowed by them.
 set_tests_properties(match_rig_test PROPERTIES RUN_SERIAL TRUE)
+# Two halves of 5 minutes (about half an hour): goals, and tiki scores more. Long, so not part of the
+# default run (deploy/test.sh leaves out the label "long"; `deploy/test.sh -L long` runs it).
+add_test(NAME whole_match_test COMMAND ${TIKI_NETNS_RUN} $<TARGET_FILE:match_rig_test>
+         --gtest_filter=MatchRig.AWholeMatch*)
+set_tests_properties(whole_match_test PROPERTIES RUN_SERIAL TRUE TIMEOUT 4800 LABELS long)
 
 # A stronger decider takes the robots over and gives them back (exclusive ownership); a standby
 # takes over from a killed primary within 100 ms, twenty times: alone, as the timing is the test.

@@ -1,14 +1,17 @@
 // The whole rig plays a match to its end, in a private network namespace: the match stack (tiki-sim,
-// tiki-gc, two teams: tiki-decision against tiki-decision-baseline) with two one-minute halves. What
-// a user checks: the game controller reaches POST_GAME on its own (no set piece stalls it) and the
-// stack stops with the match, both teams kicked the ball, no process died, every robot command blue
-// sent was computed from a camera frame captured at most 0.1 s before, and the summary's possession
-// rates add up to the share of time the ball was in play (every instant of play goes to the team
-// that reaches the ball first); and the match's log gives the same table (tiki-stats).
+// tiki-gc, two teams: tiki-decision against tiki-decision-baseline). What a user checks of every
+// match: the game controller reaches POST_GAME on its own (no set piece stalls it) and the stack
+// stops with the match, both teams kicked the ball, no process died, and every robot command blue
+// sent was computed from a camera frame captured at most 0.1 s before. Of two one-minute halves
+// (part of the tests): the summary's possession rates add up to the share of time the ball was in
+// play (every instant of play goes to the team that reaches the ball first) and the match's log
+// gives the same table (tiki-stats). Of a whole match, two halves of 5 minutes (`ctest -L long`,
+// about half an hour): goals happen and tiki scores more than the baseline.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -21,11 +24,14 @@
 
 using namespace tiki;
 
-TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
-  test::TempDir dir;
-  // The match stack as run-match.sh runs it, the game controller's halves shortened.
-  test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", TIKI_MATCH_STACK, "--duration", "0", "--log_dir",
-                     dir.path, "--extra_args", "gc:--half_s=60 --half_time_s=10 --stop_s=1.5"},
+namespace {
+
+// Plays the match stack to its end with halves of half_s seconds of game time, logs in dir, checking
+// what every match must show; the game controller's summary.
+nlohmann::json play_match(const std::string& dir, int half_s) {
+  // The match stack as run-match.sh runs it, the game controller's halves and break shortened.
+  test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", TIKI_MATCH_STACK, "--duration", "0", "--log_dir", dir,
+                     "--extra_args", "gc:--half_s=" + std::to_string(half_s) + " --half_time_s=10 --stop_s=1.5"},
                     true);
 
   // Blue's view of the referee (its tiki-referee on domain 1).
@@ -54,37 +60,60 @@ TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
       if (age > 0.1) ++stale;  // older than the radio would send (its command timeout)
     }
   });
-  ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_FIRST_HALF; }, 60))
-      << launch.output();
-  ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_SECOND_HALF; }, 400))
-      << "stage " << stage << " after " << commands << " commands";
-  ASSERT_TRUE(loop.run_until([&] { return stage == tiki_msg_STAGE_POST_GAME; }, 400))
-      << "stage " << stage << " after " << commands << " commands";
-  RecordProperty("commands", static_cast<int>(commands));
-  RecordProperty("robot_commands", static_cast<int>(sent));
-  RecordProperty("oldest_robot_command_ms", static_cast<int>(oldest * 1000));
+  // A half of game time takes about twice as long with its stoppages (placements, free kicks).
+  const double half_limit_s = 6.0 * half_s + 40;
+  if (!loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_FIRST_HALF; }, 60)) {
+    ADD_FAILURE() << "no first half: " << launch.output();
+    return {};
+  }
+  if (!loop.run_until([&] { return stage == tiki_msg_STAGE_NORMAL_SECOND_HALF; }, half_limit_s)) {
+    ADD_FAILURE() << "stage " << stage << " after " << commands << " commands";
+    return {};
+  }
+  if (!loop.run_until([&] { return stage == tiki_msg_STAGE_POST_GAME; }, half_limit_s)) {
+    ADD_FAILURE() << "stage " << stage << " after " << commands << " commands";
+    return {};
+  }
+  ::testing::Test::RecordProperty("commands", static_cast<int>(commands));
+  ::testing::Test::RecordProperty("robot_commands", static_cast<int>(sent));
+  ::testing::Test::RecordProperty("oldest_robot_command_ms", static_cast<int>(oldest * 1000));
   EXPECT_GT(sent, 10000u);
   EXPECT_EQ(stale, 0u) << "of " << sent << " robot commands; the oldest " << oldest << " s after its frame";
 
   // The match over, the game controller ends and the stack stops with it.
   const auto exit_status = launch.wait_exit(30);
-  ASSERT_TRUE(exit_status.has_value()) << launch.output();
+  if (!exit_status) {
+    ADD_FAILURE() << "the stack did not stop: " << launch.output();
+    return {};
+  }
   EXPECT_TRUE(WIFEXITED(*exit_status) && WEXITSTATUS(*exit_status) == 0) << launch.output();
   // No process died on the way: the launcher restarted none.
   EXPECT_NE(launch.output().find(" processes, 0 restarts"), std::string::npos) << launch.output();
-  std::ifstream summary_file(dir.path + "/summary.json");
-  ASSERT_TRUE(summary_file) << "no summary in " << dir.path;
+  std::ifstream summary_file(dir + "/summary.json");
+  if (!summary_file) {
+    ADD_FAILURE() << "no summary in " << dir;
+    return {};
+  }
   const auto j = nlohmann::json::parse(summary_file);
   EXPECT_EQ(j["stage"], "POST_GAME");
   EXPECT_GT(j["teams"]["blue"]["kicks"].get<int>(), 0);
   EXPECT_GT(j["teams"]["yellow"]["kicks"].get<int>(), 0);
+  EXPECT_GT(j["match_s"].get<double>(), 2.0 * half_s);  // two halves of game time, and the stoppages
+  ::testing::Test::RecordProperty("goals", j["goals"].get<int>());
+  return j;
+}
+
+}  // namespace
+
+TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
+  test::TempDir dir;
+  const auto j = play_match(dir.path, 60);
+  ASSERT_FALSE(j.is_null());
   const double match_s = j["match_s"].get<double>(), in_play_s = j["in_play_s"].get<double>();
-  EXPECT_GT(match_s, 120.0);  // two halves of game time, and the stoppages in them
   EXPECT_GT(in_play_s, 10.0);
   const double rates = j["possession"]["blue"].get<double>() + j["possession"]["yellow"].get<double>();
   EXPECT_NEAR(rates, in_play_s / match_s, 0.01) << j.dump(2);
   RecordProperty("in_play_share_pct", static_cast<int>(100 * in_play_s / match_s));
-  RecordProperty("goals", j["goals"].get<int>());
 
   // The match's log (tiki-record's, of the multicast) gives the same table: tiki-stats rebuilds the
   // world from the vision packets and the game's course from the referee packets, and counts with
@@ -114,4 +143,16 @@ TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
       EXPECT_GE(got, 0.4 * n - 2.0) << team << " " << count;
     }
   }
+}
+
+// tiki against the baseline over a whole match (matches so far: 3:2, 6:1, 4:2; the baseline shoots
+// at every chance, tiki keeps the ball).
+TEST(MatchRig, AWholeMatchHasGoalsAndTikiScoresMore) {
+  test::TempDir dir;
+  const auto j = play_match(dir.path, 300);
+  ASSERT_FALSE(j.is_null());
+  const int tiki = j["score"]["blue"].get<int>(), baseline = j["score"]["yellow"].get<int>();
+  std::printf("tiki %d : %d baseline, %s\n", tiki, baseline, j["teams"]["blue"]["goals_by"].dump().c_str());
+  EXPECT_GT(tiki + baseline, 0) << j.dump(2);
+  EXPECT_GT(tiki, baseline) << j.dump(2);
 }
