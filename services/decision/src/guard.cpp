@@ -78,11 +78,15 @@ void guard(const Frame& f, Intents& intents, int special) {
       in = f.intent(*r, tiki_msg_INTENT_GO_TO);
       in.target = msg(out_of_circle(pos, b, kBallClear + kKeeperWatch));
     }
+    const bool in_lane = lane && !free && model::distance_to_segment(pos, b, f.game.target) < kLaneClear;
+    // Whatever it was told (the keeper its goal, an idle robot to stand), a robot in the lane leaves it.
+    if (in_lane && in.kind != tiki_msg_INTENT_GO_TO) {
+      in = f.intent(*r, tiki_msg_INTENT_GO_TO);
+      in.target = msg(pos);
+    }
     if (in.kind == tiki_msg_INTENT_GO_TO) {
       Vec2 t = vec(in.target);
-      if (lane && !free && model::distance_to_segment(pos, b, f.game.target) < kLaneClear) {
-        t = out_of_stadium(pos, b, f.game.target, kLaneClear);  // inside the lane: out sideways first
-      }
+      if (in_lane) t = out_of_stadium_on_floor(pos, b, f.game.target, kLaneClear, field);  // out sideways first
       for (int round = 0; round < kRounds; ++round) {
         if (!keeper) t = field.out_of_defense_area(our_area, t);
         t = field.out_of_defense_area(their_area, t);
@@ -90,7 +94,7 @@ void guard(const Frame& f, Intents& intents, int special) {
           t.x = std::min(t.x, -(kRobotRadius + kMargin));
           t = out_of_circle(t, {0, 0}, kCentreCircleRadius + kRobotRadius + kMargin);
         }
-        if (lane && !free) t = out_of_stadium(t, b, f.game.target, kLaneClear);
+        if (lane && !free) t = out_of_stadium_on_floor(t, b, f.game.target, kLaneClear, field);
         if (keep_ball && !free) t = out_of_circle(t, b, kBallClear);
         t = on_floor(t, field);
       }

@@ -289,6 +289,30 @@ TEST_P(SetPlays, TheirPlacementKeepsClearOfTheBallToTargetLine) {
   keeps_off(v, sc.ball());
 }
 
+TEST_P(SetPlays, TheirPlacementAlongOurGoalLineSendsEveryoneIntoTheField) {
+  // The ball went out behind our goal; they carry it along the goal line to the corner. The side of
+  // the lane away from it lies off the floor: every robot of ours, the keeper too, leaves the lane
+  // into the field (as the game controller sees it: robots on the goal line, 4 fouls in 2 s).
+  Scene sc({-6.15, 1.5});
+  auto d = make();
+  sc.command(tiki_msg_CMD_THEIR_BALL_PLACEMENT);
+  sc.ref.has_designated_position = true;
+  sc.ref.designated_position = {-5.8, -4.3};
+  const Vec2 t{-5.8, -4.3};
+  const Vec2 on_line[] = {{-5.9, 0.5}, {-6.1, 2.0}, {-6.1, -2.2}, {-6.1, -3.0}};
+  for (auto& r : view_mut(sc.world->ours)) {
+    if (r.id < static_cast<int>(std::size(on_line))) r.pos = {on_line[r.id].x, on_line[r.id].y};
+  }
+  const auto v = sc.decide(d);
+  ASSERT_EQ(v.size(), 6u);
+  const auto floor = kField.playing_area().grown(kField.boundary);
+  for (const auto& i : v) {
+    ASSERT_EQ(i.kind, tiki_msg_INTENT_GO_TO) << int(i.robot_id);
+    EXPECT_GE(model::distance_to_segment(target(i), sc.ball(), t) - kRobotRadius, 0.5) << int(i.robot_id);
+    EXPECT_TRUE(floor.grown(-kRobotRadius).contains(target(i))) << int(i.robot_id);
+  }
+}
+
 TEST_P(SetPlays, AYellowCardSendsARobotOffByTheHalfwayLine) {
   for (auto cmd : {tiki_msg_CMD_STOP, tiki_msg_CMD_FORCE_START, tiki_msg_CMD_THEIR_DIRECT_FREE}) {
     Scene sc;
