@@ -29,7 +29,7 @@ namespace {
 // Plays the match stack to its end with halves of half_s seconds of game time, logs in dir, checking
 // what every match must show; the game controller's summary.
 nlohmann::json play_match(const std::string& dir, int half_s) {
-  // The match stack as run-match.sh runs it, the game controller's halves and break shortened.
+  // The match stack as run-match.sh runs it, with halves of half_s and a 10-s break.
   test::Proc launch({std::string(TIKI_BIN_DIR) + "/tiki-launch", TIKI_MATCH_STACK, "--duration", "0", "--log_dir", dir,
                      "--extra_args", "gc:--half_s=" + std::to_string(half_s) + " --half_time_s=10 --stop_s=1.5"},
                     true);
@@ -145,8 +145,8 @@ TEST(MatchRig, TwoOneMinuteHalvesEndInPostGameWithATableThatAddsUp) {
   }
 }
 
-// tiki against the baseline over a whole match (matches so far: 3:2, 6:1, 4:2; the baseline shoots
-// at every chance, tiki keeps the ball).
+// tiki against the baseline over a whole match (matches so far: 3:2, 6:1, 4:2, 3:0, 4:0, 6:1; the
+// baseline shoots at every chance, tiki keeps the ball).
 TEST(MatchRig, AWholeMatchHasGoalsAndTikiScoresMore) {
   test::TempDir dir;
   const auto j = play_match(dir.path, 300);
