@@ -33,8 +33,17 @@ inline model::Vec2 out_of_circle(model::Vec2 p, model::Vec2 c, double r) {
   return c + (d.norm() > 1e-6 ? d.unit() : model::Vec2{-1, 0}) * r;
 }
 
-// Out of the points within r of segment a-b, sideways (away from the segment).
-inline model::Vec2 out_of_stadium(model::Vec2 p, model::Vec2 a, model::Vec2 b, double r) {
+// On the floor inside the field lines' surroundings, where a robot fits.
+inline model::Vec2 on_floor(model::Vec2 p, const model::Field& f) {
+  const auto a = f.playing_area().grown(std::max(0.0, f.boundary - kRobotRadius - 0.05));
+  return {std::clamp(p.x, a.min.x, a.max.x), std::clamp(p.y, a.min.y, a.max.y)};
+}
+
+// Out of the points within r of segment a-b, sideways (away from the segment). By a goal or touch
+// line that side can lie off the floor, where on_floor would put the point back inside (a lane
+// along our goal line held our defenders on it): then the nearest of the other side and the two
+// ends that lies on the floor.
+inline model::Vec2 out_of_stadium(model::Vec2 p, model::Vec2 a, model::Vec2 b, double r, const model::Field& f) {
   const model::Vec2 ab = b - a;
   const double len2 = ab.norm2();
   const double s = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
@@ -47,33 +56,16 @@ inline model::Vec2 out_of_stadium(model::Vec2 p, model::Vec2 a, model::Vec2 b, d
     if (away.dot(-q) < 0) away = -away;
     if (len2 <= 1e-12) away = {-1, 0};
   }
-  return q + away * r;
-}
-
-// On the floor inside the field lines' surroundings, where a robot fits.
-inline model::Vec2 on_floor(model::Vec2 p, const model::Field& f) {
-  const auto a = f.playing_area().grown(std::max(0.0, f.boundary - kRobotRadius - 0.05));
-  return {std::clamp(p.x, a.min.x, a.max.x), std::clamp(p.y, a.min.y, a.max.y)};
-}
-
-// Out of the stadium and onto the floor: by a goal or touch line the side away from the segment
-// can lie off the floor, where on_floor would put the point back inside (a lane along our goal
-// line held our defenders on it). Then the nearest of the other side and the two ends on the floor.
-inline model::Vec2 out_of_stadium_on_floor(model::Vec2 p, model::Vec2 a, model::Vec2 b, double r,
-                                           const model::Field& f) {
-  const model::Vec2 out = out_of_stadium(p, a, b, r);
-  if (model::distance(on_floor(out, f), out) < 1e-9) return out;
-  const model::Vec2 ab = b - a;
-  const double len2 = ab.norm2();
+  const model::Vec2 out = q + away * r;
+  auto on_the_floor = [&](model::Vec2 c) { return model::distance(on_floor(c, f), c) < 1e-9; };
+  if (on_the_floor(out)) return out;
   const model::Vec2 u = len2 > 1e-12 ? ab.unit() : model::Vec2{1, 0};
   const model::Vec2 n{-u.y, u.x};
-  const double s = len2 > 1e-12 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  const model::Vec2 q = a + ab * s;
   const double e = r + 1e-3;
   model::Vec2 best = out;
   double best_d = std::numeric_limits<double>::infinity();
   for (const model::Vec2 c : {q + n * e, q - n * e, a - u * e, b + u * e}) {
-    if (model::distance(on_floor(c, f), c) > 1e-9 || model::distance(p, c) >= best_d) continue;
+    if (!on_the_floor(c) || model::distance(p, c) >= best_d) continue;
     best = c;
     best_d = model::distance(p, c);
   }

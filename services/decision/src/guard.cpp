@@ -86,7 +86,7 @@ void guard(const Frame& f, Intents& intents, int special) {
     }
     if (in.kind == tiki_msg_INTENT_GO_TO) {
       Vec2 t = vec(in.target);
-      if (in_lane) t = out_of_stadium_on_floor(pos, b, f.game.target, kLaneClear, field);  // out sideways first
+      if (in_lane) t = out_of_stadium(pos, b, f.game.target, kLaneClear, field);  // out sideways first
       for (int round = 0; round < kRounds; ++round) {
         if (!keeper) t = field.out_of_defense_area(our_area, t);
         t = field.out_of_defense_area(their_area, t);
@@ -94,7 +94,7 @@ void guard(const Frame& f, Intents& intents, int special) {
           t.x = std::min(t.x, -(kRobotRadius + kMargin));
           t = out_of_circle(t, {0, 0}, kCentreCircleRadius + kRobotRadius + kMargin);
         }
-        if (lane && !free) t = out_of_stadium_on_floor(t, b, f.game.target, kLaneClear, field);
+        if (lane && !free) t = out_of_stadium(t, b, f.game.target, kLaneClear, field);
         if (keep_ball && !free) t = out_of_circle(t, b, kBallClear);
         t = on_floor(t, field);
       }
