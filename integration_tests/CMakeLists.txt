@@ -101,3 +101,5 @@ set_tests_properties(venue_test PROPERTIES RUN_SERIAL TRUE)
 tiki_test(dds_security_test NETNS TIMEOUT 120 SOURCES dds_security_test.cpp LIBS tiki::common tiki::proto)
 target_compile_definitions(dds_security_test PRIVATE TIKI_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 add_dependencies(dds_security_test tiki-radio)
+# tiki-radio's robot specs taken by tiki-sim's protocol (no sockets).
+tiki_test(robot_specs_test SOURCES robot_specs_test.cpp LIBS tiki::radio tiki::sim)

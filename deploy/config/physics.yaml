@@ -24,6 +24,10 @@ ours:
   dribbler_reach: 0  # m: extra reach when receiving with the dribbler
   chip_elevation: 0.7853981633974483  # rad: elevation of a chip kick above the ground
   max_angular_accel: 30  # rad/s^2: turning acceleration
+  center_to_dribbler: 0.0645  # m: centre to the dribbler bar, where the ball touches it and the kicker fires (may lie inside the hull's front)
+  dribbler_width: 0.07  # m: width of the dribbler bar, where the ball is held and kicked
+  kick_flat_max: 6.5  # m/s: the flat kicker's top ball speed (from a standing robot)
+  kick_chip_max: 6.5  # m/s: the chip kicker's top ball speed (from a standing robot)
 theirs:
   radius: 0.09  # m: robot radius
   height: 0.15  # m: robot height (a chip above it passes)
@@ -34,3 +38,11 @@ theirs:
   dribbler_reach: 0  # m: extra reach when receiving with the dribbler
   chip_elevation: 0.7853981633974483  # rad: elevation of a chip kick above the ground
   max_angular_accel: 30  # rad/s^2: turning acceleration
+  center_to_dribbler: 0.0645  # m: centre to the dribbler bar, where the ball touches it and the kicker fires (may lie inside the hull's front)
+  dribbler_width: 0.07  # m: width of the dribbler bar, where the ball is held and kicked
+  kick_flat_max: 6.5  # m/s: the flat kicker's top ball speed (from a standing robot)
+  kick_chip_max: 6.5  # m/s: the chip kicker's top ball speed (from a standing robot)
+# A robot of ours built differently (a real robot whose dribbler sits elsewhere) gets a section
+# ours_<id> (id 0..15) holding only what differs from ours, for example:
+# ours_3:
+#   center_to_dribbler: 0.07

@@ -6,6 +6,8 @@ our_color: blue  # -: blue or yellow: which of the simulator's robot ports we co
 sim_address: 127.0.0.1  # IPv4: the simulator's address
 sim_blue_port: 10301  # UDP port: simulator's blue robot control
 sim_yellow_port: 10302  # UDP port: simulator's yellow robot control
+sim_control_port: 10300  # UDP port: simulator control: our robots' specs (physics file) go there (sim backend)
+robot_specs_period_s: 5  # s: sim backend: our robots' specs are sent at start and this often, so a simulator started later gets them (0: never)
 grsim_address: 127.0.0.1  # IPv4: grSim's address
 grsim_port: 20011  # UDP port: grSim's legacy command port
 bind_address: 127.0.0.1  # IPv4: local address the packets leave from (any free port)

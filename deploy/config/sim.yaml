@@ -6,7 +6,7 @@ robots_per_team: 6  # -: robots of each team at the start (0..16), ids 0..N-1
 blue_on_positive_half: false  # -: blue starts on (and defends) the +x half; false: the -x half
 step_hz: 200  # Hz: physics steps per simulated second
 simulation_speed: 1  # -: simulated seconds per real second at the start (0 pauses; the control port can change it)
-# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball, and the 'ours' robot class for every robot of both teams
+# physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes): the ball, and the 'ours' robot class for every robot of both teams (its spec: body, limits, dribbler bar, kicker) until a team sends its own
 robot_mass_kg: 2.5  # kg: robot mass
 robot_inertia_kgm2: 0.012  # kg m^2: robot moment of inertia about its vertical axis
 robot_drive_force_n: 7.5  # N: most the wheels push the body with while speeding up (acceleration = force / mass)
@@ -14,10 +14,9 @@ robot_brake_force_n: 12.5  # N: most the wheels push with while slowing down
 robot_drive_torque_nm: 0.36  # N m: most the wheels turn the body with (angular acceleration = torque / inertia)
 robot_angular_speed_max_radps: 10  # rad/s: robot angular speed limit
 robot_restitution: 0.3  # -: share of its closing speed a robot gives back hitting a robot or a wall
-kick_speed_max_mps: 0  # m/s: kick speeds are clamped here; 0: the physics file's ball max_speed (the rules' limit)
 kick_spin: 0  # -: spin a kick gives the ball, as a share of the rolling spin at its speed (0: none, negative: back spin)
-robot_front_half_angle_rad: 0.33  # rad: half the angle of the robot's flat front (dribbler, kicker) seen from its centre; the front stands at radius * cos(angle) from the centre
-robot_front_contact_margin_m: 0.01  # m: gap up to which the ball counts as touching the front (the kicker and dribbler reach it)
+robot_front_half_angle_rad: 0.4877  # rad: half the angle of the robot's flat hull front seen from its centre; the front stands at radius * cos(angle) from the centre; a dribbler bar nearer the centre (the robot spec's center_to_dribbler) sits in a mouth as wide as the bar
+robot_front_contact_margin_m: 0.003  # m: gap up to which the ball counts as touching the dribbler bar (the kicker and dribbler reach it)
 robot_front_restitution: 0.35  # -: share of its closing speed the ball keeps bouncing off the front (damped)
 dribbler_catch_speed_mps: 1.5  # m/s: a ball touching the front faster than this relative to it bounces instead of being held
 dribbler_max_acc_mps2: 6  # m/s^2: a held ball slips away from the dribbler when the robot pulls it harder than this

@@ -4,5 +4,5 @@
 # tiki::radio; main.cpp declares the parameters and wires it to DDS and the send timer.
 tiki_service(radio SOURCES src/backend.cpp src/command_table.cpp src/sim_backend.cpp
              src/serial_backend.cpp src/grsim_backend.cpp src/serial_port.cpp
-             src/link.cpp src/udp_link.cpp src/serial_link.cpp src/radio.cpp
+             src/link.cpp src/udp_link.cpp src/serial_link.cpp src/radio.cpp src/robot_specs.cpp
              LIBS tiki::common tiki::proto tiki::firmware_protocol PRIVATE_LIBS tiki::protobuf_log)

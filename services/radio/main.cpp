@@ -10,7 +10,12 @@
 #include "tiki/common/physics.hpp"
 #include "tiki/common/protobuf_log.hpp"
 #include "tiki/common/service.hpp"
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "tiki/common/udp.hpp"
 #include "tiki/radio/radio.hpp"
+#include "tiki/radio/robot_specs.hpp"
 
 int main(int argc, char** argv) {
   using namespace tiki;
@@ -25,6 +30,11 @@ int main(int argc, char** argv) {
   cfg.bind("sim_address", l.sim_address, "IPv4", "the simulator's address");
   cfg.bind("sim_blue_port", l.sim_blue_port, "UDP port", "simulator's blue robot control");
   cfg.bind("sim_yellow_port", l.sim_yellow_port, "UDP port", "simulator's yellow robot control");
+  cfg.bind("sim_control_port", l.sim_control_port, "UDP port",
+           "simulator control: our robots' specs (physics file) go there (sim backend)");
+  cfg.bind("robot_specs_period_s", l.robot_specs_period_s, "s",
+           "sim backend: our robots' specs are sent at start and this often, so a simulator started "
+           "later gets them (0: never)");
   cfg.bind("grsim_address", l.grsim_address, "IPv4", "grSim's address");
   cfg.bind("grsim_port", l.grsim_port, "UDP port", "grSim's legacy command port");
   cfg.bind("bind_address", l.bind_address, "IPv4", "local address the packets leave from (any free port)");
@@ -93,6 +103,30 @@ int main(int argc, char** argv) {
                              });
     }
     svc.loop().every(radio.period_s(), [&] { radio.tick(); });
+
+    // Our robots' specs to the simulator, so the simulated robots are the ones we plan for.
+    UdpSocket control;
+    const auto specs = radio::robot_specs_command(phys, radio::our_team(s.link));
+    std::string said;  // the simulator's last answer, logged when it changes
+    if (radio::link_kind(s.link) == radio::LinkKind::Sim && s.link.robot_specs_period_s > 0) {
+      control = UdpSocket::bound(s.link.bind_address, 0);
+      const Endpoint to{s.link.sim_address, radio::checked_port(s.link.sim_control_port, "sim_control_port")};
+      control.send_to(specs, to);
+      svc.loop().every(s.link.robot_specs_period_s, [&, to] { control.send_to(specs, to); });
+      svc.loop().on_datagram(control.fd(), [&](std::span<const std::uint8_t> bytes, const sockaddr_in&) {
+        const auto errors = radio::robot_specs_reply(bytes);
+        const std::string now = !errors ? "no SimulatorResponse"
+                                : errors->empty() ? ""
+                                                  : fmt::format("{}", fmt::join(*errors, "; "));
+        if (now == said) return;
+        said = now;
+        if (now.empty()) {
+          spdlog::info("the simulator took our robots' specs");
+        } else {
+          spdlog::warn("the simulator answered our robots' specs: {}", now);
+        }
+      });
+    }
 
     spdlog::info("{}", radio.summary());
     svc.run();

@@ -1,5 +1,5 @@
 # tiki-sim: the field simulator (SSL simulation protocol in, SSL-Vision packets out).
-tiki_service(sim SOURCES src/world.cpp src/ball_physics.cpp src/robot_physics.cpp src/collisions.cpp src/vision.cpp src/protocol.cpp src/truth.cpp src/simulation.cpp
+tiki_service(sim SOURCES src/world.cpp src/ball_physics.cpp src/robot_physics.cpp src/collisions.cpp src/body.cpp src/vision.cpp src/protocol.cpp src/truth.cpp src/simulation.cpp
              LIBS tiki::model tiki::proto tiki::common PRIVATE_LIBS tiki::protobuf_log)
 
 # The step cost with 22 robots against the step period: a program, not a test (README: benchmarks).

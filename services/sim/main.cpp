@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   cfg.bind("step_hz", w.step_hz, "Hz", "physics steps per simulated second");
   cfg.bind("simulation_speed", s.simulation_speed, "-",
            "simulated seconds per real second at the start (0 pauses; the control port can change it)");
-  auto& physics = add_physics_param(cfg, "the ball, and the 'ours' robot class for every robot of both teams");
+  auto& physics = add_physics_param(cfg, "the ball, and the 'ours' robot class for every robot of both teams "
+                                         "(its spec: body, limits, dribbler bar, kicker) until a team sends its own");
 
   // The simulator's own physics, beyond the shared file's sizes and limits: the robots' bodies
   // and motors, the ball's material, the contacts. The shared file's ball decelerations are what
@@ -49,16 +50,15 @@ int main(int argc, char** argv) {
            "robot angular speed limit");
   cfg.bind("robot_restitution", rs.restitution, "-",
            "share of its closing speed a robot gives back hitting a robot or a wall");
-  cfg.bind("kick_speed_max_mps", rs.kick_speed_max, "m/s",
-           "kick speeds are clamped here; 0: the physics file's ball max_speed (the rules' limit)");
   cfg.bind("kick_spin", rs.kick_spin, "-",
            "spin a kick gives the ball, as a share of the rolling spin at its speed (0: none, "
            "negative: back spin)");
   cfg.bind("robot_front_half_angle_rad", rs.front_half_angle, "rad",
-           "half the angle of the robot's flat front (dribbler, kicker) seen from its centre; the "
-           "front stands at radius * cos(angle) from the centre");
+           "half the angle of the robot's flat hull front seen from its centre; the front stands at "
+           "radius * cos(angle) from the centre; a dribbler bar nearer the centre (the robot spec's "
+           "center_to_dribbler) sits in a mouth as wide as the bar");
   cfg.bind("robot_front_contact_margin_m", rs.contact_margin, "m",
-           "gap up to which the ball counts as touching the front (the kicker and dribbler reach it)");
+           "gap up to which the ball counts as touching the dribbler bar (the kicker and dribbler reach it)");
   cfg.bind("robot_front_restitution", rs.front_restitution, "-",
            "share of its closing speed the ball keeps bouncing off the front (damped)");
   cfg.bind("dribbler_catch_speed_mps", rs.dribbler_catch_speed, "m/s",

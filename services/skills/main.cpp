@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   return tiki::run_service(cfg, argc, argv, [&](tiki::Service& svc) {
     const tiki::Physics phys = tiki::load_physics(physics());
     s.robot = phys.ours;
+    for (const auto& [id, spec] : phys.ours_by_id) s.robots[id] = spec;
     s.ball = phys.ball;
     tiki::skills::FrameCommands frame(s);
     auto& p = svc.participant();

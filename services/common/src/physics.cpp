@@ -1,6 +1,8 @@
 #include "tiki/common/physics.hpp"
 
 #include <cmath>
+#include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -48,7 +50,12 @@ Fields robot_fields(model::RobotParams& r) {
           {"reaction_time", &r.reaction_time, "s", "delay before a robot reacts"},
           {"dribbler_reach", &r.dribbler_reach, "m", "extra reach when receiving with the dribbler"},
           {"chip_elevation", &r.chip_elevation, "rad", "elevation of a chip kick above the ground"},
-          {"max_angular_accel", &r.max_angular_accel, "rad/s^2", "turning acceleration"}};
+          {"max_angular_accel", &r.max_angular_accel, "rad/s^2", "turning acceleration"},
+          {"center_to_dribbler", &r.center_to_dribbler, "m",
+           "centre to the dribbler bar, where the ball touches it and the kicker fires (may lie inside the hull's front)"},
+          {"dribbler_width", &r.dribbler_width, "m", "width of the dribbler bar, where the ball is held and kicked"},
+          {"kick_flat_max", &r.kick_flat_max, "m/s", "the flat kicker's top ball speed (from a standing robot)"},
+          {"kick_chip_max", &r.kick_chip_max, "m/s", "the chip kicker's top ball speed (from a standing robot)"}};
 }
 
 void read_section(const YAML::Node& node, const std::string& section, Fields fields,
@@ -84,6 +91,46 @@ Config::Param<std::string>& add_physics_param(Config& cfg, const std::string& us
                  "the shared physics parameters (ball, robot classes)" + (use.empty() ? "" : ": " + use));
 }
 
+namespace {
+
+// "ours_<id>": the section of one of our robots that differs from the class.
+std::optional<int> robot_section_id(const std::string& s) {
+  constexpr std::string_view prefix = "ours_";
+  if (s.size() <= prefix.size() || s.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  int id = 0;
+  for (std::size_t i = prefix.size(); i < s.size(); ++i) {
+    if (s[i] < '0' || s[i] > '9' || id > model::kMaxRobotsPerTeam) return std::nullopt;
+    id = id * 10 + (s[i] - '0');
+  }
+  if (id >= model::kMaxRobotsPerTeam) return std::nullopt;
+  return id;
+}
+
+void check_robot(const model::RobotParams& r, const std::string& what, const std::string& path) {
+  for (double v : {r.radius, r.max_speed, r.max_accel, r.max_brake, r.max_angular_accel,
+                   r.center_to_dribbler, r.dribbler_width, r.kick_flat_max, r.kick_chip_max}) {
+    if (!(v > 0)) {
+      throw ConfigError(path + ": " + what + ": radius, speeds, accelerations, the dribbler and the kicker's limits must be > 0");
+    }
+  }
+  if (!(r.center_to_dribbler <= r.radius)) {
+    throw ConfigError(path + ": " + what + ".center_to_dribbler must lie within the body (<= radius)");
+  }
+  // The bar fits inside the round body at its distance from the centre.
+  const double room = 2 * std::sqrt(r.radius * r.radius - r.center_to_dribbler * r.center_to_dribbler);
+  if (!(r.dribbler_width <= room)) {
+    throw ConfigError(path + ": " + what + fmt::format(".dribbler_width must fit the body: at most {:.4f} m "
+                                                       "at center_to_dribbler {} m", room, r.center_to_dribbler));
+  }
+}
+
+}  // namespace
+
+const model::RobotParams& Physics::our_robot(int id) const {
+  const auto it = ours_by_id.find(id);
+  return it == ours_by_id.end() ? ours : it->second;
+}
+
 Physics load_physics(const std::string& path) {
   Physics p;
   YAML::Node root;
@@ -93,23 +140,34 @@ Physics load_physics(const std::string& path) {
     throw ConfigError(path + ": " + e.what());
   }
   if (root && !root.IsNull()) {
-    if (!root.IsMap()) throw ConfigError(path + ": expected sections ball, ours, theirs");
+    if (!root.IsMap()) throw ConfigError(path + ": expected sections ball, ours, theirs (and ours_<id>)");
     for (const auto& kv : root) {
       const auto s = kv.first.as<std::string>();
-      if (s != "ball" && s != "ours" && s != "theirs") {
-        throw ConfigError(path + ": unknown section '" + s + "' (ball, ours, theirs)");
+      if (s != "ball" && s != "ours" && s != "theirs" && !robot_section_id(s)) {
+        throw ConfigError(path + ": unknown section '" + s + "' (ball, ours, theirs, ours_<id> for id 0.." +
+                          std::to_string(model::kMaxRobotsPerTeam - 1) + ")");
       }
     }
     read_section(root["ball"], "ball", ball_fields(p.ball), path);
     read_section(root["ours"], "ours", robot_fields(p.ours), path);
     read_section(root["theirs"], "theirs", robot_fields(p.theirs), path);
+    // A robot of ours built differently: the class, with the section's values over it.
+    for (const auto& kv : root) {
+      const auto s = kv.first.as<std::string>();
+      const auto id = robot_section_id(s);
+      if (!id) continue;
+      model::RobotParams r = p.ours;
+      read_section(kv.second, s, robot_fields(r), path);
+      p.ours_by_id[*id] = r;
+    }
   }
   if (!(p.ball.k_switch > 0 && p.ball.k_switch <= 1)) throw ConfigError(path + ": ball.k_switch must be in (0, 1]");
-  for (double v : {p.ball.acc_slide, p.ball.acc_roll, p.ball.gravity, p.ours.max_speed, p.ours.max_accel,
-                   p.ours.max_brake, p.ours.max_angular_accel, p.theirs.max_speed, p.theirs.max_accel,
-                   p.theirs.max_brake, p.theirs.max_angular_accel}) {
-    if (!(v > 0)) throw ConfigError(path + ": decelerations, speeds and accelerations must be > 0");
+  for (double v : {p.ball.acc_slide, p.ball.acc_roll, p.ball.gravity}) {
+    if (!(v > 0)) throw ConfigError(path + ": the ball's decelerations and gravity must be > 0");
   }
+  check_robot(p.ours, "ours", path);
+  check_robot(p.theirs, "theirs", path);
+  for (const auto& [id, r] : p.ours_by_id) check_robot(r, "ours_" + std::to_string(id), path);
   return p;
 }
 
@@ -129,6 +187,11 @@ std::string physics_file_text() {
       out += fmt::format("  {}: {}  # {}: {}\n", f.name, *f.value, f.unit, f.meaning);
     }
   }
+  out +=
+      "# A robot of ours built differently (a real robot whose dribbler sits elsewhere) gets a section\n"
+      "# ours_<id> (id 0..15) holding only what differs from ours, for example:\n"
+      "# ours_3:\n"
+      "#   center_to_dribbler: 0.07\n";
   return out;
 }
 

@@ -45,6 +45,28 @@ TEST(Physics, OverridesAndStrictness) {
   EXPECT_THROW(load_physics("/nonexistent.yaml"), ConfigError);
 }
 
+// One robot spec per class, and a robot of ours built differently: its section holds only what
+// differs, the rest is the class's; a dribbler that does not fit the body is refused.
+TEST(Physics, ARobotOfOursMayDifferFromItsClass) {
+  auto f = test::write_temp_file("ours:\n  center_to_dribbler: 0.07\nours_3:\n  center_to_dribbler: 0.08\n"
+                                 "  kick_flat_max: 5\n");
+  const Physics p = load_physics(f);
+  std::remove(f.c_str());
+  EXPECT_DOUBLE_EQ(p.our_robot(3).center_to_dribbler, 0.08);
+  EXPECT_DOUBLE_EQ(p.our_robot(3).kick_flat_max, 5.0);
+  EXPECT_DOUBLE_EQ(p.our_robot(3).max_speed, p.ours.max_speed);
+  EXPECT_DOUBLE_EQ(p.our_robot(2).center_to_dribbler, 0.07);
+  EXPECT_DOUBLE_EQ(p.ours.ball_at_dribbler(p.ball.radius), 0.07 + p.ball.radius);
+  EXPECT_DOUBLE_EQ(p.theirs.center_to_dribbler, model::RobotParams{}.center_to_dribbler);
+  for (const char* bad : {"ours_16:\n  radius: 0.1\n", "ours_x:\n  radius: 0.1\n", "ours_3:\n  kick: 1\n",
+                          "ours:\n  center_to_dribbler: 0.1\n", "ours_2:\n  dribbler_width: 0.15\n",
+                          "theirs:\n  kick_chip_max: 0\n"}) {
+    f = test::write_temp_file(bad);
+    EXPECT_THROW(load_physics(f), ConfigError) << bad;
+    std::remove(f.c_str());
+  }
+}
+
 TEST(Physics, VisionBallModelsReplaceTheConfiguredOnes) {
   model::BallParams b;
   tiki_msg_BallModels m{};

@@ -19,6 +19,11 @@ Team our_team(const LinkSettings& s) {
   throw ConfigError("our_color must be blue or yellow, not '" + s.our_color + "'");
 }
 
+std::uint16_t checked_port(int port, const char* name) {
+  if (port < 1 || port > 65535) throw ConfigError(std::string(name) + ": port out of range");
+  return static_cast<std::uint16_t>(port);
+}
+
 std::unique_ptr<Link> open_link(const LinkSettings& s) {
   const LinkKind kind = link_kind(s);
   const Team team = our_team(s);
@@ -28,9 +33,8 @@ std::unique_ptr<Link> open_link(const LinkSettings& s) {
   const int port = kind == LinkKind::GrSim    ? s.grsim_port
                    : team == Team::Blue ? s.sim_blue_port
                                         : s.sim_yellow_port;
-  if (port < 1 || port > 65535) throw ConfigError("target port out of range");
   const Endpoint target{kind == LinkKind::GrSim ? s.grsim_address : s.sim_address,
-                        static_cast<std::uint16_t>(port)};
+                        checked_port(port, "target port")};
   return std::make_unique<UdpLink>(s.bind_address, target, kind != LinkKind::GrSim);
 }
 

@@ -2,13 +2,14 @@
 // and the closing speed along it is reversed, keeping the restitution's share, by an impulse
 // that conserves momentum between the two bodies (a wall does not move). Contacts closing slower
 // than bounce_min_speed do not bounce, so a body pressed on another rests on it. Robots are
-// round for each other and the walls; for the ball a robot has its flat front (dribbler,
-// kicker) too. No friction along the contact: impulses pass through the centres, so they
+// round for each other and the walls; for the ball a robot has its flat front and the mouth of
+// its dribbler bar too (body.hpp). No friction along the contact: impulses pass through the centres, so they
 // change no robot's turning and no ball's spin (the ball's spin then no longer matches its
 // velocity, and it slides until the carpet makes it roll again).
 #include <algorithm>
 #include <cmath>
 
+#include "body.hpp"
 #include "tiki/sim/world.hpp"
 
 namespace tiki::sim {
@@ -37,8 +38,8 @@ void bounce_off_wall(Vec2& v, Vec2 n, double e, double min_speed) {
 void World::keep_inside(Robot& r) const {
   const double e = config_.robot_sim.restitution;
   const double min_speed = config_.bounce_min_speed;
-  const double wx = wall_x(config_.field) - config_.robot.radius;
-  const double wy = wall_y(config_.field) - config_.robot.radius;
+  const double wx = wall_x(config_.field) - r.spec.radius;
+  const double wy = wall_y(config_.field) - r.spec.radius;
   if (std::abs(r.pos.x) > wx) {
     r.pos.x = std::copysign(wx, r.pos.x);
     bounce_off_wall(r.vel, {r.pos.x > 0 ? -1.0 : 1.0, 0.0}, e, min_speed);
@@ -49,7 +50,7 @@ void World::keep_inside(Robot& r) const {
   }
   for (const GoalWall& w : goal_walls_) {
     const Vec2 q = w.closest(r.pos);
-    const double reach = w.radius + config_.robot.radius;
+    const double reach = w.radius + r.spec.radius;
     if ((r.pos - q).norm() >= reach) continue;
     const Vec2 n = normal_between(q, r.pos, Vec2{r.pos.x > 0 ? -1.0 : 1.0, 0.0});
     r.pos = q + n * reach;
@@ -58,7 +59,6 @@ void World::keep_inside(Robot& r) const {
 }
 
 void World::collide_robots() {
-  const double min_dist = 2 * config_.robot.radius;
   const double e = config_.robot_sim.restitution;
   const double m = config_.robot_sim.mass;  // every robot alike: the impulse splits evenly
   // A few passes settle a cluster; each pass separates every overlapping pair.
@@ -69,6 +69,7 @@ void World::collide_robots() {
         Robot& a = robots_[i];
         Robot& b = robots_[j];
         const double d = (b.pos - a.pos).norm();
+        const double min_dist = a.spec.radius + b.spec.radius;
         if (d >= min_dist) continue;
         const Vec2 n = normal_between(a.pos, b.pos, Vec2{1.0, 0.0});
         a.pos -= n * ((min_dist - d) / 2);
@@ -133,41 +134,24 @@ void World::ball_goals() {
   }
 }
 
-// The body seen from above: a circle cut by the flat front, a chord at front_distance from the
-// centre. The ball's centre is pushed out to a ball radius from the nearest point of it.
+// The ball against the body (body.hpp: round, the flat front, the mouth and its bar). The ball's
+// centre is pushed out to a ball radius from the nearest point of it.
 bool World::ball_robot(Robot& r) {
   const SimRobotParams& rs = config_.robot_sim;
-  const double radius = config_.robot.radius;
   const double ball_r = config_.ball.radius;
   Ball& b = ball_;
-  if (b.z > config_.robot.height) return false;  // flies over
+  if (b.z > r.spec.height) return false;  // flies over
   const Vec2 p = (b.pos - r.pos).rotated(-r.heading);  // in the robot's frame, +x ahead
-  const double front = rs.front_distance(radius);
-  const double half_width = rs.front_half_width(radius);
-  const bool ahead = p.x > 0 && std::abs(std::atan2(p.y, p.x)) <= rs.front_half_angle;
-  const bool on_face = ahead && std::abs(p.y) <= half_width;
-  Vec2 n_local;
-  double gap;
-  if (on_face) {
-    n_local = {1.0, 0.0};
-    gap = p.x - front - ball_r;
-  } else if (ahead) {  // beside the face: its corner is nearest
-    const Vec2 corner{front, std::copysign(half_width, p.y)};
-    n_local = normal_between(corner, p, {1.0, 0.0});
-    gap = (p - corner).norm() - ball_r;
-  } else {
-    n_local = normal_between({}, p, {-1.0, 0.0});
-    gap = p.norm() - radius - ball_r;
-  }
-  if (gap < 0) {
-    const Vec2 n = n_local.rotated(r.heading);
-    b.pos += n * -gap;
+  const Body::Contact c = Body(r.spec, rs).touch(p, ball_r);
+  if (c.gap < 0) {
+    const Vec2 n = c.normal.rotated(r.heading);
+    b.pos += n * -c.gap;
     // The body's velocity where the ball touches it, turning included.
     const Vec2 arm = b.pos - n * ball_r - r.pos;
     const Vec2 v_body = r.vel + Vec2{-arm.y, arm.x} * r.angular;
     const double closing = -(b.vel - v_body).dot(n);
     if (closing > 0) {
-      const double e = restitution(on_face ? rs.front_restitution : config_.ball_sim.robot_restitution,
+      const double e = restitution(c.round ? config_.ball_sim.robot_restitution : rs.front_restitution,
                                    closing, config_.bounce_min_speed);
       const double impulse = (1.0 + e) * closing / (1.0 / config_.ball_sim.mass + 1.0 / rs.mass);
       b.vel += n * (impulse / config_.ball_sim.mass);
@@ -175,7 +159,7 @@ bool World::ball_robot(Robot& r) {
     }
     last_touch_ = {r.team, r.id};
   }
-  return on_face && !b.airborne() && gap <= rs.contact_margin;
+  return !b.airborne() && c.bar_gap <= rs.contact_margin;
 }
 
 }  // namespace tiki::sim

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 namespace tiki::sim {
@@ -135,9 +136,14 @@ ssl::deployed::SimulatorResponse Protocol::simulator_command(std::span<const std
     return out;
   }
   if (msg.has_config()) {
-    bad_.drop("unsupported command", "simulator configuration");
-    add_error(out, error_code::kUnsupported,
-              "simulator configuration is not supported: set tiki-sim's parameters instead");
+    const auto& config = msg.config();
+    for (const auto& spec : config.robot_specs()) robot_spec(spec, out);
+    if (config.has_geometry() || config.has_realism_config() || config.has_vision_port()) {
+      bad_.drop("unsupported command", "simulator configuration beyond robot specs");
+      add_error(out, error_code::kUnsupported,
+                "simulator geometry, realism and vision port are not configurable: set tiki-sim's "
+                "parameters instead");
+    }
   }
   if (!msg.has_control()) return out;
   const auto& control = msg.control();
@@ -156,6 +162,51 @@ ssl::deployed::SimulatorResponse Protocol::simulator_command(std::span<const std
     }
   }
   return out;
+}
+
+// A robot's spec: what it sets replaces that robot's (its body, top speed and accelerations, bar,
+// kicker); what it leaves out stays. The dribbler's width has no field in the league's message.
+void Protocol::robot_spec(const ssl::RobotSpecs& in, ssl::deployed::SimulatorResponse& out) {
+  const auto team_in = in.id().team();
+  const std::string who = fmt::format("robot spec {} {}",
+                                      team_in == ssl::BLUE     ? "blue"
+                                      : team_in == ssl::YELLOW ? "yellow"
+                                                               : "(no team)",
+                                      in.id().id());
+  auto refuse = [&](const std::string& why) {
+    bad_.drop("invalid robot spec", who + ": " + why);
+    add_error(out, error_code::kInvalidSpec, who + ": " + why);
+  };
+  if (team_in != ssl::BLUE && team_in != ssl::YELLOW) return refuse("no team");
+  if (!in.id().has_id() || in.id().id() >= static_cast<std::uint32_t>(kMaxRobotsPerTeam)) {
+    return refuse(fmt::format("robot ids are 0..{}", kMaxRobotsPerTeam - 1));
+  }
+  const Team team = team_in == ssl::BLUE ? Team::Blue : Team::Yellow;
+  const int id = static_cast<int>(in.id().id());
+  const Robot* now = world_.find(team, id);
+  model::RobotParams spec = now != nullptr ? now->spec : world_.config().robot;
+  if (in.has_radius()) spec.radius = in.radius();
+  if (in.has_height()) spec.height = in.height();
+  if (in.has_center_to_dribbler()) spec.center_to_dribbler = in.center_to_dribbler();
+  if (in.has_max_linear_kick_speed()) spec.kick_flat_max = in.max_linear_kick_speed();
+  if (in.has_max_chip_kick_speed()) spec.kick_chip_max = in.max_chip_kick_speed();
+  if (in.has_limits()) {
+    const auto& l = in.limits();
+    if (l.has_vel_absolute_max()) spec.max_speed = l.vel_absolute_max();
+    if (l.has_acc_speedup_absolute_max()) spec.max_accel = l.acc_speedup_absolute_max();
+    if (l.has_acc_brake_absolute_max()) spec.max_brake = l.acc_brake_absolute_max();
+    if (l.has_acc_speedup_angular_max()) spec.max_angular_accel = l.acc_speedup_angular_max();
+  }
+  // A team sends its specs again and again (a simulator may start after it): said once, when
+  // they change a robot on the field. (The spec is doubles only: compared byte by byte.)
+  const bool changed = now != nullptr && std::memcmp(&now->spec, &spec, sizeof spec) != 0;
+  if (!world_.set_spec(team, id, spec)) {
+    return refuse("not a body: sizes, speeds and kicker limits must be positive and finite, the "
+                  "dribbler bar within the radius");
+  }
+  spdlog::log(changed ? spdlog::level::info : spdlog::level::debug, "{}: radius {:.3f} m, dribbler bar {:.4f} m from the centre, kicks to {:.2f} (flat) / {:.2f} "
+               "(chip) m/s, {:.2f} m/s", who, spec.radius, spec.center_to_dribbler, spec.kick_flat_max,
+               spec.kick_chip_max, spec.max_speed);
 }
 
 void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::deployed::SimulatorResponse& out) {

@@ -2,7 +2,7 @@
 // simulation protocol gives it); the robot's own controller drives the wheels towards it, and
 // what the motors can push with (drive force while speeding up, the larger brake force while
 // slowing down, a torque for turning) limits how fast the body gets there: acceleration is
-// force over mass. The top speed is the robot class's (physics file). Contacts act afterwards,
+// force over mass. The top speed is the robot's spec's (physics file). Contacts act afterwards,
 // as impulses (collisions.cpp), and the controller works against them in the next step.
 #include <algorithm>
 
@@ -11,9 +11,9 @@
 namespace tiki::sim {
 
 void World::move_robots() {
-  const model::RobotParams& p = config_.robot;
   const SimRobotParams& ps = config_.robot_sim;
   for (auto& r : robots_) {
+    const model::RobotParams& p = r.spec;
     const RobotCommand& c = r.command;
     // A local command is in the robot's frame as it turns, so rotate it by the current heading.
     Vec2 target = c.frame == RobotCommand::Frame::Local ? Vec2{c.v1, c.v2}.rotated(r.heading)

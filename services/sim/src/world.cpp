@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "ball_physics.hpp"
+#include "body.hpp"
 
 namespace tiki::sim {
 
@@ -22,6 +23,17 @@ Vec2 normal_between(Vec2 a, Vec2 b, Vec2 fallback) {
 
 // Commands waiting beyond this many per robot are applied early (a flood never grows the queue).
 constexpr std::size_t kMaxPendingCommands = 4096;
+
+// What the simulator needs of a robot spec to build its body: sizes and limits, and a bar that
+// fits inside the round body.
+bool valid_spec(const model::RobotParams& s) {
+  for (double v : {s.radius, s.height, s.max_speed, s.center_to_dribbler, s.dribbler_width,
+                   s.kick_flat_max, s.kick_chip_max}) {
+    if (!(v > 0) || !std::isfinite(v)) return false;
+  }
+  return s.center_to_dribbler <= s.radius &&
+         s.dribbler_width <= 2 * std::sqrt(s.radius * s.radius - s.center_to_dribbler * s.center_to_dribbler);
+}
 
 }  // namespace
 
@@ -84,7 +96,7 @@ World::World(WorldConfig config) : config_(std::move(config)) {
                                   "positive");
     }
   }
-  for (double v : {f.boundary, rs.kick_speed_max, rs.contact_margin, bs.sliding_friction,
+  for (double v : {f.boundary, rs.contact_margin, bs.sliding_friction,
                    bs.rolling_resistance, bs.min_hop_speed, config_.bounce_min_speed,
                    rs.dribbler_catch_speed, rs.dribbler_max_acc, config_.command_latency,
                    b.max_speed}) {
@@ -95,6 +107,7 @@ World::World(WorldConfig config) : config_(std::move(config)) {
                    bs.goal_friction}) {
     if (!(v >= 0 && v <= 1)) throw std::invalid_argument("restitutions and goal friction must be in [0, 1]");
   }
+  if (!valid_spec(r)) throw std::invalid_argument("the robot spec's dribbler bar must lie within its body");
   if (!(rs.front_half_angle > 0 && rs.front_half_angle < kPi / 2)) {
     throw std::invalid_argument("the robot's front half angle must be in (0, pi/2)");
   }
@@ -142,6 +155,8 @@ bool World::add_robot(Team team, int id, Vec2 pos, double heading) {
   r.id = id;
   r.pos = pos;
   r.heading = wrap_angle(heading);
+  const auto& own = specs_[team == Team::Blue ? 0 : 1][id];
+  r.spec = own ? *own : config_.robot;
   const auto at = std::find_if(robots_.begin(), robots_.end(), [&](const Robot& o) {
     return o.team > team || (o.team == team && o.id > id);
   });
@@ -151,6 +166,13 @@ bool World::add_robot(Team team, int id, Vec2 pos, double heading) {
 
 bool World::remove_robot(Team team, int id) {
   return std::erase_if(robots_, [&](const Robot& r) { return r.team == team && r.id == id; }) > 0;
+}
+
+bool World::set_spec(Team team, int id, const model::RobotParams& spec) {
+  if (id < 0 || id >= kMaxRobotsPerTeam || !valid_spec(spec)) return false;
+  specs_[team == Team::Blue ? 0 : 1][id] = spec;
+  if (Robot* r = find(team, id)) r->spec = spec;
+  return true;
 }
 
 bool World::in_goal(Vec2 p) const {
@@ -185,8 +207,8 @@ void World::apply_due_commands() {
 }
 
 void World::clear_around_ball(double clearance) {
-  const double reach = config_.robot.radius + config_.ball.radius + clearance;
   for (auto& r : robots_) {
+    const double reach = r.spec.radius + config_.ball.radius + clearance;
     if ((r.pos - ball_.pos).norm() >= reach) continue;
     r.pos = ball_.pos + normal_between(ball_.pos, r.pos, Vec2::polar(1.0, r.heading + kPi)) * reach;
     r.vel = {};
@@ -233,36 +255,39 @@ void World::ball_robots() {
   }
 }
 
-// The kicker sets the ball's velocity along the heading (a chip: at the kick angle) and the
-// configured spin; its speed is clamped to the kicker's limit.
+// The kicker sets the ball's velocity along the heading (a chip: at the kick angle), its speed
+// clamped to the spec's kicker limits, plus the robot's own velocity where the bar touches the
+// ball (as on a real robot and in the ER-Force simulator: a kick from a robot moving onto the
+// ball leaves faster), with the configured spin.
 void World::kick(Robot& r) {
   const RobotCommand& c = r.command;
   Ball& b = ball_;
-  const double speed = std::min(c.kick_speed, config_.kick_speed_limit());
-  const double flat = speed * std::cos(c.kick_angle);
-  b.vel = Vec2::polar(1.0, r.heading) * flat;
+  const bool chip = c.kick_angle > 0;
+  const double speed = std::min(c.kick_speed, chip ? r.spec.kick_chip_max : r.spec.kick_flat_max);
+  const Vec2 arm = b.pos - r.pos;
+  const Vec2 v_body = r.vel + Vec2{-arm.y, arm.x} * r.angular;
+  b.vel = Vec2::polar(1.0, r.heading) * (speed * std::cos(c.kick_angle)) + v_body;
   b.vz = speed * std::sin(c.kick_angle);
   b.spin = ball_physics::rolling_spin(b.vel, config_.ball.radius) * config_.robot_sim.kick_spin;
   b.hops = 0;
   r.holding = false;
   ++kicks_;
   last_kick_ = {r.team, r.id};
-  last_kick_speed_ = speed;
+  last_kick_speed_ = std::hypot(b.vel.norm(), b.vz);
 }
 
-// The dribbler bar keeps a touching ball on the front, moving with the body at the contact
-// point, as long as the ball came slower than the catch speed relative to the front, or, once
-// held, is not pulled harder than dribbler_max_acc (a hard turn or push loses it).
+// The dribbler bar keeps a touching ball against it, moving with the body at the contact point,
+// as long as the ball came slower than the catch speed relative to the bar, or, once held, is not
+// pulled harder than dribbler_max_acc (a hard turn or push loses it). Held in a mouth, the ball
+// stays clear of its sides.
 void World::dribble(Robot& r, Vec2 ball_vel_before) {
   const SimRobotParams& rs = config_.robot_sim;
-  const double radius = config_.robot.radius;
   const double ball_r = config_.ball.radius;
   Ball& b = ball_;
   const Vec2 p = (b.pos - r.pos).rotated(-r.heading);
-  const double half_width = rs.front_half_width(radius);
-  const Vec2 arm =
-      Vec2{rs.front_distance(radius) + ball_r, std::clamp(p.y, -half_width, half_width)}.rotated(
-          r.heading);
+  const double x = r.spec.ball_at_dribbler(ball_r);
+  const double half_width = Body(r.spec, rs).held_half_width(ball_r);
+  const Vec2 arm = Vec2{x, std::clamp(p.y, -half_width, half_width)}.rotated(r.heading);
   const Vec2 v_hold = r.vel + Vec2{-arm.y, arm.x} * r.angular;
   const double pull = (v_hold - ball_vel_before).norm();
   const bool keeps = r.holding ? pull <= rs.dribbler_max_acc * dt_ : pull <= rs.dribbler_catch_speed;

@@ -31,7 +31,7 @@ World kicked(const WorldConfig& config, Vec2 at, double speed, double elevation)
   EXPECT_TRUE(w.add_robot(Team::Blue, 0, at, 0.0));
   Robot* r = w.find(Team::Blue, 0);
   Ball ball;
-  ball.pos = at + Vec2{config.robot.radius + config.ball.radius + 0.002, 0.0};
+  ball.pos = at + Vec2{config.robot.ball_at_dribbler(config.ball.radius) + 0.002, 0.0};
   w.set_ball(ball);
   r->command.kick_speed = speed;
   r->command.kick_angle = elevation;
@@ -184,7 +184,7 @@ TEST(Ball, BouncesOffARobotsBodyAndFrontKeepingTheirRestitutions) {
     const double mb = c.ball_sim.mass, mr = c.robot_sim.mass;
     const double expected = before * (e * mr - mb) / (mr + mb);
     EXPECT_NEAR(-w.ball().vel.x, expected, 0.01);
-    const double surface = front ? c.robot_sim.front_distance(c.robot.radius) : c.robot.radius;
+    const double surface = front ? c.robot.center_to_dribbler : c.robot.radius;  // the bar, in its mouth
     EXPECT_GE(1.0 - w.ball().pos.x, surface + c.ball.radius - 1e-9);
     EXPECT_EQ(w.last_touch().id, 0);
   }

@@ -185,7 +185,7 @@ TEST_F(RobotControl, FeedbackReportsBallContactAtTheDribbler) {
   Robot* r = world.find(Team::Blue, 0);
   Ball b;
   b.pos = r->pos +
-          Vec2::polar(1.0, r->heading) * (world.config().robot.radius + world.config().ball.radius);
+          Vec2::polar(1.0, r->heading) * world.config().robot.ball_at_dribbler(world.config().ball.radius);
   world.set_ball(b);
   world.step();
   const auto resp = protocol.robot_control(Team::Blue, {});  // an empty RobotControl is valid
@@ -335,6 +335,39 @@ TEST_F(SimulatorControl, UndecodableAndConfigAreAnsweredWithErrors) {
   ASSERT_EQ(resp.errors_size(), 1);
   EXPECT_EQ(resp.errors(0).code(), error_code::kUnsupported);
   EXPECT_EQ(bad.total(), 2u);
+}
+
+// A team sends its robots' specs at start (tiki-radio does): the simulated robot becomes the one
+// the team plans for; what a spec leaves out stays; a spec that is no body is refused.
+TEST_F(SimulatorControl, RobotSpecsBuildTheSimulatedRobots) {
+  ssl::SimulatorCommand c;
+  auto* s = c.mutable_config()->add_robot_specs();
+  s->mutable_id()->set_id(2);
+  s->mutable_id()->set_team(ssl::YELLOW);
+  s->set_center_to_dribbler(0.075F);
+  s->set_max_linear_kick_speed(5.0F);
+  s->mutable_limits()->set_vel_absolute_max(2.5F);
+  auto* later = c.mutable_config()->add_robot_specs();  // not on the field yet
+  later->mutable_id()->set_id(9);
+  later->mutable_id()->set_team(ssl::BLUE);
+  later->set_radius(0.085F);
+  auto* bad_spec = c.mutable_config()->add_robot_specs();
+  bad_spec->mutable_id()->set_id(1);
+  bad_spec->mutable_id()->set_team(ssl::BLUE);
+  bad_spec->set_center_to_dribbler(0.2F);  // outside the body
+  const auto resp = protocol.simulator_command(bytes_of(c));
+  ASSERT_EQ(resp.errors_size(), 1);
+  EXPECT_EQ(resp.errors(0).code(), error_code::kInvalidSpec);
+  EXPECT_EQ(bad.count("invalid robot spec"), 1u);
+  const Robot& r = *world.find(Team::Yellow, 2);
+  EXPECT_FLOAT_EQ(static_cast<float>(r.spec.center_to_dribbler), 0.075F);
+  EXPECT_FLOAT_EQ(static_cast<float>(r.spec.kick_flat_max), 5.0F);
+  EXPECT_FLOAT_EQ(static_cast<float>(r.spec.max_speed), 2.5F);
+  EXPECT_DOUBLE_EQ(r.spec.radius, world.config().robot.radius);
+  EXPECT_DOUBLE_EQ(world.find(Team::Blue, 1)->spec.center_to_dribbler, world.config().robot.center_to_dribbler);
+  EXPECT_DOUBLE_EQ(world.find(Team::Yellow, 3)->spec.center_to_dribbler, world.config().robot.center_to_dribbler);
+  ASSERT_TRUE(world.add_robot(Team::Blue, 9, {1, 1}, 0));
+  EXPECT_FLOAT_EQ(static_cast<float>(world.find(Team::Blue, 9)->spec.radius), 0.085F);
 }
 
 namespace {
@@ -593,7 +626,8 @@ TEST_F(SimulatorControl, RepliesDecodeWithThePeersOwnFiles) {
   for (const auto& [peer, type] : {std::pair{"grsim", "SimulatorResponse"},
                                    std::pair{"erforce", "sslsim.SimulatorResponse"}}) {
     const std::string text = peer_decode(peer, type, reply);
-    EXPECT_NE(text.find("message: \"simulator configuration is not supported"), std::string::npos)
+    EXPECT_NE(text.find("message: \"simulator geometry, realism and vision port are not configurable"),
+              std::string::npos)
         << peer << ":\n" << text;
     EXPECT_NE(text.find("message: \"ball: teleport by force is not simulated\""),
               std::string::npos)

@@ -159,10 +159,9 @@ TEST(Ball, HitByARobotIsPushedNotOverlapped) {
   Robot& r = only_robot(w, {-0.5, 0.02}, 0.0);
   r.command = local(1.0, 0, 0);
   w.set_ball(rolling_ball({0, 0}, {0, 0}));
-  // It meets the flat front (0.02 m off the axis is on it): the ball's centre stays a ball radius
-  // ahead of the front.
-  const double reach =
-      w.config().robot_sim.front_distance(w.config().robot.radius) + w.config().ball.radius;
+  // It comes into the mouth (0.02 m off the axis fits it) and meets the bar: the ball's centre
+  // stays a ball radius ahead of the bar.
+  const double reach = w.config().robot.ball_at_dribbler(w.config().ball.radius);
   double min_gap = 1e9;
   for (int i = 0; i < 300; ++i) {
     w.step();
@@ -180,13 +179,12 @@ TEST(Ball, ARollingBallBouncesOffAStandingRobot) {
   World w(empty_field());
   Robot& r = only_robot(w, {1, 0}, kPi);
   w.set_ball(rolling_ball({0, 0}, {2.0, 0}));
-  const double front =
-      w.config().robot_sim.front_distance(w.config().robot.radius) + w.config().ball.radius;
+  const double front = w.config().robot.ball_at_dribbler(w.config().ball.radius);
   bool back = false;
   for (int i = 0; i < 200; ++i) {
     w.step();
     back = back || w.ball().vel.x < 0;
-    // It never enters the front.
+    // It never comes nearer than the bar.
     EXPECT_GE((w.ball().pos - r.pos).norm(), front - 1e-9);
   }
   // Off the damped front it comes back (its forward spin then rolls it in again).
@@ -254,7 +252,7 @@ TEST(Robot, RobotsStayInsideTheWalls) {
 TEST(Kick, FlatKickLeavesTheFrontAtTheKickSpeed) {
   World w(empty_field());
   Robot& r = only_robot(w, {0, 0}, kPi / 2);
-  const double reach = w.config().robot.radius + w.config().ball.radius;
+  const double reach = w.config().robot.ball_at_dribbler(w.config().ball.radius);  // at the bar
   w.set_ball(rolling_ball({0, reach + 0.002}, {0, 0}));
   w.step();
   EXPECT_TRUE(r.ball_contact);
@@ -268,16 +266,16 @@ TEST(Kick, FlatKickLeavesTheFrontAtTheKickSpeed) {
   run(w, 0.5);
   EXPECT_FALSE(r.ball_contact);
   EXPECT_EQ(w.kicks(), 1u);  // gone: no second kick
-  // Clamped to the rules' limit (the shared ball's max_speed) ...
+  // Clamped to the kicker's limit (the robot spec's, 6.5 m/s by default) ...
   World w2(empty_field());
   Robot& r2 = only_robot(w2, {0, 0}, 0.0);
   w2.set_ball(rolling_ball({reach, 0}, {0, 0}));
   r2.command.kick_speed = 12.0;
   w2.step();
   EXPECT_NEAR(w2.ball().vel.x, w2.config().ball.max_speed, 1e-9);
-  // ... or to the kicker's own limit when one is set.
+  // ... whatever limit the spec gives.
   WorldConfig c3 = empty_field();
-  c3.robot_sim.kick_speed_max = 8.0;
+  c3.robot.kick_flat_max = 8.0;
   World w3(c3);
   Robot& r3 = only_robot(w3, {0, 0}, 0.0);
   w3.set_ball(rolling_ball({reach, 0}, {0, 0}));
@@ -286,10 +284,56 @@ TEST(Kick, FlatKickLeavesTheFrontAtTheKickSpeed) {
   EXPECT_NEAR(w3.ball().vel.x, 8.0, 1e-9);
 }
 
+// A kick's ball leaves at the kicker's speed plus the robot's own velocity (as on a real robot
+// and in the ER-Force simulator): a robot driving onto the ball at 1 m/s kicks 5.6 m/s into 6.6.
+TEST(Kick, TheRobotsOwnVelocityAddsToTheKick) {
+  World w(empty_field());
+  Robot& r = only_robot(w, {0, 0}, 0.0);
+  r.vel = {1.0, 0.5};
+  r.command = local(1.0, 0.5, 0);
+  w.set_ball(rolling_ball({w.config().robot.ball_at_dribbler(w.config().ball.radius), 0}, {0, 0}));
+  r.command.kick_speed = 5.6;
+  w.step();
+  ASSERT_EQ(w.kicks(), 1u);
+  // (the ball's push slows the robot by a few cm/s in the kick's step)
+  EXPECT_NEAR(w.ball().vel.x, 6.6, 0.05);
+  EXPECT_NEAR(w.ball().vel.y, 0.5, 0.05);
+  EXPECT_NEAR(w.last_kick_speed(), std::hypot(6.6, 0.5), 0.03);
+}
+
+// The bar sits in a mouth 1.5 cm behind the hull's front (the default spec, as the ER-Force
+// simulator's robot): a ball that meets the hull beside the mouth is pushed but never kicked;
+// one that comes in through the mouth touches the bar, its centre 0.086 m from the robot's, and is.
+TEST(Kick, OnlyTheBarInItsMouthKicks) {
+  const WorldConfig c = empty_field();
+  const double at_bar = c.robot.ball_at_dribbler(c.ball.radius);
+  EXPECT_NEAR(at_bar, 0.086, 1e-9);
+  ASSERT_LT(c.robot.center_to_dribbler, c.robot_sim.front_distance(c.robot) - 0.01);
+  for (const double off : {0.0, 0.012, -0.012, 0.047, -0.05}) {
+    World w(c);
+    Robot& r = only_robot(w, {-0.5, off}, 0.0);
+    r.command = local(0.8, 0, 0);
+    r.command.kick_speed = 4.0;
+    w.set_ball(rolling_ball({0, 0}, {0, 0}));
+    double nearest = 1e9;
+    for (int i = 0; i < 200 && w.kicks() == 0; ++i) {
+      w.step();
+      nearest = std::min(nearest, w.ball().pos.x - r.pos.x);
+    }
+    if (std::abs(off) < 0.0145) {  // the ball fits the mouth there
+      EXPECT_EQ(w.kicks(), 1u) << off;
+      EXPECT_NEAR(nearest, at_bar, 0.006) << off;  // the bar is flat
+      EXPECT_GT(w.ball().vel.x, 4.0) << off;
+    } else {
+      EXPECT_EQ(w.kicks(), 0u) << off;  // the hull pushed it aside
+    }
+  }
+}
+
 TEST(Kick, OnlyTheFrontKicks) {
   World w(empty_field());
   Robot& r = only_robot(w, {0, 0}, 0.0);
-  const double reach = w.config().robot.radius + w.config().ball.radius;
+  const double reach = w.config().robot.radius + w.config().ball.radius;  // touching the round body
   w.set_ball(rolling_ball({-reach, 0}, {0, 0}));  // behind the robot
   r.command.kick_speed = 4.0;
   w.step();
@@ -304,7 +348,7 @@ TEST(Kick, ChipFliesOverRobotsAndLandsWhereAParabolaSays) {
   World w(empty_field());
   ASSERT_TRUE(w.add_robot(Team::Yellow, 0, {-1.0, 0}, kPi));  // in the way, 1 m ahead
   Robot& r = only_robot(w, {-2, 0}, 0.0);  // (after the add: robots live in a vector)
-  const double reach = w.config().robot.radius + w.config().ball.radius;
+  const double reach = w.config().robot.ball_at_dribbler(w.config().ball.radius);  // at the bar
   w.set_ball(rolling_ball({-2 + reach, 0}, {0, 0}));
   r.command.kick_speed = 4.0;
   r.command.kick_angle = kPi / 4;
@@ -327,7 +371,7 @@ TEST(Kick, ChipFliesOverRobotsAndLandsWhereAParabolaSays) {
 TEST(Dribbler, HoldsATouchingBallWhileTheRobotMoves) {
   World w(empty_field());
   Robot& r = only_robot(w, {0, 0}, 0.0);
-  const double reach = w.config().robot.radius + w.config().ball.radius;
+  const double reach = w.config().robot.ball_at_dribbler(w.config().ball.radius);  // at the bar
   w.set_ball(rolling_ball({reach, 0}, {0, 0}));
   r.command.dribbler = 500.0;
   w.step();

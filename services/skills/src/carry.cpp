@@ -18,8 +18,8 @@ namespace {
 
 constexpr double kThere = 0.03;        // m: behind the ball, lined up
 constexpr double kPlaced = 0.1;        // m from the designated position (the rules allow 0.15)
-constexpr double kAtFront = 0.02;      // m beyond reach: the ball is at the dribbler
-constexpr double kLost = 0.06;         // m beyond reach: the ball got away
+constexpr double kAtFront = 0.02;      // m beyond the bar: the ball is at the dribbler
+constexpr double kLost = 0.06;         // m beyond the bar: the ball got away
 constexpr double kStill = 0.05;        // m/s: a placed ball and its robot at rest
 constexpr double kSlowDown = 1.0;      // 1/s: the placing speed per metre still to go
 constexpr double kPullGrip = 0.03;     // m past touching the robot drives onto a ball it will pull
@@ -56,7 +56,7 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place, Memor
   Step st;
   st.drive.heading = u.angle();
   st.drive.dribbler = 1.0;
-  const double gap = model::distance(b, p) - sc.reach();
+  const double gap = model::distance(b, p) - sc.at_bar();
   if (place) {
     if (phase == tiki_msg_SKILL_DONE && model::distance(b, t) > model::rules::kPlacementTolerance - 0.02) {
       phase = tiki_msg_SKILL_GOING;  // the ball got away: place it again
@@ -99,12 +99,12 @@ Step carry(Vec2 t, const Scene& sc, tiki_msg_SkillPhase phase, bool place, Memor
   st.phase = phase;
   st.drive.at_ball = phase != tiki_msg_SKILL_GOING;
   if (phase == tiki_msg_SKILL_DRIBBLING) {
-    st.drive.target = aim - u * sc.reach();  // the ball's centre at aim
+    st.drive.target = aim - u * sc.at_bar();  // the ball's centre at aim
     // Slower on the last centimetres, so the ball stops where it should.
     st.drive.max_speed = place ? std::min(s.dribble_speed, kSlowDown * model::distance(b, t) + 0.1)
                                : s.dribble_speed;
   } else if (phase == tiki_msg_SKILL_ALIGNING) {
-    st.drive.target = b - u * (sc.reach() - (pull ? kPullGrip : 0.0));
+    st.drive.target = b - u * (sc.at_bar() - (pull ? kPullGrip : 0.0));
     st.drive.max_speed = s.dribble_speed;
   } else {
     st.drive.target = behind;

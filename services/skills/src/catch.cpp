@@ -17,7 +17,7 @@ using model::Vec2;
 
 namespace {
 constexpr double kThere = 0.03;      // m from the meeting point: in place
-constexpr double kAtFront = 0.03;    // m beyond reach: the ball touches the dribbler
+constexpr double kAtFront = 0.03;    // m beyond the bar: the ball touches the dribbler
 constexpr double kCaught = 1.0;      // m/s: ball speed relative to the robot when it counts as caught
 constexpr double kMeet = 1.3;        // m/s the ball closes on the front at contact (just under the
                                      // catch speed: the less the robot gives way, the nearer it stays)
@@ -28,7 +28,7 @@ constexpr double kRoom = 0.3;        // m of field behind the robot it needs to 
 bool caught(const Scene& sc) {
   const Vec2 rel = sc.ball_vel() - vec(sc.robot.vel);
   return sc.robot.has_ball ||
-         (model::distance(sc.ball(), sc.pos()) < sc.reach() + kAtFront && rel.norm() < kCaught);
+         (model::distance(sc.ball(), sc.pos()) < sc.at_bar() + kAtFront && rel.norm() < kCaught);
 }
 
 Step catch_ball(const Scene& sc, Vec2 near, bool give_way) {
@@ -49,7 +49,7 @@ Step catch_ball(const Scene& sc, Vec2 near, bool give_way) {
     // Give way: the speed the robot should move along u now, to be at the ball's arrival speed
     // less kMeet when the gap between ball and front closes.
     const auto ball = model::FlatBall::from_state(sc.s.ball, b, bv, bv.norm());
-    const double gap = std::max(0.0, u.dot(p - b) - sc.reach());
+    const double gap = std::max(0.0, u.dot(p - b) - sc.at_bar());
     const double arrive = ball.speed(ball.time_at_distance(gap));
     const double away = std::max(0.0, u.dot(vec(sc.robot.vel)));
     const double closing = std::max(0.1, bv.norm() - away);

@@ -1,5 +1,6 @@
 #include "tiki/skills/frame_commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tiki/common/seq.hpp"
@@ -23,7 +24,9 @@ tiki_msg_RobotCommand FrameCommands::safe(tiki_msg_RobotCommand c) {
   for (double v : {c.vel_forward, c.vel_left, c.vel_angular, c.kick_speed, c.dribbler}) ok = ok && std::isfinite(v);
   ok = ok && std::hypot(c.vel_forward, c.vel_left) <= s_.robot.max_speed + 1e-9 &&
        std::fabs(c.vel_angular) <= s_.max_angular + 1e-9 && c.kick_speed >= 0 &&
-       c.kick_speed <= s_.ball.max_speed && c.dribbler >= 0 && c.dribbler <= 1;
+       c.kick_speed <= std::min(s_.ball.max_speed, std::max(s_.robot_spec(c.robot_id).kick_flat_max,
+                                                            s_.robot_spec(c.robot_id).kick_chip_max)) &&
+       c.dribbler >= 0 && c.dribbler <= 1;
   if (ok) return c;
   bad_.drop("unsafe_command", "robot " + std::to_string(c.robot_id) + ": a command out of limits, stopped");
   motion_.reset(c.robot_id);

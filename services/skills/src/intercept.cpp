@@ -32,7 +32,7 @@ Step intercept(const Scene& sc, Memory& m) {
   const Vec2 b = sc.ball(), v = sc.ball_vel(), p = sc.pos();
   if (v.norm() < kBallMoving) {
     const Vec2 from = (b - p).norm() > 1e-6 ? (b - p).unit() : Vec2{1, 0};
-    return catch_ball(sc, b - from * sc.reach(), true);
+    return catch_ball(sc, b - from * sc.at_bar(), true);
   }
   // A ball seen rolling: its switch speed is its speed.
   const auto ball = model::FlatBall::from_state(sc.s.ball, b, v, v.norm());
@@ -40,10 +40,10 @@ Step intercept(const Scene& sc, Memory& m) {
   const auto their_area = sc.field.their_defense_area().grown(sc.s.robot.radius + sc.s.defense_margin);
   const auto our_area = sc.field.our_defense_area().grown(sc.s.robot.radius);
   // s the robot is late at point q of the path, reached by the ball after t (1e18: it may not go
-  // there). The robot goes to q itself (catch.cpp): the ball touches its front reach() before q.
+  // there). The robot goes to q itself (catch.cpp): the ball touches its bar at_bar() before q.
   auto late = [&](Vec2 q, double t) {
     if (!sc.field.inside(q) || their_area.contains(q) || (!sc.keeper && our_area.contains(q))) return 1e18;
-    const double touch = ball.time_at_distance(std::max(0.0, ball.dir.dot(q - b) - sc.reach()));
+    const double touch = ball.time_at_distance(std::max(0.0, ball.dir.dot(q - b) - sc.at_bar()));
     return model::time_to_stop_at(sc.s.robot, p, rv, q) + kEarly - std::min(t, touch);
   };
   // Already on the ball's line ahead of it (a receiver giving way, a robot the ball runs at):

@@ -53,7 +53,7 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
   // the dribbler holding it, instead of going round it; lined up, it kicks.
   const Vec2 rel = (sc.ball() - p).rotated(-sc.robot.orientation);
   const Vec2 slip = sc.ball_vel() - Vec2{sc.robot.vel.x, sc.robot.vel.y};
-  const bool held = (sc.robot.has_ball || (rel.x > 0 && rel.x < sc.reach() + kHeldGap &&
+  const bool held = (sc.robot.has_ball || (rel.x > 0 && rel.x < sc.at_bar() + kHeldGap &&
                                            std::fabs(rel.y) < kHeldWidth)) &&
                     slip.norm() < kHeldSlip;
   if (held && (phase == tiki_msg_SKILL_GOING || phase == tiki_msg_SKILL_ALIGNING)) {
@@ -107,7 +107,7 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
       st.drive.at_ball = true;
       st.drive.dribbler = 1.0;
       st.drive.kick = in.kick_kind == tiki_msg_KICK_CHIP ? tiki_msg_KICK_CHIP : tiki_msg_KICK_FLAT;
-      st.drive.kick_speed = speed;
+      st.drive.kick_speed = kicker_speed(speed, u, st.drive.kick == tiki_msg_KICK_CHIP, sc);
       break;
     default: break;  // ALIGNING: hold behind the ball, turning
   }

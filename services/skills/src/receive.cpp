@@ -28,10 +28,10 @@ Step receive(const tiki_msg_RobotIntent& in, const Scene& sc) {
   }
   const Vec2 goal{in.redirect_target.x, in.redirect_target.y};
   const Vec2 n = (goal - t).norm() > 1e-6 ? (goal - t).unit() : Vec2{1, 0};
-  st.drive.target = t - n * sc.reach();  // the ball meets the middle of the front
+  st.drive.target = t - n * sc.at_bar();  // the ball meets the middle of the bar
   st.drive.heading = n.angle();
   st.drive.kick = tiki_msg_KICK_FLAT;
-  st.drive.kick_speed = kick_speed_for(in, sc.ball(), sc.s);
+  st.drive.kick_speed = kicker_speed(kick_speed_for(in, sc.ball(), sc.s), n, false, sc);
   if (bv.dot(n) > kAway && (sc.ball() - sc.pos()).dot(n) > 0) {
     st.phase = tiki_msg_SKILL_KICKED;
   } else {

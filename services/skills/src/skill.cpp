@@ -91,4 +91,13 @@ Step RobotSkill::step(const tiki_msg_RobotIntent& in, const Scene& sc) {
   return st;
 }
 
+double kicker_speed(double ball_speed, model::Vec2 dir, bool chip, const Scene& sc) {
+  constexpr double kLeast = 0.2;  // share of the ball speed the kicker is always asked (it fires)
+  const double elevation = chip ? sc.spec().chip_elevation : 0.0;
+  // A chip's horizontal speed is the kicker's times cos(elevation) plus the robot's.
+  const double along = vec(sc.robot.vel).dot(dir) / std::cos(elevation);
+  const double asked = std::max(kLeast * ball_speed, ball_speed - along);
+  return std::min({asked, chip ? sc.spec().kick_chip_max : sc.spec().kick_flat_max, sc.s.ball.max_speed});
+}
+
 }  // namespace tiki::skills

@@ -25,7 +25,7 @@ constexpr double kDeg = std::numbers::pi / 180;
 // The ball at robot `id`'s front and moving with it (the dribbler holds it).
 bool held(const sim::World& w, int id) {
   const sim::Robot* r = w.find(sim::Team::Blue, id);
-  const double reach = w.config().robot.radius + w.config().ball.radius;
+  const double reach = w.config().robot.ball_at_dribbler(w.config().ball.radius);
   return r != nullptr && model::distance(r->pos, w.ball().pos) < reach + 0.02 &&
          (w.ball().vel - r->vel).norm() < 0.3;
 }

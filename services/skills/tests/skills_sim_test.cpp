@@ -33,7 +33,8 @@ struct KickResult {
   double speed = 0;
   double kicked_after = -1;  // s of simulated time from the intent to the kick
 };
-KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8.0, Vec2 ball = {0, 0}) {
+KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8.0, Vec2 ball = {0, 0},
+                     double speed = 4.0) {
   SimLoop loop;
   loop.world().add_robot(sim::Team::Blue, 1, start, heading);
   place_ball(loop.world(), ball);
@@ -43,7 +44,7 @@ KickResult kick_from(Vec2 start, double heading, Vec2 target, double seconds = 8
   loop.run(seconds, [&](skills::FrameCommands& f, double now) {
     auto in = intent(1, tiki_msg_INTENT_KICK, target.x, target.y, now);
     in.kick_kind = tiki_msg_KICK_FLAT;
-    in.kick_speed = 4.0;
+    in.kick_speed = speed;
     f.set_intent(in);
     if (!loop.last().states.empty() && state_of(loop, 1).phase == tiki_msg_SKILL_KICKED) {
       res.kicked_state = true;
@@ -227,6 +228,18 @@ TEST(SkillsSim, FlatKickFromOneMetreBehindLeavesOnItsLine) {
   EXPECT_LT(k.kicked_after, 1.2) << k.kicked_after;
 }
 
+// The robot drives onto the ball as it kicks, and the simulator (like a real kicker) adds its
+// velocity to the ball's: the kicker is asked that much less, so the ball leaves at the asked
+// speed, never above the rules' 6.5 m/s (uncorrected: 5.6 + 0.8 m/s).
+TEST(SkillsSim, AKickOnTheMoveLeavesAtTheAskedSpeedNeverAboveTheRules) {
+  const Vec2 target{3.0, -1.0};
+  const KickResult k = kick_from(target.unit() * -1.0, target.angle(), target, 8.0, {0, 0}, 5.6);
+  ASSERT_GT(k.kicked_after, 0.0);
+  EXPECT_NEAR(k.speed, 5.6, 0.15);
+  EXPECT_LE(k.speed, model::rules::kMaxBallSpeed);
+  EXPECT_LT(k.off_line, 2 * kDeg);
+}
+
 TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
   const Vec2 target{-2.0, 2.0};
   const KickResult k = kick_from(target.unit() * 0.4, 0.0, target);
@@ -254,7 +267,7 @@ TEST(SkillsSim, ABallHeldAtTheFrontIsTurnedWithAndKicked) {
   // Just caught, facing the passer: the robot turns with the ball on its dribbler to a target
   // 120 degrees round and kicks (going round the ball took 1.2 s).
   const skills::Settings s;
-  const double reach = s.robot.radius + s.ball.radius;
+  const double reach = s.robot.ball_at_dribbler(s.ball.radius);
   const Vec2 target = Vec2::polar(3.0, 2.1);
   const KickResult k = kick_from({-reach + 0.005, 0.0}, 0.0, target);
   EXPECT_LT(k.off_line, 2 * kDeg);

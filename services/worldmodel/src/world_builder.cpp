@@ -17,6 +17,17 @@ double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
 constexpr std::size_t kControlsKept = 64;  // about a second of our commands per robot
 constexpr double kFreeBall = 0.3;          // m from every robot: the ball's motion is its own
+constexpr double kBarNear = 0.015;         // m off its place at the bar a ball still touches it
+constexpr double kBarSlip = 0.5;           // m/s: faster away from the robot, it is not held
+
+// The ball lies against the robot's dribbler bar (the spec's) and moves with it.
+bool at_bar(const tiki_msg_RobotState& r, const tiki_msg_BallState& b, const model::RobotParams& spec,
+            double ball_radius) {
+  const Vec2 rel = (vec(b.pos) - vec(r.pos)).rotated(-r.orientation);
+  const double x = spec.ball_at_dribbler(ball_radius);
+  return std::abs(rel.x - x) < kBarNear && std::abs(rel.y) < spec.dribbler_width / 2 && b.z < ball_radius &&
+         (vec(b.vel) - vec(r.vel)).norm() < kBarSlip;
+}
 
 }  // namespace
 
@@ -224,7 +235,8 @@ WorldSample WorldBuilder::build(double t_now) {
     for (std::size_t id = 0; id < blue_.size(); ++id) {
       if (!ball_in_dribbler_[id] || !(we_are_blue ? blue_ : yellow_)[id].alive(t, settings_.keep_lost_s)) continue;
       const RobotMotion m = motion(we_are_blue, id, t);
-      ball_.hold(m.pos + Vec2{std::cos(m.orientation), std::sin(m.orientation)} * (settings_.ours.radius + bp.radius),
+      ball_.hold(m.pos + Vec2{std::cos(m.orientation), std::sin(m.orientation)} *
+                             settings_.ours.ball_at_dribbler(bp.radius),
                  t);
       ball_.initialised = true;
       ball_.t_seen = t_newest_;
@@ -240,6 +252,11 @@ WorldSample WorldBuilder::build(double t_now) {
     w->ball.vz = b.vz;
     w->ball.visible = t_newest_ - ball_.t_seen < 0.05;
     w->ball.confidence = 1.0;
+    // A robot of ours whose bar the ball touches, moving with it, has it (also when its radio
+    // does not say so).
+    for (auto& r : view_mut(w->ours)) {
+      if (!r.has_ball) r.has_ball = at_bar(r, w->ball, settings_.ours, bp.radius);
+    }
   }
   w->ball.last_touched_by = static_cast<std::int16_t>(last_touch_);
   return w;

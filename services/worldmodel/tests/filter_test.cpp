@@ -215,7 +215,8 @@ TEST(BallFilter, PicksTheCandidateItTracksAndHoldsABallInTheDribbler) {
     w.add_frame(*f);
     EXPECT_NEAR(w.build(t)->ball.pos.x, 1.0, 0.01);
   }
-  // The ball disappears while robot 2 reports it in its dribbler: held at the robot's front.
+  // The ball disappears while robot 2 reports it in its dribbler: held at the robot's bar (the
+  // robot spec's center_to_dribbler, inside the hull's front).
   tiki_msg_RobotFeedback fb{};
   fb.robot_id = 2;
   fb.ball_in_dribbler = true;
@@ -227,9 +228,33 @@ TEST(BallFilter, PicksTheCandidateItTracksAndHoldsABallInTheDribbler) {
     w.add_frame(*f);
   }
   const auto s = w.build(t);
-  EXPECT_NEAR(s->ball.pos.x, 2.0 + 0.09 + 0.0215, 0.01);
+  EXPECT_NEAR(s->ball.pos.x, 2.0 + model::RobotParams{}.ball_at_dribbler(0.0215), 0.005);
   EXPECT_NEAR(s->ball.pos.y, 2.0, 0.01);
   EXPECT_TRUE(view(s->ours)[0].has_ball);
+}
+
+// A robot of ours has the ball when the cameras see it at its bar, moving with it, whether or not
+// its radio says so (a real robot's sensor may not; a simulator may not answer): not when the ball
+// lies a few centimetres ahead, nor beside the bar.
+TEST(BallFilter, ARobotHasTheBallTheCamerasSeeAtItsBar) {
+  const double at_bar = model::RobotParams{}.ball_at_dribbler(0.0215);
+  for (const auto& [ball, has] : {std::pair{Vec2{at_bar, 0.0}, true}, std::pair{Vec2{at_bar, 0.02}, true},
+                                  std::pair{Vec2{at_bar + 0.04, 0.0}, false},
+                                  std::pair{Vec2{at_bar, 0.05}, false}}) {
+    worldmodel::WorldBuilder w({});
+    double t = 0;
+    for (; t < 0.5; t += kDt) {
+      const Vec2 robot{-1.0 + 0.5 * t, 1.0};  // driving ahead at 0.5 m/s with the ball
+      auto f = frame(0, t);
+      add_robot(f, 3, robot, 0.0);
+      add_ball(f, robot + ball);
+      w.add_frame(*f);
+      w.build(t);
+    }
+    const auto s = w.build(t - kDt);
+    ASSERT_EQ(view(s->ours).size(), 1u);
+    EXPECT_EQ(view(s->ours)[0].has_ball, has) << ball.x << ", " << ball.y;
+  }
 }
 
 namespace {

@@ -1,5 +1,7 @@
 // A robot class's physical parameters (ours, theirs): one struct, shared by every CPU and GPU
-// model of robot motion and interception. All limits are positive magnitudes.
+// model of robot motion and interception, by the skills (where the ball sits when held, where the
+// kicker fires), the world model, tiki-sim (its body and dribbler bar) and what is sent to a
+// simulator that accepts robot specs. All limits are positive magnitudes.
 #pragma once
 
 #include "tiki/model/hd.hpp"
@@ -20,12 +22,24 @@ struct RobotParamsT {
   T dribbler_reach = T(0.0);   // m added to the reach when it receives with the dribbler
   T chip_elevation = T(0.78539816339744831);  // rad above the ground: its kicker's chip (45 deg)
   T max_angular_accel = T(30.0);  // rad/s^2
+  // m from the robot's centre to its dribbler bar, where the ball touches it and the kicker fires;
+  // the bar may sit inside the hull's front (a mouth): the ball's centre is then a ball radius
+  // farther, nearer the centre than the round body's radius (the ER-Force simulator's robot:
+  // 0.0645, the ball's centre 0.086 m out)
+  T center_to_dribbler = T(0.0645);
+  T dribbler_width = T(0.07);  // m: the bar's width, where the ball is held and kicked
+  T kick_flat_max = T(6.5);    // m/s: the flat kicker's top ball speed (standing robot)
+  T kick_chip_max = T(6.5);    // m/s: the chip kicker's top ball speed (standing robot)
+
+  // m from the centre to the held ball's centre (touching the bar).
+  TIKI_HD T ball_at_dribbler(T ball_radius) const { return center_to_dribbler + ball_radius; }
 
   template <class U>
   TIKI_HD RobotParamsT<U> as() const {
-    return {U(radius),    U(height),        U(max_speed),      U(max_accel),
-            U(max_brake), U(reaction_time), U(dribbler_reach), U(chip_elevation),
-            U(max_angular_accel)};
+    return {U(radius),         U(height),         U(max_speed),          U(max_accel),
+            U(max_brake),      U(reaction_time),  U(dribbler_reach),     U(chip_elevation),
+            U(max_angular_accel), U(center_to_dribbler), U(dribbler_width), U(kick_flat_max),
+            U(kick_chip_max)};
   }
 };
 

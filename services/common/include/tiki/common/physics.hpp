@@ -1,8 +1,9 @@
 // The physics parameters every predicting process shares: one ball and two robot classes (ours,
-// theirs), from one file (deploy/config/physics.yaml); the vision's ball models override the
+// theirs; each a robot spec: body, drive, dribbler and kicker), robots of ours that differ, from one file (deploy/config/physics.yaml); the vision's ball models override the
 // ball's when they are sent. Also the field from the vision geometry.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "tiki/common/config.hpp"
@@ -17,6 +18,10 @@ struct Physics {
   model::BallParams ball;
   model::RobotParams ours;
   model::RobotParams theirs;
+  // Robots of ours built differently from the class (the file's ours_<id> sections), by id.
+  std::map<int, model::RobotParams> ours_by_id;
+  // Robot `id` of ours: its own section's spec, else the class's.
+  const model::RobotParams& our_robot(int id) const;
 };
 
 std::string default_physics_path();

@@ -21,6 +21,8 @@ struct LinkSettings {
   std::string sim_address = "127.0.0.1";
   int sim_blue_port = 10301;
   int sim_yellow_port = 10302;
+  int sim_control_port = 10300;       // the simulator's control port: our robots' specs go there
+  double robot_specs_period_s = 5.0;  // sim backend: specs sent at start and this often (0: never)
   std::string grsim_address = "127.0.0.1";
   int grsim_port = 20011;
   std::string bind_address = "127.0.0.1";  // the UDP packets leave from here (any free port)
@@ -33,6 +35,8 @@ enum class LinkKind : std::uint8_t { Sim, Serial, GrSim };
 // Both throw ConfigError on a name they do not know.
 LinkKind link_kind(const LinkSettings& s);
 Team our_team(const LinkSettings& s);
+// A configured UDP port, or ConfigError naming the parameter.
+std::uint16_t checked_port(int port, const char* name);
 
 class Link {
  public:

@@ -1,7 +1,8 @@
 // The SSL simulation protocol as tiki-sim speaks it: RobotControl from a team (its own port) sets
 // that team's robot commands and is answered with a RobotControlResponse (feedback for every robot
 // of the team, errors for what was refused); SimulatorCommand (the control port) teleports the ball
-// and robots and sets the simulation speed, answered with a SimulatorResponse. Bytes in, messages
+// and robots, sets the simulation speed and takes robot specs (SimulatorConfig.robot_specs: each
+// robot's body, limits, dribbler bar and kicker), answered with a SimulatorResponse. Bytes in, messages
 // out, no sockets. Replies go out in the deployed simulators' form (ssl_simulation_deployed.proto:
 // the id a plain number, an error's message at field 2), which grSim's and ER-Force's own files
 // read. The protocol's units are SI except kick angle (degrees) and dribbler (rpm): converted
@@ -30,6 +31,7 @@ inline constexpr const char* kInvalidCommand = "INVALID_COMMAND";  // NaN, inf o
 inline constexpr const char* kUnsupported = "UNSUPPORTED";         // valid, but not simulated
 inline constexpr const char* kInvalidTeleport = "INVALID_TELEPORT";
 inline constexpr const char* kInvalidSpeed = "INVALID_SIMULATION_SPEED";
+inline constexpr const char* kInvalidSpec = "INVALID_ROBOT_SPEC";
 }  // namespace error_code
 
 inline constexpr double kMaxSimulationSpeed = 100.0;
@@ -54,6 +56,7 @@ class Protocol {
  private:
   // Applies one robot command; false (with an error in `out`, counted) when refused.
   bool apply(Team team, const ssl::RobotCommand& in, ssl::deployed::RobotControlResponse& out);
+  void robot_spec(const ssl::RobotSpecs& in, ssl::deployed::SimulatorResponse& out);
   void teleport_ball(const ssl::TeleportBall& t, ssl::deployed::SimulatorResponse& out);
   void teleport_robot(const ssl::TeleportRobot& t, ssl::deployed::SimulatorResponse& out);
   void grsim_command(Team team, const ssl::grSim_Robot_Command& in);

@@ -9,7 +9,10 @@
 // ball speed). No randomness: the same commands give the same world, step for step.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <optional>
 #include <cstdint>
 #include <deque>
 #include <string>
@@ -51,8 +54,9 @@ struct FieldMarkings {
   static FieldMarkings division(Division d);
 };
 
-// The robot's body and drive as the simulator moves it; its size and top speed are
-// model::RobotParams' (the physics file's "ours" class).
+// The robot's body and drive as the simulator moves it; its size, top speed, dribbler bar and
+// kicker's limits are its robot spec's (model::RobotParams: the physics file's "ours" class, or
+// what a SimulatorConfig sent for it).
 struct SimRobotParams {
   double mass = 2.5;                // kg
   double inertia = 0.012;           // kg m^2 about the vertical axis
@@ -61,22 +65,23 @@ struct SimRobotParams {
   double drive_torque = 0.36;       // N m: most the wheels turn the body with
   double angular_speed_max = 10.0;  // rad/s
   double restitution = 0.3;         // normal speed kept when a robot hits a robot or a wall
-  // m/s the kicker reaches at most; 0: the ball's max_speed (the rules' limit, physics file).
-  double kick_speed_max = 0.0;
   // Spin a kick gives, as a share of the rolling spin at the ball's horizontal speed (0: none,
   // below 0: back spin).
   double kick_spin = 0.0;
-  // rad: half the angle the flat front (dribbler, kicker) spans seen from the centre; the front
-  // stands at radius * cos(front_half_angle) from the centre.
-  double front_half_angle = 0.33;
-  double contact_margin = 0.01;     // m, gap up to which the ball counts as touching the front
+  // rad: half the angle the hull's flat front spans seen from the centre; the front stands at
+  // radius * cos(front_half_angle) from the centre (0.0795 m for a 0.09 m body, the ER-Force
+  // simulator's robot). A dribbler bar set back from it (the spec's center_to_dribbler) sits in a
+  // mouth as wide as the bar; one farther out than the front makes the front.
+  double front_half_angle = 0.4877;
+  double contact_margin = 0.003;    // m, gap up to which the ball counts as touching the bar
   double front_restitution = 0.35;  // normal speed the ball keeps off the front (damped)
   double dribbler_catch_speed = 1.5;  // m/s: a ball faster than this relative to the front bounces
   double dribbler_max_acc = 6.0;    // m/s^2: the held ball slips away when pulled harder
 
-  // The front's distance from the centre and its half width, for a body of this radius [m].
-  double front_distance(double radius) const { return radius * std::cos(front_half_angle); }
-  double front_half_width(double radius) const { return radius * std::sin(front_half_angle); }
+  // The front's distance from the centre, for a body of this spec [m].
+  double front_distance(const model::RobotParams& spec) const {
+    return std::max(spec.radius * std::cos(front_half_angle), spec.center_to_dribbler);
+  }
 };
 
 // The ball's material and contacts as the simulator moves it; its radius, gravity and the rules'
@@ -141,7 +146,8 @@ struct Robot {
   const RobotCommand& latest_command() const {
     return pending.empty() ? command : pending.back().second;
   }
-  bool ball_contact = false;  // the ball touches the front (dribbler) after the last step
+  model::RobotParams spec;  // its body, drive, dribbler bar and kicker
+  bool ball_contact = false;  // the ball touches the dribbler bar after the last step
   bool holding = false;       // the dribbler held the ball in the last step
 };
 
@@ -160,7 +166,8 @@ struct Ball {
 struct WorldConfig {
   Field field = Field::division_a();
   FieldMarkings markings;
-  model::RobotParams robot;  // every robot of both teams (the physics file's "ours" class)
+  // Every robot of both teams (the physics file's "ours" class), until a spec of its own is set.
+  model::RobotParams robot;
   SimRobotParams robot_sim;
   model::BallParams ball;
   SimBallParams ball_sim;
@@ -177,10 +184,6 @@ struct WorldConfig {
 
   // A division's field and markings, with model/'s default physics.
   static WorldConfig division(Division d);
-  // The speed a kick is clamped to.
-  double kick_speed_limit() const {
-    return robot_sim.kick_speed_max > 0 ? robot_sim.kick_speed_max : ball.max_speed;
-  }
 };
 
 class World {
@@ -208,6 +211,9 @@ class World {
   // false when the id is out of range or the robot is already there.
   bool add_robot(Team team, int id, Vec2 pos, double heading);
   bool remove_robot(Team team, int id);
+  // Robot `id` of `team` is built as `spec` from now on (also when it is added later); false
+  // when the id is out of range or the spec is not a body (world.cpp checks what it needs).
+  bool set_spec(Team team, int id, const model::RobotParams& spec);
   // A command received now for robot r: in effect after the command latency (at once when 0).
   void command(Robot& r, const RobotCommand& c);
   // The walls of both goals (ball and robots collide with them).
@@ -234,7 +240,7 @@ class World {
   void collide_robots();
   void ball_walls();
   void ball_goals();
-  // The ball against one robot's body and front: true when it touches the front.
+  // The ball against one robot's body, front and dribbler bar: true when it touches the bar.
   bool ball_robot(Robot& r);
   void ball_robots();                    // world.cpp: contacts, then kicks and the dribbler
   void kick(Robot& r);
@@ -253,6 +259,8 @@ class World {
   Vec2 ball_before_;  // the ball's position before this step's motion (goal wall crossings)
   std::vector<Robot> robots_;
   std::vector<GoalWall> goal_walls_;
+  // Specs set for robots by team (blue, yellow) and id; unset: config_.robot.
+  std::array<std::array<std::optional<model::RobotParams>, kMaxRobotsPerTeam>, 2> specs_;
 };
 
 }  // namespace tiki::sim

@@ -27,8 +27,13 @@ struct Scene {
   model::Vec2 ball() const { return {world.ball.pos.x, world.ball.pos.y}; }
   model::Vec2 ball_vel() const { return {world.ball.vel.x, world.ball.vel.y}; }
   model::Vec2 pos() const { return {robot.pos.x, robot.pos.y}; }
-  // Robot centre to ball centre when the ball touches the front.
-  double reach() const { return s.robot.radius + s.ball.radius; }
+  // This robot's spec (body, dribbler bar, kicker).
+  const model::RobotParams& spec() const { return s.robot_spec(robot.id); }
+  // Robot centre to ball centre when the ball touches the round body: kept on the way round it.
+  double reach() const { return spec().radius + s.ball.radius; }
+  // Robot centre to ball centre when the ball touches the dribbler bar: where it is held and the
+  // kicker fires (nearer than reach() when the bar sits in a mouth).
+  double at_bar() const { return spec().ball_at_dribbler(s.ball.radius); }
   const tiki_msg_RobotState* opponent(int id) const;
   // The heading that faces the ball (the robot's own when it stands on the ball).
   double facing_ball() const;
@@ -73,9 +78,13 @@ Step catch_ball(const Scene& sc, model::Vec2 near, bool give_way);
 // The ball is at the front and moves with the robot.
 bool caught(const Scene& sc);
 
-// The kick speed a KICK intent asks for, within the ball's limit: a chip without a speed lands
+// The ball speed a KICK intent asks for, within the ball's limit: a chip without a speed lands
 // at the target (model/'s chip_speed at the physics file's chip elevation).
 double kick_speed_for(const tiki_msg_RobotIntent& in, model::Vec2 ball, const Settings& s);
+// What the kicker is asked for a ball speed `ball_speed` along unit `dir` (flat or chip): the
+// robot's own velocity adds to a kick's ball, so its share along the kick is taken off, within
+// the robot's kicker limits.
+double kicker_speed(double ball_speed, model::Vec2 dir, bool chip, const Scene& sc);
 
 class RobotSkill {
  public:
