@@ -24,7 +24,7 @@ ours:
   dribbler_reach: 0  # m: extra reach when receiving with the dribbler
   chip_elevation: 0.7853981633974483  # rad: elevation of a chip kick above the ground
   max_angular_accel: 30  # rad/s^2: turning acceleration
-  center_to_dribbler: 0.0645  # m: centre to the dribbler bar, where the ball touches it and the kicker fires (may lie inside the hull's front)
+  center_to_dribbler: 0.0795  # m: centre to the dribbler bar, where the ball touches it and the kicker fires (may lie inside the hull's front)
   dribbler_width: 0.07  # m: width of the dribbler bar, where the ball is held and kicked
   kick_flat_max: 6.5  # m/s: the flat kicker's top ball speed (from a standing robot)
   kick_chip_max: 6.5  # m/s: the chip kicker's top ball speed (from a standing robot)
@@ -38,7 +38,7 @@ theirs:
   dribbler_reach: 0  # m: extra reach when receiving with the dribbler
   chip_elevation: 0.7853981633974483  # rad: elevation of a chip kick above the ground
   max_angular_accel: 30  # rad/s^2: turning acceleration
-  center_to_dribbler: 0.0645  # m: centre to the dribbler bar, where the ball touches it and the kicker fires (may lie inside the hull's front)
+  center_to_dribbler: 0.0795  # m: centre to the dribbler bar, where the ball touches it and the kicker fires (may lie inside the hull's front)
   dribbler_width: 0.07  # m: width of the dribbler bar, where the ball is held and kicked
   kick_flat_max: 6.5  # m/s: the flat kicker's top ball speed (from a standing robot)
   kick_chip_max: 6.5  # m/s: the chip kicker's top ball speed (from a standing robot)

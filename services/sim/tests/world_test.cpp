@@ -301,11 +301,11 @@ TEST(Kick, TheRobotsOwnVelocityAddsToTheKick) {
   EXPECT_NEAR(w.last_kick_speed(), std::hypot(6.6, 0.5), 0.03);
 }
 
-// The bar sits in a mouth 1.5 cm behind the hull's front (the default spec, as the ER-Force
-// simulator's robot): a ball that meets the hull beside the mouth is pushed but never kicked;
+// The bar sits in a mouth 1.5 cm behind the hull's front (as on the ER-Force simulator's robot): a ball that meets the hull beside the mouth is pushed but never kicked;
 // one that comes in through the mouth touches the bar, its centre 0.086 m from the robot's, and is.
 TEST(Kick, OnlyTheBarInItsMouthKicks) {
-  const WorldConfig c = empty_field();
+  WorldConfig c = empty_field();
+  c.robot.center_to_dribbler = 0.0645;  // the ER-Force simulator's robot
   const double at_bar = c.robot.ball_at_dribbler(c.ball.radius);
   EXPECT_NEAR(at_bar, 0.086, 1e-9);
   ASSERT_LT(c.robot.center_to_dribbler, c.robot_sim.front_distance(c.robot) - 0.01);

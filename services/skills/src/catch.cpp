@@ -59,6 +59,7 @@ Step catch_ball(const Scene& sc, Vec2 near, bool give_way) {
     if (give_way && give > 0 && room && std::fabs(u.cross(p - b)) < sc.reach() && u.dot(p - b) > 0) {
       st.drive.target = b + u * u.dot(p - b);  // onto the line where it is ...
       st.drive.target_vel = u * give;          // ... moving away along it at the speed it should have now
+      st.drive.heading = (-u).angle();         // the bar square to the ball's path
       st.drive.at_ball = true;                 // (not planned round a robot passing behind ...
       st.drive.line = u;                       // ... nor pushed off the line by it)
       st.phase = tiki_msg_SKILL_RECEIVING;

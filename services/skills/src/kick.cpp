@@ -26,6 +26,10 @@ constexpr double kHeldGap = 0.03;      // m beyond reach: the ball sits at the f
 constexpr double kHeldWidth = 0.03;    // m ... this far off the front's middle at most ...
 constexpr double kHeldSlip = 0.5;      // m/s ... moving with the robot: held
 constexpr double kTurnWithBall = 4.0;  // rad/s: turning faster flings a held ball off the front
+constexpr double kMinFit = 0.003;      // m: the least a bar is taken to fit the ball off its middle
+constexpr double kArmShare = 0.8;      // of that fit: the kicker arms within it ...
+constexpr double kLoseShare = 1.6;     // ... and gives up past this share of it (hysteresis)
+constexpr double kSettle = 0.1;        // s of sideways drift counted when arming
 }  // namespace
 
 Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase phase) {
@@ -39,6 +43,14 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
   const Vec2 behind = b - u * (sc.reach() + s.kick_approach);
   const double off = u.cross(p - b);     // m off the line
   const double along = u.dot(p - b);     // m, negative behind the ball
+  // The ball must meet the bar, not the hull beside it: m off the bar's middle it may be (a bar
+  // in a mouth takes a ball only this far off), where it will be in kSettle at the robot's drift
+  // across the line (a robot still moving sideways overshoots it), and where it is in the robot's
+  // frame (a heading error moves the bar off the line too).
+  const double fit = std::max(kMinFit, sc.spec().dribbler_width / 2 - s.ball.radius);
+  const double drift = u.cross(Vec2{sc.robot.vel.x, sc.robot.vel.y} - sc.ball_vel()) * kSettle;
+  const double bar_off = std::fabs((b - p).rotated(-sc.robot.orientation).y);
+  const double arm_off = std::min(s.line_tolerance, kArmShare * fit);
   const double herr = std::fabs(model::wrap_angle(u.angle() - sc.robot.orientation));
   const double speed = kick_speed_for(in, b, s);
   const double ball_speed = sc.ball_vel().norm();
@@ -75,6 +87,8 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
       st.phase = tiki_msg_SKILL_KICKED;
     } else if (std::fabs(off) > 3 * s.line_tolerance || herr > 3 * s.align_tolerance || along > 0) {
       st.phase = tiki_msg_SKILL_GOING;  // off the line: line up again
+    } else if (!held && bar_off > kLoseShare * fit) {
+      st.phase = tiki_msg_SKILL_ALIGNING;  // it would meet the hull beside the bar: line up first
     }
   }
   if (st.phase == tiki_msg_SKILL_KICKED) {
@@ -92,7 +106,7 @@ Step kick(const tiki_msg_RobotIntent& in, const Scene& sc, tiki_msg_SkillPhase p
   if (st.phase == tiki_msg_SKILL_ALIGNING) {
     if (model::distance(p, behind) > kLostLine && !on_line) {
       st.phase = tiki_msg_SKILL_GOING;
-    } else if (herr < s.align_tolerance && std::fabs(off) < s.line_tolerance &&
+    } else if (herr < s.align_tolerance && std::fabs(off + drift) < arm_off && bar_off < kArmShare * fit &&
                sc.now >= in.kick_not_before) {
       st.phase = tiki_msg_SKILL_KICKING;
     }

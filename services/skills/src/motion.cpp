@@ -31,6 +31,17 @@ Vec2 leg_velocity(Vec2 pos, Vec2 vel, Vec2 target, double vmax, double dt, const
   const auto tr = model::Trajectory2D<double>::make(r, {0, 0}, vel.rotated(-angle), {d, 0});
   return tr.velocity(dt).rotated(angle);
 }
+
+// Kept to a line (a catch giving way along the ball's path): along it the line's own speed, across
+// it straight onto it, as fast as the robot can brake to the line (an axis of its own: a 2-D
+// trajectory would slow the crossing to end with the long move along the line).
+Vec2 line_velocity(Vec2 pos, Vec2 target, Vec2 line, Vec2 target_vel, double vmax, const Settings& s) {
+  constexpr double kGain = 10.0;  // 1/s near the line
+  const Vec2 across{-line.y, line.x};
+  const double e = (target - pos).dot(across);
+  const double speed = std::min({vmax, std::sqrt(2 * s.robot.max_brake * std::fabs(e)), kGain * std::fabs(e)});
+  return line * target_vel.dot(line) + across * std::copysign(speed, e);
+}
 }  // namespace
 
 tiki_msg_RobotCommand Motion::stop(std::uint8_t id, double now) {
@@ -76,14 +87,24 @@ tiki_msg_RobotCommand Motion::drive(const tiki_msg_RobotState& robot, const Driv
   plans_[slot] = planner_.plan(req, obstacles_, paths_[slot]);
   const Vec2 way = plans_[slot].way;
   const double frame = std::clamp(dt, 0.005, 0.1);
-  Vec2 want = model::distance(way, target) < 1e-6
-                  ? leg_velocity(pos, last - d.target_vel, target, vmax, frame, s_) + d.target_vel
-                  : (way - pos).unit() * approach_speed(pos, way, target, k, vmax, s_) + d.target_vel;
+  const bool direct = model::distance(way, target) < 1e-6;
+  Vec2 want = direct && d.line.norm() > 0 ? line_velocity(pos, target, d.line, d.target_vel, vmax, s_)
+              : direct ? leg_velocity(pos, last - d.target_vel, target, vmax, frame, s_) + d.target_vel
+                       : (way - pos).unit() * approach_speed(pos, way, target, k, vmax, s_) + d.target_vel;
   if (want.norm() > vmax) want = want.unit() * vmax;
   const Vec2 dv = want - last;
   const double max_dv = s_.robot.max_accel * std::clamp(dt, 0.0, 0.1);
   if (dv.norm() > max_dv && want.norm() > last.norm()) {
-    want = last + dv.unit() * max_dv;  // accelerate within limits; braking is never held back
+    if (d.line.norm() > 0) {
+      // Kept to a line (a catch): getting onto it comes first, what is left goes along it (the
+      // ball must meet the bar, not the hull beside it).
+      const Vec2 across = dv - d.line * dv.dot(d.line);
+      const Vec2 lat = across.norm() > max_dv ? across.unit() * max_dv : across;
+      const double rest = std::sqrt(std::max(0.0, max_dv * max_dv - lat.dot(lat)));
+      want = last + lat + d.line * std::clamp(dv.dot(d.line), -rest, rest);
+    } else {
+      want = last + dv.unit() * max_dv;  // accelerate within limits; braking is never held back
+    }
   }
   want = area_limit(pos, want, target, k, kAreaBrakeShare * s_.robot.max_accel);
   const Vec2 free = want;

@@ -93,10 +93,15 @@ Step RobotSkill::step(const tiki_msg_RobotIntent& in, const Scene& sc) {
 
 double kicker_speed(double ball_speed, model::Vec2 dir, bool chip, const Scene& sc) {
   constexpr double kLeast = 0.2;  // share of the ball speed the kicker is always asked (it fires)
-  const double elevation = chip ? sc.spec().chip_elevation : 0.0;
-  // A chip's horizontal speed is the kicker's times cos(elevation) plus the robot's.
-  const double along = vec(sc.robot.vel).dot(dir) / std::cos(elevation);
-  const double asked = std::max(kLeast * ball_speed, ball_speed - along);
+  const double along = vec(sc.robot.vel).dot(dir);
+  double asked = ball_speed - along;  // flat: the ball leaves at the kicker's speed plus the robot's
+  if (chip) {
+    // A chip's horizontal speed is the kicker's k cos(e) plus the robot's v, its flight time
+    // 2 k sin(e) / g: it flies as far as the asked speed w does when (k c + v) k = w^2 c.
+    const double c = std::cos(sc.spec().chip_elevation);
+    asked = (-along + std::sqrt(along * along + 4 * c * c * ball_speed * ball_speed)) / (2 * c);
+  }
+  asked = std::max(kLeast * ball_speed, asked);
   return std::min({asked, chip ? sc.spec().kick_chip_max : sc.spec().kick_flat_max, sc.s.ball.max_speed});
 }
 

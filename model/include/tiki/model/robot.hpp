@@ -22,11 +22,11 @@ struct RobotParamsT {
   T dribbler_reach = T(0.0);   // m added to the reach when it receives with the dribbler
   T chip_elevation = T(0.78539816339744831);  // rad above the ground: its kicker's chip (45 deg)
   T max_angular_accel = T(30.0);  // rad/s^2
-  // m from the robot's centre to its dribbler bar, where the ball touches it and the kicker fires;
-  // the bar may sit inside the hull's front (a mouth): the ball's centre is then a ball radius
-  // farther, nearer the centre than the round body's radius (the ER-Force simulator's robot:
-  // 0.0645, the ball's centre 0.086 m out)
-  T center_to_dribbler = T(0.0645);
+  // m from the robot's centre to its dribbler bar, where the ball touches it and the kicker fires
+  // (the ball's centre a ball radius farther). The bar may sit in a mouth behind the hull's front:
+  // the ER-Force simulator's robot has it at 0.0645 (the ball's centre 0.086 m out), 1.5 cm behind
+  // its front at 0.0795; the default is a bar at that front.
+  T center_to_dribbler = T(0.0795);
   T dribbler_width = T(0.07);  // m: the bar's width, where the ball is held and kicked
   T kick_flat_max = T(6.5);    // m/s: the flat kicker's top ball speed (standing robot)
   T kick_chip_max = T(6.5);    // m/s: the chip kicker's top ball speed (standing robot)
