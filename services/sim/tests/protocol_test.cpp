@@ -350,7 +350,7 @@ TEST_F(SimulatorControl, RobotSpecsBuildTheSimulatedRobots) {
   auto* later = c.mutable_config()->add_robot_specs();  // not on the field yet
   later->mutable_id()->set_id(9);
   later->mutable_id()->set_team(ssl::BLUE);
-  later->set_radius(0.085F);
+  later->set_radius(0.092F);
   auto* bad_spec = c.mutable_config()->add_robot_specs();
   bad_spec->mutable_id()->set_id(1);
   bad_spec->mutable_id()->set_team(ssl::BLUE);
@@ -367,7 +367,7 @@ TEST_F(SimulatorControl, RobotSpecsBuildTheSimulatedRobots) {
   EXPECT_DOUBLE_EQ(world.find(Team::Blue, 1)->spec.center_to_dribbler, world.config().robot.center_to_dribbler);
   EXPECT_DOUBLE_EQ(world.find(Team::Yellow, 3)->spec.center_to_dribbler, world.config().robot.center_to_dribbler);
   ASSERT_TRUE(world.add_robot(Team::Blue, 9, {1, 1}, 0));
-  EXPECT_FLOAT_EQ(static_cast<float>(world.find(Team::Blue, 9)->spec.radius), 0.085F);
+  EXPECT_FLOAT_EQ(static_cast<float>(world.find(Team::Blue, 9)->spec.radius), 0.092F);
 }
 
 namespace {

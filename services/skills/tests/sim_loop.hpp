@@ -23,13 +23,16 @@ class SimLoop {
 
   // command_latency: s (simulated) from a command to its effect on the robot; the skills are
   // told the same unless a test changes settings.command_latency.
-  explicit SimLoop(double command_latency = 0.0) : world_(config(command_latency)), frame_(settings) {
+  explicit SimLoop(double command_latency = 0.0, const model::RobotParams& robot = {})
+      : world_(config(command_latency, robot)), frame_(settings) {
     settings.command_latency = command_latency;
+    settings.robot = robot;  // the skills plan for the robot the simulator builds
   }
-  static sim::WorldConfig config(double command_latency = 0.0) {
+  static sim::WorldConfig config(double command_latency = 0.0, const model::RobotParams& robot = {}) {
     auto c = sim::WorldConfig::division(sim::Division::A);
     c.robots_per_team = 0;
     c.command_latency = command_latency;
+    c.robot = robot;
     return c;
   }
 

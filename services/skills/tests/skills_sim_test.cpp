@@ -240,6 +240,50 @@ TEST(SkillsSim, AKickOnTheMoveLeavesAtTheAskedSpeedNeverAboveTheRules) {
   EXPECT_LT(k.off_line, 2 * kDeg);
 }
 
+// The ER-Force simulator's robot: its bar 1.5 cm inside the hull's front, in a mouth that takes a
+// ball only within about 1.4 cm of the bar's middle (a ball beside it meets the hull and is pushed,
+// not kicked). From twelve places round the ball, towards three targets: every kick fires, on its
+// line, without the ball pushed first.
+TEST(SkillsSim, KicksFireOnABarSetBackInAMouth) {
+  model::RobotParams mouth;
+  mouth.center_to_dribbler = 0.0645;
+  int kicked = 0, on_line = 0, pushed = 0;
+  double slowest = 0;
+  for (int i = 0; i < 12; ++i) {
+    const Vec2 ball{0.5 * (i % 3) - 0.5, 0.4 * (i % 2)};
+    const Vec2 start = ball + Vec2::polar(0.6 + 0.1 * (i % 4), 0.5 * i);
+    const Vec2 target = Vec2{3.0, -1.5 + 1.5 * (i % 3)};
+    SimLoop loop(0.0, mouth);
+    loop.world().add_robot(sim::Team::Blue, 1, start, 0.3 * i);
+    place_ball(loop.world(), ball);
+    double at = -1, off = 1e9;
+    bool early = false;
+    loop.run(4.0, [&](skills::FrameCommands& f, double now) {
+      auto in = intent(1, tiki_msg_INTENT_KICK, target.x, target.y, now);
+      in.kick_kind = tiki_msg_KICK_FLAT;
+      in.kick_speed = 4.0;
+      f.set_intent(in);
+    }, [&](const sim::World& w) {
+      if (w.kicks() == 0 && model::distance(w.ball().pos, ball) > 0.01) early = true;
+      if (w.kicks() > 0 && at < 0) at = w.time();
+      if (at > 0 && w.time() > at + 0.02) {
+        off = std::fabs(model::wrap_angle(w.ball().vel.angle() - (target - ball).angle()));
+        return false;
+      }
+      return true;
+    });
+    kicked += at > 0 ? 1 : 0;
+    on_line += off < 3 * kDeg ? 1 : 0;
+    pushed += early ? 1 : 0;
+    slowest = std::max(slowest, at);
+  }
+  std::printf("bar in a mouth: %d of 12 kicked, %d on their line, %d pushed first, the slowest after %.2f s\n",
+              kicked, on_line, pushed, slowest);
+  EXPECT_EQ(kicked, 12);
+  EXPECT_EQ(on_line, 12);
+  EXPECT_EQ(pushed, 0);
+}
+
 TEST(SkillsSim, KickFromInFrontGoesRoundWithoutTouchingTheBall) {
   const Vec2 target{-2.0, 2.0};
   const KickResult k = kick_from(target.unit() * 0.4, 0.0, target);
