@@ -43,6 +43,10 @@ foreach(svc sim gc vision referee worldmodel passsearch decision skills radio to
   add_test(NAME config_file_${svc} COMMAND tiki-${svc} --print_config)
 endforeach()
 add_test(NAME config_file_launch COMMAND tiki-launch ${TIKI_DEPLOY_DIR}/stacks/match.yaml --print_config)
+# tiki-sim's realism profiles load and name only its parameters.
+foreach(profile None Realistic)
+  add_test(NAME realism_profile_${profile} COMMAND tiki-sim --realism=${profile} --print_config)
+endforeach()
 # ... and is exactly what the parameters' declarations make (defaults, units, meanings).
 add_test(NAME config_files_match_declarations
          COMMAND ${TIKI_DEPLOY_DIR}/config-files.sh --bin ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})

@@ -44,7 +44,15 @@ vision_position_noise_m: 0  # m: standard deviation of Gaussian noise on detecte
 vision_orientation_noise_rad: 0  # rad: standard deviation of Gaussian noise on detected robot headings (live)
 vision_latency_s: 0  # s: vision latency: packets leave this long (simulated time) after their capture time; t_sent says so, t_capture stays the capture
 vision_missed_detection: 0  # -: probability (0..1) that an object is missing from one camera's frame, drawn per object and camera (live)
-seed: 1  # -: noise and missed-detection generator seed (same seed, same frames)
+vision_missed_ball: 0  # -: probability (0..1) that the ball is missing from one camera's frame, on top of vision_missed_detection
+vision_stamp_late_s: 0  # s: t_capture says each frame was captured this much later than it was (a vision that leaves part of its delay out of its stamp)
+vision_camera_offset_m: 0  # m: each camera's detections are off by this much, in a direction drawn per camera from the seed
+vision_ball_occlusion: false  # -: a ball that a robot's body hides from a camera is not in that camera's frame
+vision_false_balls_per_robot_s: 0  # 1/s: false ball detections at the ends of robots' dribbler bars, per robot and simulated second
+command_loss: 0  # -: probability (0..1) that a team's RobotControl datagram is lost
+reply_loss: 0  # -: probability (0..1) that the answer to one is lost
+seed: 1  # -: noise, missed and false detection and loss generator seed (same seed, same frames)
+realism: None  # -: realism profile: None or Realistic (deploy/config/realism/<name>.yaml) or a file's path: its noise, delays, losses and false detections go over this file's values, under the flags
 truth_rate_hz: 100  # Hz: how often the ground truth goes out on sim/truth (simulated time)
 bind_address: 127.0.0.1  # IPv4: address the simulation-protocol ports listen on
 control_port: 10300  # -: simulator control (SimulatorCommand)

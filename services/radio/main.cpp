@@ -10,6 +10,9 @@
 #include "tiki/common/physics.hpp"
 #include "tiki/common/protobuf_log.hpp"
 #include "tiki/common/service.hpp"
+#include <optional>
+#include <string>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -107,7 +110,7 @@ int main(int argc, char** argv) {
     // Our robots' specs to the simulator, so the simulated robots are the ones we plan for.
     UdpSocket control;
     const auto specs = radio::robot_specs_command(phys, radio::our_team(s.link));
-    std::string said;  // the simulator's last answer, logged when it changes
+    std::optional<std::string> said;  // the simulator's last answer, logged when it changes
     if (radio::link_kind(s.link) == radio::LinkKind::Sim && s.link.robot_specs_period_s > 0) {
       control = UdpSocket::bound(s.link.bind_address, 0);
       const Endpoint to{s.link.sim_address, radio::checked_port(s.link.sim_control_port, "sim_control_port")};

@@ -113,7 +113,26 @@ int main(int argc, char** argv) {
   cfg.bind("vision_missed_detection", v.missed_detection, "-",
            "probability (0..1) that an object is missing from one camera's frame, drawn per object "
            "and camera", true);
-  cfg.bind("seed", s.seed, "-", "noise and missed-detection generator seed (same seed, same frames)");
+  cfg.bind("vision_missed_ball", v.missed_ball, "-",
+           "probability (0..1) that the ball is missing from one camera's frame, on top of "
+           "vision_missed_detection");
+  cfg.bind("vision_stamp_late_s", v.stamp_late, "s",
+           "t_capture says each frame was captured this much later than it was (a vision that leaves "
+           "part of its delay out of its stamp)");
+  cfg.bind("vision_camera_offset_m", v.camera_offset, "m",
+           "each camera's detections are off by this much, in a direction drawn per camera from the seed");
+  cfg.bind("vision_ball_occlusion", v.ball_occlusion, "-",
+           "a ball that a robot's body hides from a camera is not in that camera's frame");
+  cfg.bind("vision_false_balls_per_robot_s", v.false_balls_per_robot_s, "1/s",
+           "false ball detections at the ends of robots' dribbler bars, per robot and simulated second");
+  cfg.bind("command_loss", s.command_loss, "-", "probability (0..1) that a team's RobotControl datagram is lost");
+  cfg.bind("reply_loss", s.reply_loss, "-", "probability (0..1) that the answer to one is lost");
+  cfg.bind("seed", s.seed, "-", "noise, missed and false detection and loss generator seed (same seed, same frames)");
+  // The realism profiles: sets of the values above (and the camera overlap, latencies, noise).
+  cfg.bind("realism", s.realism, "-",
+           "realism profile: None or Realistic (deploy/config/realism/<name>.yaml) or a file's path: its "
+           "noise, delays, losses and false detections go over this file's values, under the flags");
+  cfg.profile("realism", std::string(TIKI_DEPLOY_DIR) + "/config/realism");
   cfg.bind("truth_rate_hz", s.truth_rate_hz, "Hz",
            "how often the ground truth goes out on sim/truth (simulated time)");
 
@@ -156,10 +175,12 @@ int main(int argc, char** argv) {
       control.send_to(simulation.on_control(bytes, from), from);
     });
     svc.loop().on_datagram(blue.fd(), [&](Bytes bytes, const sockaddr_in& from) {
-      blue.send_to(simulation.on_robot_control(sim::Team::Blue, bytes, from), from);
+      if (const auto answer = simulation.on_robot_control(sim::Team::Blue, bytes, from)) blue.send_to(*answer, from);
     });
     svc.loop().on_datagram(yellow.fd(), [&](Bytes bytes, const sockaddr_in& from) {
-      yellow.send_to(simulation.on_robot_control(sim::Team::Yellow, bytes, from), from);
+      if (const auto answer = simulation.on_robot_control(sim::Team::Yellow, bytes, from)) {
+        yellow.send_to(*answer, from);
+      }
     });
     svc.loop().on_datagram(grsim.fd(), [&](Bytes bytes, const sockaddr_in& from) {
       simulation.on_grsim(bytes, from);
@@ -169,10 +190,10 @@ int main(int argc, char** argv) {
       svc.cycle_done();
     });
 
-    spdlog::info("division {} field, {} robots a team, {} Hz steps, physics {}; control {}:{}, "
+    spdlog::info("division {} field, {} robots a team, {} Hz steps, physics {}, realism {}; control {}:{}, "
                  "blue {}, yellow {}, grSim {}; vision {} at {} Hz from {} cameras, latency {} s, "
                  "missed {}; command latency {} s",
-                 s.division, w.robots_per_team, w.step_hz, physics(), net.bind_address,
+                 s.division, w.robots_per_team, w.step_hz, physics(), s.realism, net.bind_address,
                  net.control_port, net.blue_port, net.yellow_port, net.grsim_port,
                  vision_target, s.vision_rate_hz,
                  simulation.vision().cameras().size(), v.latency, v.missed_detection,

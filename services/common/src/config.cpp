@@ -198,33 +198,25 @@ bool Config::load(int argc, char** argv) {
 
   file_ = file ? *file : default_file();
   if (file || std::filesystem::exists(file_)) {
-    try {
-      YAML::Node root = YAML::LoadFile(file_);
-      if (root && !root.IsNull()) {
-        if (!root.IsMap()) {
-          error_ = file_ + ": expected a map of parameter: value";
-          return false;
-        }
-        for (const auto& kv : root) {
-          const auto key = kv.first.as<std::string>();
-          Entry* e = find(key);
-          if (e == nullptr) {
-            error_ = file_ + ": unknown parameter '" + key + "' (see --help)";
-            return false;
-          }
-          if (!kv.second.IsScalar()) {
-            error_ = file_ + ": " + key + " must be a single value";
-            return false;
-          }
-          if (!set(*e, kv.second.as<std::string>(), file_)) return false;
-        }
-      }
-    } catch (const YAML::Exception& ex) {
-      error_ = file_ + ": " + ex.what();
-      return false;
-    }
+    if (!apply_file(file_)) return false;
   } else {
     file_.clear();
+  }
+  if (!profile_key_.empty()) {
+    // The profile the flags name, else the file's (or the default).
+    Entry* e = find(profile_key_);
+    std::string name = *std::get<std::string*>(e->target);
+    for (const auto& [key, value] : flags) {
+      if (key == profile_key_) name = value;
+    }
+    if (!name.empty()) {
+      const std::string path = name.find('/') != std::string::npos ? name : profile_dir_ + "/" + name + ".yaml";
+      if (!std::filesystem::exists(path)) {
+        error_ = profile_key_ + ": no profile " + path;
+        return false;
+      }
+      if (!apply_file(path, profile_key_)) return false;
+    }
   }
   for (const auto& [key, value] : flags) {
     Entry* e = find(key);
@@ -233,6 +225,43 @@ bool Config::load(int argc, char** argv) {
       return false;
     }
     if (!set(*e, value, "--" + key)) return false;
+  }
+  return true;
+}
+
+void Config::profile(const std::string& key, const std::string& dir) {
+  Entry* e = find(key);
+  if (e == nullptr || !std::holds_alternative<std::string*>(e->target)) {
+    throw std::logic_error("profile " + key + ": declare it as a string parameter first");
+  }
+  profile_key_ = key;
+  profile_dir_ = dir;
+}
+
+bool Config::apply_file(const std::string& path, const std::string& skip) {
+  try {
+    YAML::Node root = YAML::LoadFile(path);
+    if (!root || root.IsNull()) return true;
+    if (!root.IsMap()) {
+      error_ = path + ": expected a map of parameter: value";
+      return false;
+    }
+    for (const auto& kv : root) {
+      const auto key = kv.first.as<std::string>();
+      Entry* e = find(key);
+      if (e == nullptr || key == skip) {
+        error_ = path + ": " + (e == nullptr ? "unknown parameter '" : "may not set '") + key + "' (see --help)";
+        return false;
+      }
+      if (!kv.second.IsScalar()) {
+        error_ = path + ": " + key + " must be a single value";
+        return false;
+      }
+      if (!set(*e, kv.second.as<std::string>(), path)) return false;
+    }
+  } catch (const YAML::Exception& ex) {
+    error_ = path + ": " + ex.what();
+    return false;
   }
   return true;
 }

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "files.hpp"
@@ -38,6 +39,45 @@ TEST(Config, FileThenFlags) {
   EXPECT_TRUE(on());
   EXPECT_NE(c.dump().find("rate_hz: 75  # Hz, default 60: how often [from " + file + "]"),
             std::string::npos);
+  std::remove(file.c_str());
+}
+
+// A profile (a file of values a parameter names) goes over the config file and under the flags;
+// the flags may name another; one that does not exist, or sets the profile itself, is an error.
+TEST(Config, AProfileGoesOverTheFileAndUnderTheFlags) {
+  const std::string dir = "/tmp/tiki-config-profiles-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/Rough.yaml") << "noise: 0.5\nloss: 0.1\n";
+  std::ofstream(dir + "/Bad.yaml") << "realism: Rough\n";
+  const auto file = tiki::test::write_temp_file("noise: 0.2\nloss: 0.3\nrate: 7\nrealism: Rough\n");
+  struct Values {
+    double noise = 0, loss = 0, rate = 1;
+    std::string realism = "None";
+  };
+  auto make = [&](Config& c, Values& v) {
+    c.bind("noise", v.noise, "m", "noise");
+    c.bind("loss", v.loss, "-", "loss");
+    c.bind("rate", v.rate, "Hz", "rate");
+    c.bind("realism", v.realism, "-", "profile");
+    c.profile("realism", dir);
+  };
+  {
+    Config c("test", "profiles");
+    Values v;
+    make(c, v);
+    ASSERT_TRUE(load(c, {"--config", file, "--loss=0.05"})) << c.error();
+    EXPECT_DOUBLE_EQ(v.noise, 0.5);  // the profile over the file
+    EXPECT_DOUBLE_EQ(v.loss, 0.05);  // the flag over the profile
+    EXPECT_DOUBLE_EQ(v.rate, 7.0);   // the file where the profile says nothing
+  }
+  for (const char* bad : {"--realism=Missing", "--realism=Bad"}) {
+    Config c("test", "profiles");
+    Values v;
+    make(c, v);
+    EXPECT_FALSE(load(c, {"--config", file, bad})) << bad;
+    EXPECT_NE(c.error().find("realism"), std::string::npos) << c.error();
+  }
+  std::filesystem::remove_all(dir);
   std::remove(file.c_str());
 }
 

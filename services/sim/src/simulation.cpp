@@ -61,8 +61,12 @@ Simulation::Simulation(const Settings& settings, const Physics& physics, Outputs
       protocol_(world_, bad_),
       vision_period_(1.0 / settings.vision_rate_hz),
       truth_period_(1.0 / std::max(1.0, settings.truth_rate_hz)),
-      last_tick_(clock_()) {
+      last_tick_(clock_()),
+      loss_rng_(static_cast<std::uint64_t>(settings.seed) ^ 0xda942042e4dd58b5ULL) {
   protocol_.set_simulation_speed(settings.simulation_speed);
+  for (double p : {settings.command_loss, settings.reply_loss}) {
+    if (!(p >= 0 && p <= 1)) throw std::invalid_argument("command and reply loss must be in [0, 1]");
+  }
 }
 
 std::string Simulation::tick() {
@@ -116,10 +120,20 @@ std::vector<std::uint8_t> Simulation::on_control(std::span<const std::uint8_t> b
   return proto::to_bytes(protocol_.simulator_command(bytes));
 }
 
-std::vector<std::uint8_t> Simulation::on_robot_control(Team team, std::span<const std::uint8_t> bytes,
-                                                       const sockaddr_in& from) {
+std::optional<std::vector<std::uint8_t>> Simulation::on_robot_control(Team team, std::span<const std::uint8_t> bytes,
+                                                                      const sockaddr_in& from) {
   note_peer(team == Team::Blue ? "blue robot control" : "yellow robot control", from);
-  return proto::to_bytes(protocol_.robot_control(team, bytes));
+  auto lost = [&](double p) { return p > 0 && std::bernoulli_distribution(p)(loss_rng_); };
+  if (lost(settings_.command_loss)) {
+    ++commands_lost_;
+    return std::nullopt;
+  }
+  auto answer = proto::to_bytes(protocol_.robot_control(team, bytes));
+  if (lost(settings_.reply_loss)) {
+    ++replies_lost_;
+    return std::nullopt;
+  }
+  return answer;
 }
 
 void Simulation::on_grsim(std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
@@ -138,8 +152,9 @@ void Simulation::apply_live_settings() {
 }
 
 std::string Simulation::summary() const {
-  return fmt::format("simulated {:.1f} s in {} steps, {} kicks, {} bad inputs", world_.time(),
-                     world_.steps(), world_.kicks(), bad_.total());
+  return fmt::format("simulated {:.1f} s in {} steps, {} kicks, {} bad inputs, {} commands and {} replies "
+                     "lost on purpose", world_.time(), world_.steps(), world_.kicks(), bad_.total(),
+                     commands_lost_, replies_lost_);
 }
 
 }  // namespace tiki::sim

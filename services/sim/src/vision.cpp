@@ -86,9 +86,24 @@ VisionBuilder::VisionBuilder(const WorldConfig& world, const VisionConfig& confi
       cameras_(make_cameras(world.field, config)),
       frame_numbers_(cameras_.size(), 0),
       rng_(config.seed),
-      miss_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL) {
+      miss_rng_(config.seed ^ 0x9e3779b97f4a7c15ULL),
+      false_rng_(config.seed ^ 0x5851f42d4c957f2dULL) {
   if (!(config_.latency >= 0)) throw std::invalid_argument("vision latency must not be negative");
   set_missed_detection(config_.missed_detection);
+  if (!(config_.missed_ball >= 0 && config_.missed_ball <= 1)) {
+    throw std::invalid_argument("missed ball probability must be in [0, 1]");
+  }
+  for (double v : {config_.stamp_late, config_.camera_offset, config_.false_balls_per_robot_s}) {
+    if (!(v >= 0) || !std::isfinite(v)) {
+      throw std::invalid_argument("stamp delay, camera offset and false ball rate must not be negative");
+    }
+  }
+  // Each camera's offset: its own direction, from the seed (the first draws of a stream of its own).
+  std::mt19937_64 offsets(config.seed ^ 0x2545f4914f6cdd1dULL);
+  for (std::size_t k = 0; k < cameras_.size(); ++k) {
+    const double a = std::uniform_real_distribution<double>(-std::numbers::pi, std::numbers::pi)(offsets);
+    camera_offsets_.push_back(Vec2::polar(config_.camera_offset, a));
+  }
 }
 
 void VisionBuilder::set_missed_detection(double probability) {
@@ -98,10 +113,26 @@ void VisionBuilder::set_missed_detection(double probability) {
   config_.missed_detection = probability;
 }
 
-bool VisionBuilder::missed() {
+bool VisionBuilder::missed(double probability) {
   // No draw when off, so a sim without misses sees the same frames as before.
-  if (config_.missed_detection <= 0) return false;
-  return std::bernoulli_distribution(config_.missed_detection)(miss_rng_);
+  if (probability <= 0) return false;
+  return std::bernoulli_distribution(std::min(1.0, probability))(miss_rng_);
+}
+
+bool VisionBuilder::hidden(const Camera& cam, const World& world) const {
+  const Ball& b = world.ball();
+  const double ball_z = b.z + world_.ball.radius;  // the ball's centre above the ground
+  for (const Robot& r : world.robots()) {
+    // The line of sight from the camera to the ball's centre, where it runs below the robot's top.
+    if (ball_z >= r.spec.height || cam.height <= r.spec.height) continue;
+    const double s_top = (r.spec.height - ball_z) / (cam.height - ball_z);
+    const Vec2 from = b.pos, to = b.pos + (cam.position - b.pos) * s_top;
+    const Vec2 d = to - from;
+    const double len2 = d.dot(d);
+    const double s = len2 > 0 ? std::clamp((r.pos - from).dot(d) / len2, 0.0, 1.0) : 0.0;
+    if ((from + d * s - r.pos).norm() < r.spec.radius) return true;
+  }
+  return false;
 }
 
 void VisionDelay::push(double t_capture, std::vector<ssl::SSL_WrapperPacket> packets) {
@@ -220,17 +251,32 @@ std::vector<ssl::SSL_WrapperPacket> VisionBuilder::frame(const World& world) {
   if (with_geometry) next_geometry_ = t + config_.geometry_period;
   const Ball& ball = world.ball();
   const double pattern_height = world.config().robot.height;
+  const double since = last_frame_t_ >= 0 ? std::max(0.0, t - last_frame_t_) : 0.0;
+  last_frame_t_ = t;
+  // The false balls of this frame: at one end of a robot's bar, where its edge catches the light.
+  std::vector<Vec2> false_balls;
+  if (config_.false_balls_per_robot_s > 0) {
+    const double p = std::min(1.0, config_.false_balls_per_robot_s * since);
+    for (const Robot& r : world.robots()) {
+      if (!std::bernoulli_distribution(p)(false_rng_)) continue;
+      const double side = std::bernoulli_distribution(0.5)(false_rng_) ? 1.0 : -1.0;
+      const Vec2 end{r.spec.ball_at_dribbler(world_.ball.radius), side * r.spec.dribbler_width / 2};
+      false_balls.push_back(r.pos + end.rotated(r.heading));
+    }
+  }
 
   std::vector<ssl::SSL_WrapperPacket> packets(cameras_.size());
   for (std::size_t k = 0; k < cameras_.size(); ++k) {
     const Camera& cam = cameras_[k];
     auto* d = packets[k].mutable_detection();
     d->set_frame_number(frame_numbers_[k]++);
-    d->set_t_capture(t);
+    d->set_t_capture(t + config_.stamp_late);
     d->set_t_sent(t + config_.latency);
     d->set_camera_id(cam.id);
-    if (cam.sees(ball.pos) && !missed()) {
-      const Vec2 p = ball.pos + Vec2{noise(config_.position_noise), noise(config_.position_noise)};
+    const Vec2 off = camera_offsets_[k];
+    if (cam.sees(ball.pos) && !missed(config_.missed_detection + config_.missed_ball) &&
+        !(config_.ball_occlusion && hidden(cam, world))) {
+      const Vec2 p = ball.pos + off + Vec2{noise(config_.position_noise), noise(config_.position_noise)};
       auto* b = d->add_balls();
       b->set_confidence(1.0F);
       b->set_x(mm(p.x));
@@ -240,10 +286,21 @@ std::vector<ssl::SSL_WrapperPacket> VisionBuilder::frame(const World& world) {
       b->set_pixel_x(static_cast<float>(px.x));
       b->set_pixel_y(static_cast<float>(px.y));
     }
+    for (const Vec2& q : false_balls) {
+      if (!cam.sees(q)) continue;
+      const Vec2 p = q + off + Vec2{noise(config_.position_noise), noise(config_.position_noise)};
+      auto* b = d->add_balls();
+      b->set_confidence(1.0F);
+      b->set_x(mm(p.x));
+      b->set_y(mm(p.y));
+      const Vec2 px = cam.project(p, 0.0);
+      b->set_pixel_x(static_cast<float>(px.x));
+      b->set_pixel_y(static_cast<float>(px.y));
+    }
     for (const Robot& r : world.robots()) {
-      if (!cam.sees(r.pos) || missed()) continue;
+      if (!cam.sees(r.pos) || missed(config_.missed_detection)) continue;
       auto* out = r.team == Team::Blue ? d->add_robots_blue() : d->add_robots_yellow();
-      const Vec2 p = r.pos + Vec2{noise(config_.position_noise), noise(config_.position_noise)};
+      const Vec2 p = r.pos + off + Vec2{noise(config_.position_noise), noise(config_.position_noise)};
       out->set_confidence(1.0F);
       out->set_robot_id(static_cast<std::uint32_t>(r.id));
       out->set_x(mm(p.x));

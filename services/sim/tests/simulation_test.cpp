@@ -119,7 +119,9 @@ TEST(Simulation, RobotControlIsAnsweredAndMovesTheTeamsRobot) {
   c->mutable_move_command()->mutable_local_velocity()->set_forward(1.0F);
   c->mutable_move_command()->mutable_local_velocity()->set_left(0.0F);
   c->mutable_move_command()->mutable_local_velocity()->set_angular(0.0F);
-  const auto bytes = rig.sim->on_robot_control(Team::Yellow, bytes_of(control), kPeer);
+  const auto answered = rig.sim->on_robot_control(Team::Yellow, bytes_of(control), kPeer);
+  ASSERT_TRUE(answered.has_value());
+  const auto& bytes = *answered;
   ssl::deployed::RobotControlResponse answer;
   ASSERT_TRUE(answer.ParseFromArray(bytes.data(), static_cast<int>(bytes.size())));
   EXPECT_EQ(answer.errors_size(), 0);
@@ -127,6 +129,31 @@ TEST(Simulation, RobotControlIsAnsweredAndMovesTheTeamsRobot) {
   ASSERT_EQ(rig.sim->world().robots()[7].team, Team::Yellow);
   rig.run(0.5);
   EXPECT_GT((rig.sim->world().robots()[7].pos - before).norm(), 0.2);
+}
+
+// Command and reply losses at their rates: a lost command moves nothing and gets no answer, a lost
+// answer is not sent though its command was taken.
+TEST(Simulation, CommandsAndAnswersAreLostAtTheirRates) {
+  Settings s;
+  s.command_loss = 0.03;
+  s.reply_loss = 0.1;
+  Rig rig(s);
+  ssl::RobotControl control;
+  auto* c = control.add_robot_commands();
+  c->set_id(1);
+  c->mutable_move_command()->mutable_local_velocity()->set_forward(0.5F);
+  c->mutable_move_command()->mutable_local_velocity()->set_left(0.0F);
+  c->mutable_move_command()->mutable_local_velocity()->set_angular(0.0F);
+  int answered = 0;
+  for (int k = 0; k < 5000; ++k) answered += rig.sim->on_robot_control(Team::Blue, bytes_of(control), kPeer) ? 1 : 0;
+  const double commands = static_cast<double>(rig.sim->commands_lost());
+  const double replies = static_cast<double>(rig.sim->replies_lost());
+  EXPECT_NEAR(commands / 5000, 0.03, 0.01);
+  EXPECT_NEAR(replies / (5000 - commands), 0.1, 0.015);
+  EXPECT_EQ(answered + commands + replies, 5000);
+  Settings bad;
+  bad.reply_loss = 1.5;
+  EXPECT_THROW(Rig{bad}, std::invalid_argument);
 }
 
 TEST(Simulation, LiveVisionSettingsApplyAndOutOfRangeIsRefused) {

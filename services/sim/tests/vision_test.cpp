@@ -445,3 +445,95 @@ TEST(Vision, LatencyHoldsPacketsAndStampsTheSendTime) {
   ASSERT_EQ(out.size(), 4u);
   EXPECT_EQ(out[0].detection().t_sent(), out[0].detection().t_capture());
 }
+
+// The realism of the league's other simulators (deploy/config/realism/Realistic.yaml) ------------
+
+// t_capture may claim a later capture than the real one (a vision that stamps only part of its
+// delay): t_sent still says when the frame left.
+TEST(Vision, TheStampMayLeaveOutPartOfTheDelay) {
+  World w(one_robot_field());
+  VisionConfig c;
+  c.latency = 0.035;
+  c.stamp_late = 0.025;
+  VisionBuilder v(w.config(), c);
+  for (int k = 0; k < 7; ++k) w.step();
+  const auto d = v.frame(w).front().detection();
+  EXPECT_NEAR(d.t_capture(), w.time() + 0.025, 1e-9);
+  EXPECT_NEAR(d.t_sent() - d.t_capture(), 0.010, 1e-9);
+}
+
+// Each camera's detections are off by the offset, each in its own direction: where two cameras
+// see a robot they disagree, by up to twice the offset.
+TEST(Vision, EachCameraIsOffByItsOwnOffset) {
+  World w(one_robot_field());
+  ASSERT_TRUE(w.add_robot(Team::Blue, 3, {0.05, 1.0}, 0.0));  // on the split line: cameras 0 and 3
+  VisionConfig c;
+  c.camera_offset = 0.02;
+  VisionBuilder v(w.config(), c);
+  std::vector<std::pair<double, double>> seen;
+  for (const auto& p : v.frame(w)) {
+    for (const auto& r : p.detection().robots_blue()) seen.emplace_back(r.x() / 1000.0, r.y() / 1000.0);
+  }
+  ASSERT_EQ(seen.size(), 2u);
+  for (const auto& [x, y] : seen) EXPECT_NEAR(std::hypot(x - 0.05, y - 1.0), 0.02, 1e-4);
+  EXPECT_GT(std::hypot(seen[0].first - seen[1].first, seen[0].second - seen[1].second), 1e-3);
+}
+
+// A robot between a camera and the ball hides it from that camera; beside or behind it, not.
+TEST(Vision, ARobotHidesTheBallFromACameraBehindIt) {
+  for (const bool occlusion : {true, false}) {
+    WorldConfig wc = one_robot_field();
+    wc.robot.height = 0.15;
+    World w(wc);
+    VisionConfig c;
+    c.camera_count = 1;  // one camera above the middle of the field
+    c.ball_occlusion = occlusion;
+    VisionBuilder v(w.config(), c);
+    const Vec2 ball{3.0, 2.0};
+    const Vec2 to_cam = (Vec2{0, 0} - ball).unit();
+    Ball b;
+    b.pos = ball;
+    w.set_ball(b);
+    auto balls = [&] { return v.frame(w).front().detection().balls_size(); };
+    ASSERT_TRUE(w.add_robot(Team::Blue, 0, ball + to_cam * 0.12, 0.0));  // between: hidden
+    EXPECT_EQ(balls(), occlusion ? 0 : 1);
+    w.find(Team::Blue, 0)->pos = ball - to_cam * 0.12;  // behind the ball: seen
+    EXPECT_EQ(balls(), 1);
+    w.find(Team::Blue, 0)->pos = ball + Vec2{-to_cam.y, to_cam.x} * 0.12;  // beside: seen
+    EXPECT_EQ(balls(), 1);
+  }
+}
+
+// False balls at the configured rate per robot, each at one end of a robot's dribbler bar; the
+// ball's own misses on top of the robots'.
+TEST(Vision, FalseBallsAtTheBarsEndsAndTheBallMissedOnItsOwn) {
+  World w{WorldConfig{}};  // 12 robots
+  VisionConfig c;
+  c.camera_count = 1;
+  c.false_balls_per_robot_s = 2.0;
+  c.missed_ball = 0.3;
+  VisionBuilder v(w.config(), c);
+  const double at_end = std::hypot(w.config().robot.ball_at_dribbler(w.config().ball.radius),
+                                   w.config().robot.dribbler_width / 2);
+  int frames = 0, real = 0, fake = 0, robots = 0;
+  for (int k = 0; k < 2000; ++k) {  // 10 s
+    w.step();
+    ++frames;
+    const auto d = v.frame(w).front().detection();
+    robots += d.robots_blue_size() + d.robots_yellow_size();
+    for (const auto& b : d.balls()) {
+      const Vec2 p{b.x() / 1000.0, b.y() / 1000.0};
+      if ((p - w.ball().pos).norm() < 1e-3) {
+        ++real;
+        continue;
+      }
+      ++fake;
+      double nearest = 1e9;
+      for (const Robot& r : w.robots()) nearest = std::min(nearest, std::abs((p - r.pos).norm() - at_end));
+      EXPECT_LT(nearest, 1e-3);
+    }
+  }
+  EXPECT_EQ(robots, 12 * frames);  // robots are not missed
+  EXPECT_NEAR(real / static_cast<double>(frames), 0.7, 0.03);
+  EXPECT_NEAR(fake, 12 * 2.0 * 10.0, 60);  // 240 expected
+}

@@ -1,7 +1,10 @@
 // KICK: round the ball to a point behind it on the line ball -> target without touching it
 // (GOING), line up there or on the line on the way in (ALIGNING, holding until kick_not_before),
-// move onto the ball with the kicker armed and the dribbler on (KICKING); KICKED once the ball
-// runs away along the line. A ball already held at the front is not gone round: the robot turns
+// move onto the ball with the kicker armed and the dribbler on (KICKING) once the ball lies well
+// within what the robot's dribbler bar takes (a bar in a mouth takes a ball only a little off its
+// middle; beside it the hull would push the ball away unkicked), lining up again when it no longer
+// does; KICKED once the ball runs away along the line (the ball says so, not the command). The
+// kicker is asked the ball's speed less the robot's own along the kick (kicker_speed). A ball already held at the front is not gone round: the robot turns
 // with it (ALIGNING, dribbler on) and kicks.
 // When it has stopped again, the same intent starts over.
 #include <algorithm>

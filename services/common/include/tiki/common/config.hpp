@@ -65,8 +65,13 @@ class Config {
   void bind(const std::string& key, std::string& field, const std::string& unit,
             const std::string& meaning, bool live = false);
 
-  // Loads the YAML file (--config FILE, else deploy/config/<name>.yaml when it exists) and the
-  // flags. Returns false with `error()` set on a bad file, an unknown name or an unparsable value;
+  // Parameter `key` (a string declared before) names a profile: a YAML file of values for other
+  // parameters of this process, `dir`/<value>.yaml (or the value itself when it is a path, with a
+  // '/' in it); its values go over the config file's and under the flags. Empty: none.
+  void profile(const std::string& key, const std::string& dir);
+
+  // Loads the YAML file (--config FILE, else deploy/config/<name>.yaml when it exists), the
+  // profile it or a flag names (profile()), and the flags. Returns false with `error()` set on a bad file, an unknown name or an unparsable value;
   // `help_requested()` when --help was given (print `help()` and exit 0).
   bool load(int argc, char** argv);
   bool help_requested() const { return help_; }
@@ -103,6 +108,8 @@ class Config {
   Entry* find(const std::string& key);
   const Entry* find(const std::string& key) const;
   bool set(Entry& e, const std::string& text, const std::string& origin);
+  // Every parameter: value of a YAML file (origin: its path); `skip`: a key it may not set.
+  bool apply_file(const std::string& path, const std::string& skip = "");
   Entry& declare(const std::string& key, const std::string& unit, const std::string& meaning,
                  bool live);
 
@@ -110,6 +117,7 @@ class Config {
   std::string summary_;
   std::vector<std::unique_ptr<Entry>> entries_;
   std::string file_;
+  std::string profile_key_, profile_dir_;
   std::string error_;
   bool help_ = false;
   bool print_ = false;

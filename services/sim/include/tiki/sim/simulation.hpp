@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
+#include <random>
 #include <set>
 #include <span>
 #include <string>
@@ -34,6 +36,9 @@ struct Settings {
   int seed = 1;                    // vision.seed, as a parameter can hold it
   double vision_rate_hz = 60.0;    // frames per simulated second, each camera
   double truth_rate_hz = 100.0;    // ground truth per simulated second
+  std::string realism = "None";    // the realism profile the values came from (main's parameter)
+  double command_loss = 0.0;       // probability a team's RobotControl datagram is lost (ignored)
+  double reply_loss = 0.0;         // probability its answer is lost (not sent)
 };
 
 // A or B; throws std::invalid_argument on anything else.
@@ -74,10 +79,10 @@ class Simulation {
   double step_period_s() const { return world_.dt(); }
 
   // Datagrams from `from` on the control port, a team's port and grSim's port; the first two
-  // return the answer to send back.
+  // return the answer to send back (a team's none when the command or the answer was lost).
   std::vector<std::uint8_t> on_control(std::span<const std::uint8_t> bytes, const sockaddr_in& from);
-  std::vector<std::uint8_t> on_robot_control(Team team, std::span<const std::uint8_t> bytes,
-                                             const sockaddr_in& from);
+  std::optional<std::vector<std::uint8_t>> on_robot_control(Team team, std::span<const std::uint8_t> bytes,
+                                                            const sockaddr_in& from);
   void on_grsim(std::span<const std::uint8_t> bytes, const sockaddr_in& from);
 
   // The live vision settings (noise, missed detections) changed: apply them; a value out of range
@@ -90,6 +95,9 @@ class Simulation {
   const BadInput& bad_input() const { return bad_; }
   // The end-of-run log line.
   std::string summary() const;
+  // Datagrams lost on purpose (Settings::command_loss, reply_loss).
+  std::uint64_t commands_lost() const { return commands_lost_; }
+  std::uint64_t replies_lost() const { return replies_lost_; }
 
  private:
   void note_peer(const char* port, const sockaddr_in& from);
@@ -108,6 +116,8 @@ class Simulation {
   double next_vision_ = 0.0;  // simulation time of the next frame
   double next_truth_ = 0.0;
   double owed_ = 0.0;         // simulated seconds not stepped yet
+  std::mt19937_64 loss_rng_;  // the losses' own stream, from the seed
+  std::uint64_t commands_lost_ = 0, replies_lost_ = 0;
   double last_tick_;          // steady s
   bool vision_failing_ = false;
   std::map<std::string, std::set<std::string>> peers_;  // per port, every sender seen

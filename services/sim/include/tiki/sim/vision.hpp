@@ -41,8 +41,18 @@ struct VisionConfig {
   // holds the packets that long.
   double latency = 0.0;
   // Probability that an object (ball or robot) is missing from one camera's frame, each object
-  // and camera drawn on its own.
+  // and camera drawn on its own; the ball's own probability is added for the ball.
   double missed_detection = 0.0;
+  double missed_ball = 0.0;
+  // s: t_capture says the frame was captured this much later than it was (a vision whose stamp
+  // leaves out part of its delay; the ER-Force simulator's Realistic: 0.025).
+  double stamp_late = 0.0;
+  // m: each camera's detections are off by this much, in a direction drawn per camera (seeded):
+  // the calibration's error, so two cameras disagree where they overlap.
+  double camera_offset = 0.0;
+  bool ball_occlusion = false;  // a ball hidden from a camera by a robot's body is not seen by it
+  // False ball detections at the ends of robots' dribbler bars, per robot and second (simulated).
+  double false_balls_per_robot_s = 0.0;
   std::uint64_t seed = 1;          // noise and miss generator seed (same seed, same frames)
 };
 
@@ -65,7 +75,9 @@ class VisionBuilder {
 
  private:
   double noise(double sigma);
-  bool missed();
+  bool missed(double probability);
+  // Whether a robot's body stands between camera `cam` and the ball.
+  bool hidden(const Camera& cam, const World& world) const;
 
   WorldConfig world_;
   VisionConfig config_;
@@ -74,6 +86,9 @@ class VisionBuilder {
   double next_geometry_ = 0.0;  // simulation time
   std::mt19937_64 rng_;
   std::mt19937_64 miss_rng_;  // its own stream, seeded from the seed too
+  std::mt19937_64 false_rng_;  // and the false balls theirs
+  std::vector<Vec2> camera_offsets_;  // m, per camera
+  double last_frame_t_ = -1.0;        // simulation time of the last frame (false balls' rate)
 };
 
 // Vision latency: holds each frame's packets until their capture time plus the latency
