@@ -28,6 +28,11 @@ void add_error(Response& out, const char* code, const std::string& message) {
   e->set_message(message);
 }
 
+// "blue 3", "yellow 0", "? 5" (no team), for the log and the errors.
+std::string named(const ssl::RobotId& id) {
+  return fmt::format("{} {}", id.team() == ssl::BLUE ? "blue" : id.team() == ssl::YELLOW ? "yellow" : "?", id.id());
+}
+
 bool finite(std::initializer_list<float> values) {
   for (float v : values) {
     if (!std::isfinite(v)) return false;
@@ -168,11 +173,7 @@ ssl::deployed::SimulatorResponse Protocol::simulator_command(std::span<const std
 // kicker); what it leaves out stays. The dribbler's width has no field in the league's message.
 void Protocol::robot_spec(const ssl::RobotSpecs& in, ssl::deployed::SimulatorResponse& out) {
   const auto team_in = in.id().team();
-  const std::string who = fmt::format("robot spec {} {}",
-                                      team_in == ssl::BLUE     ? "blue"
-                                      : team_in == ssl::YELLOW ? "yellow"
-                                                               : "(no team)",
-                                      in.id().id());
+  const std::string who = "robot spec " + named(in.id());
   auto refuse = [&](const std::string& why) {
     bad_.drop("invalid robot spec", who + ": " + why);
     add_error(out, error_code::kInvalidSpec, who + ": " + why);
@@ -242,11 +243,7 @@ void Protocol::teleport_ball(const ssl::TeleportBall& t, ssl::deployed::Simulato
 
 void Protocol::teleport_robot(const ssl::TeleportRobot& t, ssl::deployed::SimulatorResponse& out) {
   const auto team_in = t.id().team();
-  const std::string who = fmt::format("robot {} {}",
-                                      team_in == ssl::BLUE     ? "blue"
-                                      : team_in == ssl::YELLOW ? "yellow"
-                                                               : "?",
-                                      t.id().id());
+  const std::string who = "robot " + named(t.id());
   auto refuse = [&](const char* code, const std::string& why) {
     bad_.drop("invalid teleport", who + ": " + why);
     add_error(out, code, who + ": " + why);

@@ -17,6 +17,7 @@ double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
 constexpr std::size_t kControlsKept = 64;  // about a second of our commands per robot
 constexpr double kFreeBall = 0.3;          // m from every robot: the ball's motion is its own
+constexpr double kHiddenMax = 5.0;         // s a ball lost beside a robot is kept at most
 constexpr double kBarNear = 0.015;         // m off its place at the bar a ball still touches it
 constexpr double kBarSlip = 0.5;           // m/s: faster away from the robot, it is not held
 
@@ -244,7 +245,13 @@ WorldSample WorldBuilder::build(double t_now) {
       break;
     }
   }
-  if (ball_.initialised && t - ball_.t_seen < settings_.keep_lost_s) {
+  // A ball lost beside a robot is most likely hidden by it from the cameras (a robot on the ball
+  // stands between it and the camera above): kept where it was going, unseen, while a robot stays
+  // that near, up to kHiddenMax.
+  const double lost_for = t - ball_.t_seen;
+  const bool hidden = ball_.initialised && lost_for >= settings_.keep_lost_s && lost_for < kHiddenMax &&
+                      nearest_robot(ball_.at(t, bp, settings_.filter).pos, t, nullptr) < kFreeBall;
+  if (ball_.initialised && (lost_for < settings_.keep_lost_s || hidden)) {
     const Flight b = ball_.at(t, bp, settings_.filter);
     w->ball.pos = fpos(b.pos);
     w->ball.vel = fpos(b.vel);

@@ -310,3 +310,37 @@ TEST(BallFilter, AChipIsToldFromAFlatKickAndItsFlightFollowed) {
   EXPECT_EQ(s.w.kicks(), 1u);
   EXPECT_EQ(s.w.chips(), 0u);
 }
+
+// A ball the cameras lose beside a robot (the robot hides it from the camera above) is kept where
+// it lay, unseen, while the robot stays there; a ball lost far from every robot is dropped after
+// keep_lost_s.
+TEST(BallFilter, ABallLostBesideARobotIsKeptWhereItLay) {
+  for (const bool beside : {true, false}) {
+    worldmodel::WorldBuilder w({});
+    double t = 0;
+    const Vec2 ball{1.0, 1.0};
+    const Vec2 robot = beside ? Vec2{1.15, 1.0} : Vec2{3.0, 1.0};
+    for (; t < 0.5; t += kDt) {
+      auto f = frame(0, t);
+      add_robot(f, 4, robot, std::numbers::pi);
+      add_ball(f, ball);
+      w.add_frame(*f);
+      w.build(t);
+    }
+    for (; t < 2.5; t += kDt) {  // two seconds unseen
+      auto f = frame(0, t);
+      add_robot(f, 4, robot, std::numbers::pi);
+      w.add_frame(*f);
+      w.build(t);
+    }
+    const auto s = w.build(t - kDt);
+    if (beside) {
+      EXPECT_FALSE(s->ball.visible);
+      EXPECT_NEAR(s->ball.pos.x, ball.x, 0.01);
+      EXPECT_NEAR(s->ball.pos.y, ball.y, 0.01);
+    } else {
+      EXPECT_FALSE(s->ball.visible);
+      EXPECT_EQ(s->ball.confidence, 0.0) << "dropped";
+    }
+  }
+}
