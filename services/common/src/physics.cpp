@@ -116,8 +116,7 @@ void check_robot(const model::RobotParams& r, const std::string& what, const std
   if (!(r.center_to_dribbler <= r.radius)) {
     throw ConfigError(path + ": " + what + ".center_to_dribbler must lie within the body (<= radius)");
   }
-  // The bar fits inside the round body at its distance from the centre.
-  const double room = 2 * std::sqrt(r.radius * r.radius - r.center_to_dribbler * r.center_to_dribbler);
+  const double room = model::widest_dribbler(r);
   if (!(r.dribbler_width <= room)) {
     throw ConfigError(path + ": " + what + fmt::format(".dribbler_width must fit the body: at most {:.4f} m "
                                                        "at center_to_dribbler {} m", room, r.center_to_dribbler));

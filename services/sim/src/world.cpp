@@ -31,8 +31,7 @@ bool valid_spec(const model::RobotParams& s) {
                    s.kick_flat_max, s.kick_chip_max}) {
     if (!(v > 0) || !std::isfinite(v)) return false;
   }
-  return s.center_to_dribbler <= s.radius &&
-         s.dribbler_width <= 2 * std::sqrt(s.radius * s.radius - s.center_to_dribbler * s.center_to_dribbler);
+  return s.center_to_dribbler <= s.radius && s.dribbler_width <= model::widest_dribbler(s);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // simulator that accepts robot specs. All limits are positive magnitudes.
 #pragma once
 
+#include <cmath>
+
 #include "tiki/model/hd.hpp"
 
 namespace tiki::model {
@@ -45,5 +47,13 @@ struct RobotParamsT {
 
 using RobotParams = RobotParamsT<double>;
 using RobotParamsF = RobotParamsT<float>;
+
+// m: the widest bar a round body of the spec's radius holds at its center_to_dribbler (0 when
+// the bar lies outside the body).
+inline double widest_dribbler(const RobotParams& r) {
+  return r.center_to_dribbler <= r.radius
+             ? 2 * std::sqrt(r.radius * r.radius - r.center_to_dribbler * r.center_to_dribbler)
+             : 0.0;
+}
 
 }  // namespace tiki::model

@@ -30,7 +30,8 @@ struct Drive {
   model::Vec2 target_vel;    // m/s the target moves with (fed forward: a moving target is kept up with)
   double keep_off = 0;       // m, robot centre to ball centre on the way; 0: may touch the ball
   // Unit direction of a line to keep to (a catch giving way along the ball's line); zero: none.
-  // Another robot then only slows the robot along it, never pushes it off it.
+  // The robot gets onto it first (across it on an axis of its own), then moves along it at
+  // target_vel; another robot then only slows it along the line, never pushes it off it.
   model::Vec2 line;
   bool keeper = false;       // may enter our defense area
   // On the ball (kicking, dribbling, giving way to it): slow, so robots beside it are not planned
