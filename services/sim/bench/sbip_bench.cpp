@@ -59,7 +59,7 @@ int main() {
     w.add_robot(sim::Team::Blue, 0, kicker, angle);
     w.add_robot(sim::Team::Yellow, 0, receiver, 0.0);
     sim::Ball b;
-    b.pos = kicker + dir * (reach + 0.002);
+    b.pos = kicker + dir * (robot.ball_at_dribbler(ball.radius) + 0.001);  // at the kicker's bar
     w.set_ball(b);
     w.find(sim::Team::Blue, 0)->command.kick_speed = speed;
     w.step();

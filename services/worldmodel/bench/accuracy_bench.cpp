@@ -137,7 +137,7 @@ Figures run(const Options& opt) {
     if (std::fmod(t + 1e-9, 5.0) < kFrame && t > 4) {
       // A still ball at the kicker's front; half a second later it kicks.
       sim::Ball b;
-      b.pos = kicker->pos + model::Vec2{wc.robot.radius + wc.ball.radius + 0.002, 0.0};
+      b.pos = kicker->pos + model::Vec2{wc.robot.ball_at_dribbler(wc.ball.radius) + 0.001, 0.0};  // at its bar
       world.set_ball(b);
       t_teleport = t;
       kick_at = t + 0.5;
