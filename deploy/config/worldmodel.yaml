@@ -10,6 +10,7 @@ robot_noise_m: 0.003  # m: position noise of a robot's detection
 ball_noise_m: 0.003  # m: position noise of the ball's detection
 command_latency_s: 0  # s: from a command's issue to its effect on our robot: its set point predicts the robot from then
 command_accel_noise: 4  # m/s^2: what a robot following our set point does beyond it (the filter's process noise then)
+measure_latency: true  # -: take off every capture time what our robots' starts say the vision's stamps leave out of its delay
 late_window_s: 0.1  # s: a camera frame captured this long before the newest is still fused; older ones are dropped
 # physics: <deploy>/config/physics.yaml  # path: the shared physics parameters (ball, robot classes)
 domain: 0  # -: DDS domain id of our team's stack

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
            "from a command's issue to its effect on our robot: its set point predicts the robot from then");
   cfg.bind("command_accel_noise", s.filter.command_accel_noise, "m/s^2",
            "what a robot following our set point does beyond it (the filter's process noise then)");
+  cfg.bind("measure_latency", s.measure_latency, "-",
+           "take off every capture time what our robots' starts say the vision's stamps leave out of its delay");
   cfg.bind("late_window_s", s.filter.late_window_s, "s",
            "a camera frame captured this long before the newest is still fused; older ones are dropped");
   auto& physics = tiki::add_physics_param(cfg);
@@ -79,6 +81,23 @@ int main(int argc, char** argv) {
       }
     });
     std::uint64_t late = 0;
+    std::uint64_t starts_told = 0, rejected_told = 0;
+    // The delays on system/status (and in world/state), each time a start of ours was measured.
+    const auto tell_latency = [&](const tiki_msg_Latency& l) {
+      const auto rejected = world.latency().rejected();
+      if (l.starts == starts_told && rejected == rejected_told) return;
+      const bool first = l.starts <= tiki::worldmodel::LatencyEstimator::kKept || l.starts % 50 == 0;
+      if (l.starts != starts_told) {
+        const auto text = fmt::format("vision {:.0f} ms ({:.0f} ms more than stamped), loop {:.0f} ms, from {} starts of ours",
+                                      l.vision * 1e3, l.stamp_error * 1e3, l.loop * 1e3, l.starts);
+        svc.set_note(text);
+        if (first) spdlog::info("latency: {} ({} starts not read)", text, rejected);
+      } else if (rejected <= 10 || rejected % 50 == 0) {
+        spdlog::info("latency: a start of ours not read: its detections left its set points' path ({} so far)", rejected);
+      }
+      starts_told = l.starts;
+      rejected_told = rejected;
+    };
     svc.loop().on_data(frames, [&](auto& samples) {
       for (auto& f : samples) {
         if (!f.valid()) continue;
@@ -90,6 +109,7 @@ int main(int argc, char** argv) {
         if (cycle) {
           auto w = world.build(tiki::now_s());
           out.write(*w);
+          tell_latency(w->latency);
           svc.cycle_done(tiki::now_s() - w->t_capture);
           const auto& b = world.ball_params();
           if (std::abs(b.acc_roll - logged.acc_roll) > 0.05 * logged.acc_roll ||

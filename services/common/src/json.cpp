@@ -242,7 +242,10 @@ json to_json(const tiki_msg_WorldState& m) {
             {"visible", b.visible}, {"confidence", b.confidence},
             {"last_touched_by", b.last_touched_by}}},
           {"ours", list(m.ours, robot_state)},
-          {"theirs", list(m.theirs, robot_state)}};
+          {"theirs", list(m.theirs, robot_state)},
+          {"latency",
+           {{"vision", m.latency.vision}, {"loop", m.latency.loop}, {"stamp_error", m.latency.stamp_error},
+            {"starts", m.latency.starts}}}};
 }
 
 namespace {

@@ -61,8 +61,8 @@ Simulation::Simulation(const Settings& settings, const Physics& physics, Outputs
       protocol_(world_, bad_),
       vision_period_(1.0 / settings.vision_rate_hz),
       truth_period_(1.0 / std::max(1.0, settings.truth_rate_hz)),
-      last_tick_(clock_()),
-      loss_rng_(static_cast<std::uint64_t>(settings.seed) ^ 0xda942042e4dd58b5ULL) {
+      loss_rng_(static_cast<std::uint64_t>(settings.seed) ^ 0xda942042e4dd58b5ULL),
+      last_tick_(clock_()) {
   protocol_.set_simulation_speed(settings.simulation_speed);
   for (double p : {settings.command_loss, settings.reply_loss}) {
     if (!(p >= 0 && p <= 1)) throw std::invalid_argument("command and reply loss must be in [0, 1]");

@@ -1,8 +1,8 @@
 // tiki-viewer in a real browser (headless Chromium), inside the test's private network namespace:
 // world/state written on the team's domain, the page loads, draws the robots where the world state
-// puts them, follows them when they move, and draws at least 30 times a second; on a log, the page
-// shows the robots where the log had them at the time the slider picks, stays there while paused
-// and runs on when played. What the page drew comes from the page itself (its report to /seen, the
+// puts them, follows them when they move, shows the world model's delays, and draws at least 30
+// times a second; on a log, the page shows the robots where the log had them at the time the
+// slider picks, stays there while paused and runs on when played. What the page drew comes from the page itself (its report to /seen, the
 // robots it put on the canvas).
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -57,6 +57,7 @@ dds::Sample<tiki_msg_WorldState> world(std::uint64_t frame, double x3, double y3
   w->t_capture = now_s();
   w->t_state = w->t_capture;
   w->our_color = tiki_msg_TEAM_BLUE;
+  w->latency = {0.042, 0.052, 0.025, 7};
   w->ball.pos = {0.5, -0.5};
   w->ball.vel = {1.0, 0.0};
   w->ball.visible = true;
@@ -144,6 +145,8 @@ TEST(ViewerBrowser, ThePageDrawsTheRobotsWhereTheWorldStatePutsThemAndFollowsThe
     theirs = theirs || (r.value("team", "") == "theirs" && number(r, "id") == 5 && std::abs(number(r, "x") + 2.0) < 1e-3);
   }
   EXPECT_TRUE(theirs) << report->dump();
+  // The world model's delays, as the panel shows them.
+  EXPECT_EQ(report->value("latency", ""), "vision 42 ms (25 ms more than stamped), loop 52 ms, from 7 starts of ours");
 
   // The world changes: the page follows.
   x = -3.0;

@@ -10,15 +10,6 @@ namespace {
 using KF = RobotFilter::KF;
 constexpr double kSubStep = 0.005;  // s: a set point is followed in steps this short
 
-// The set point in effect at t: the newest issued by then, unless it is too old to tell.
-const Control* in_effect(std::span<const Control> controls, double t, double timeout) {
-  const auto it = std::upper_bound(controls.begin(), controls.end(), t,
-                                   [](double tt, const Control& c) { return tt < c.t; });
-  if (it == controls.begin()) return nullptr;
-  const Control& c = *(it - 1);
-  return t - c.t <= timeout ? &c : nullptr;
-}
-
 Eigen::Vector2d position_innovation(const KF& kf, const RobotDetection& d) {
   return {d.pos.x - kf.x(0), d.pos.y - kf.x(1)};
 }
@@ -29,6 +20,26 @@ double position_nis(const KF& kf, const Eigen::Vector2d& y, double sigma) {
 }
 
 }  // namespace
+
+const Control* in_effect(std::span<const Control> controls, double t, double timeout_s) {
+  const auto it = std::upper_bound(controls.begin(), controls.end(), t,
+                                   [](double tt, const Control& c) { return tt < c.t; });
+  if (it == controls.begin()) return nullptr;
+  const Control& c = *(it - 1);
+  return t - c.t <= timeout_s ? &c : nullptr;
+}
+
+Follow follow(Vec2 vel, double angular_vel, double heading, const Control* c, const model::RobotParams& limits,
+              double h) {
+  if (c == nullptr) return {vel, angular_vel};
+  Vec2 target = Vec2{c->forward, c->left}.rotated(heading);
+  if (target.norm() > limits.max_speed) target = target * (limits.max_speed / target.norm());
+  const double reach = (target.norm() < vel.norm() ? limits.max_brake : limits.max_accel) * h;
+  Vec2 dv = target - vel;
+  if (dv.norm() > reach) dv = dv * (reach / dv.norm());
+  const double turn = limits.max_angular_accel * h;
+  return {vel + dv, angular_vel + std::clamp(c->angular - angular_vel, -turn, turn)};
+}
 
 RobotFilter::RobotFilter(const RobotDetection& d, const FilterSettings& s) : t_(d.t) {
   kf_.x << d.pos.x, d.pos.y, d.orientation, 0, 0, 0;
@@ -46,20 +57,11 @@ void RobotFilter::predict(KF& kf, double& t, double& nis_avg, double t_to, std::
     const bool follows = c != nullptr && nis_avg < s.maneuver_nis;
     const Vec2 v{x(3), x(4)};
     const double w = x(5);
-    Vec2 v1 = v;
-    double w1 = w, sigma_a = std::max(limits.max_accel, limits.max_brake), sigma_w = limits.max_angular_accel;
-    if (follows) {
-      Vec2 target = Vec2{c->forward, c->left}.rotated(x(2));
-      if (target.norm() > limits.max_speed) target = target * (limits.max_speed / target.norm());
-      const double reach = (target.norm() < v.norm() ? limits.max_brake : limits.max_accel) * h;
-      Vec2 dv = target - v;
-      if (dv.norm() > reach) dv = dv * (reach / dv.norm());
-      v1 = v + dv;
-      const double turn = limits.max_angular_accel * h;
-      w1 = w + std::clamp(c->angular - w, -turn, turn);
-      sigma_a = s.command_accel_noise;
-      sigma_w = s.command_angular_noise;
-    }
+    const Follow f = follow(v, w, x(2), follows ? c : nullptr, limits, h);
+    const Vec2 v1 = f.vel;
+    const double w1 = f.angular_vel;
+    const double sigma_a = follows ? s.command_accel_noise : std::max(limits.max_accel, limits.max_brake);
+    const double sigma_w = follows ? s.command_angular_noise : limits.max_angular_accel;
     x(0) += 0.5 * (v.x + v1.x) * h;
     x(1) += 0.5 * (v.y + v1.y) * h;
     x(2) = model::wrap_angle(x(2) + 0.5 * (w + w1) * h);

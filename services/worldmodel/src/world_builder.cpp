@@ -56,13 +56,24 @@ void WorldBuilder::measure_robot(bool blue, const tiki_msg_VisionRobot& r, doubl
 }
 
 bool WorldBuilder::add_frame(const tiki_msg_VisionFrame& f) {
+  // Our robots' starts, read on the stamps as they come.
+  latency_.arrived(f.t_capture, f.t_received);
+  const bool we_are_blue = settings_.our_color == tiki_msg_TEAM_BLUE;
+  for (const auto& r : view(we_are_blue ? f.robots_blue : f.robots_yellow)) {
+    if (r.id >= model::kMaxRobotsPerTeam) continue;
+    latency_.add(f.camera_id, r.id, {vec(r.pos), r.orientation, f.t_capture}, controls_[r.id], settings_.ours,
+                 settings_.filter);
+  }
+  const double target = settings_.measure_latency ? latency_.stamp_error() : 0.0;
+  correction_ += std::clamp(target - correction_, -kCorrectionStep, kCorrectionStep);
+  const double t = f.t_capture - correction_;
   Camera& c = cameras_[f.camera_id];
-  c.t_capture = f.t_capture;
+  c.t_capture = t;
   c.used = true;
-  for (const auto& r : view(f.robots_blue)) measure_robot(true, r, f.t_capture);
-  for (const auto& r : view(f.robots_yellow)) measure_robot(false, r, f.t_capture);
-  t_newest_ = std::max(t_newest_, f.t_capture);
-  update_ball(f);
+  for (const auto& r : view(f.robots_blue)) measure_robot(true, r, t);
+  for (const auto& r : view(f.robots_yellow)) measure_robot(false, r, t);
+  t_newest_ = std::max(t_newest_, t);
+  update_ball(f, t);
   for (const auto& [_, cam] : cameras_) {
     if (!cam.used && t_newest_ - cam.t_capture <= settings_.camera_timeout_s) return false;
   }
@@ -121,13 +132,13 @@ bool WorldBuilder::set_geometry(const tiki_msg_FieldGeometry& g) {
   return true;
 }
 
-void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
+void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f, double t_capture) {
   const auto balls = view(f.balls);
   if (balls.empty()) return;
   const model::BallParams& bp = ball_now_;
   // Several candidates: the one nearest the prediction while tracking, else the most confident.
-  const bool tracking = ball_.initialised && f.t_capture - ball_.t_seen < settings_.keep_lost_s;
-  const Vec2 predicted = tracking ? ball_.at(f.t_capture, bp, settings_.filter).pos : Vec2{};
+  const bool tracking = ball_.initialised && t_capture - ball_.t_seen < settings_.keep_lost_s;
+  const Vec2 predicted = tracking ? ball_.at(t_capture, bp, settings_.filter).pos : Vec2{};
   const tiki_msg_VisionBall* pick = nullptr;
   double best = 1e9;
   for (const auto& b : balls) {
@@ -142,7 +153,7 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
     ++ball_segment_;
   }
   const Camera& cam = cameras_[f.camera_id];
-  const Observation o{f.t_capture, vec(pick->pos), pick->z, cam.calibrated, cam.position, cam.height};
+  const Observation o{t_capture, vec(pick->pos), pick->z, cam.calibrated, cam.position, cam.height};
   int kicker = -100;
   const double near = ball_.initialised ? nearest_robot(ball_.pos(), ball_.t(), &kicker) : 1e9;
   if (auto kick = ball_.measure(o, near, bp, settings_.filter)) {
@@ -156,7 +167,7 @@ void WorldBuilder::update_ball(const tiki_msg_VisionFrame& f) {
   // The ball's own motion, for its decelerations: on the ground, away from every robot, not placed.
   if (near < kFreeBall || ball_.flying() || pick->z > 0) {
     ++ball_segment_;
-  } else if (!vision_ball_model_ && estimator_.add(f.t_capture, o.seen, ball_segment_, ball_.sliding())) {
+  } else if (!vision_ball_model_ && estimator_.add(t_capture, o.seen, ball_segment_, ball_.sliding())) {
     const model::BallParams e = estimator_.estimate();
     ball_now_.acc_roll = e.acc_roll;
     ball_now_.acc_slide = e.acc_slide;
@@ -266,6 +277,10 @@ WorldSample WorldBuilder::build(double t_now) {
     }
   }
   w->ball.last_touched_by = static_cast<std::int16_t>(last_touch_);
+  w->latency.vision = latency_.vision_delay();
+  w->latency.loop = latency_.loop_delay(settings_.filter);
+  w->latency.stamp_error = correction_;
+  w->latency.starts = static_cast<std::uint32_t>(latency_.starts());
   return w;
 }
 

@@ -32,6 +32,19 @@ struct RobotMotion {
   double orientation = 0, angular_vel = 0;
 };
 
+// The set point in effect at t: the newest in effect by then, unless older than timeout_s.
+const Control* in_effect(std::span<const Control> controls, double t, double timeout_s);
+
+// One step of h seconds of a robot following a set point (nullptr: none) within its class's
+// acceleration, braking and turning: its velocity and turn rate after the step (heading: where it
+// faces, which turns the set point's robot frame into the field's).
+struct Follow {
+  Vec2 vel;
+  double angular_vel;
+};
+Follow follow(Vec2 vel, double angular_vel, double heading, const Control* c, const model::RobotParams& limits,
+              double h);
+
 struct RobotDetection {
   Vec2 pos;
   double orientation;

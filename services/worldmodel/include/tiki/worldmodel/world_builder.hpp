@@ -1,5 +1,6 @@
 // Camera frames -> one world state in our frame (we always attack +x). Every camera's frame feeds
-// the filters (robot_track.hpp, ball_track.hpp) by capture time, late ones included; our robots'
+// the filters (robot_track.hpp, ball_track.hpp) by capture time, late ones included, less the
+// stamps' error measured from our robots' starts (latency_estimator.hpp); our robots'
 // commands feed their prediction; a state is published once per vision cycle, predicted to the
 // moment of publishing. Robots and the ball not seen are kept briefly, then dropped. Without a ball
 // model from the vision, the ball's decelerations are estimated from the vision (ball_estimator.hpp).
@@ -19,6 +20,7 @@
 #include "tiki/worldmodel/ball_estimator.hpp"
 #include "tiki/worldmodel/ball_track.hpp"
 #include "tiki/worldmodel/chip.hpp"
+#include "tiki/worldmodel/latency_estimator.hpp"
 #include "tiki/worldmodel/robot_track.hpp"
 
 namespace tiki::worldmodel {
@@ -31,6 +33,7 @@ struct Settings {
   double camera_timeout_s = 0.1;  // a camera silent this long no longer holds a cycle back
   double keep_lost_s = 0.5;       // a robot or ball not seen is kept this long, then dropped
   double max_prediction_s = 0.1;  // the state is predicted at most this far past the newest frame
+  bool measure_latency = true;    // capture times less the stamps' error measured from our robots
   FilterSettings filter;
   model::BallParams ball;    // the physics file's ball, until the vision sends its ball models
   model::RobotParams ours;   // the physics file's robot classes: their limits bound the filters
@@ -63,6 +66,10 @@ class WorldBuilder {
   const model::BallParams& ball_params() const { return ball_now_; }
   // The ball's decelerations as estimated from the vision (used while it sends no ball model).
   const BallEstimator& ball_estimator() const { return estimator_; }
+  // The delays measured from our robots' starts, and the part of them taken off the capture times
+  // now (it follows the estimate by at most kCorrectionStep a frame).
+  const LatencyEstimator& latency() const { return latency_; }
+  double stamp_correction() const { return correction_; }
   // Detections dropped as older than the late window.
   std::uint64_t late_dropped() const { return late_dropped_; }
 
@@ -82,7 +89,7 @@ class WorldBuilder {
     Vec2 position;      // m, from the calibration
     double height = 0;  // m
   };
-  void update_ball(const tiki_msg_VisionFrame& f);
+  void update_ball(const tiki_msg_VisionFrame& f, double t_capture);
   void measure_robot(bool blue, const tiki_msg_VisionRobot& r, double t);
   double nearest_robot(Vec2 p, double t, int* team_id) const;
   bool ours(bool blue) const { return blue == (settings_.our_color == tiki_msg_TEAM_BLUE); }
@@ -92,6 +99,9 @@ class WorldBuilder {
   Settings settings_;
   model::BallParams ball_now_;  // settings_.ball with the vision's ball models or the estimate applied
   BallEstimator estimator_;
+  LatencyEstimator latency_;
+  double correction_ = 0;  // s taken off every capture time
+  static constexpr double kCorrectionStep = 0.0005;  // s a frame: the filters' time stays in order
   bool vision_ball_model_ = false;  // the vision sends the ball's decelerations
   std::uint64_t ball_segment_ = 0;  // changes whenever the ball's free motion was disturbed
   std::uint64_t late_dropped_ = 0;
