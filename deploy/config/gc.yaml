@@ -1,4 +1,4 @@
-# tiki-gc: the test rig's game controller: runs a match from sim/truth.
+# tiki-gc: the test rig's game controller: runs a match from sim/truth or the cameras.
 # Every parameter: value  # unit: meaning. Flags (--name=value) override this file.
 # Made from the declarations (tiki-gc --print_defaults); a test checks they agree.
 group: 224.5.23.1  # IPv4: multicast group of the Referee packets
@@ -8,7 +8,11 @@ rate_hz: 10  # Hz: Referee packets per second (also at once on a change)
 sim_address: 127.0.0.1  # IPv4: the simulator's control address
 sim_control_port: 10300  # UDP port: the simulator's control port
 bind_address: 127.0.0.1  # IPv4: local address of the socket that talks to the simulator
-truth_timeout_s: 1  # s: no sim/truth for this long: degraded
+truth_source: sim  # -: what the referee watches: sim (tiki-sim's sim/truth) or vision (the cameras' SSL-Vision packets, filtered as tiki's world model does: any simulator that speaks the league's protocols, or a field)
+vision_group: 224.5.23.2  # IPv4: multicast group of the SSL-Vision packets (truth_source vision)
+vision_port: 10020  # UDP port: SSL-Vision packets' port (truth_source vision)
+vision_interface: lo  # -: network interface the SSL-Vision packets arrive on
+truth_timeout_s: 1  # s: no truth (sim/truth, or vision frames) for this long: degraded
 half_s: 300  # s: length of each half
 half_time_s: 300  # s: break between the halves
 halt_s: 1  # s: HALT before each half's first STOP

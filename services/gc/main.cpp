@@ -1,9 +1,10 @@
-// tiki-gc: the test rig's game controller. Reads the simulator's ground truth (sim/truth), runs the
-// match, sends Referee packets by UDP multicast, asks the simulator to place the ball
+// tiki-gc: the test rig's game controller. Reads the simulator's ground truth (sim/truth) or the
+// cameras (SSL-Vision packets, any simulator's or a field's: --truth_source=vision), runs the match, sends Referee packets by UDP multicast, asks the simulator to place the ball
 // (SimulatorCommand on its control port) and writes the match summary on exit. The logic is
 // tiki::gc::GameController; this file declares the parameters and wires it to DDS and the sockets.
 #include <spdlog/spdlog.h>
 
+#include <optional>
 #include <string>
 
 #include "tiki/common/physics.hpp"
@@ -14,7 +15,7 @@
 
 int main(int argc, char** argv) {
   using namespace tiki;
-  Config cfg("gc", "the test rig's game controller: runs a match from sim/truth");
+  Config cfg("gc", "the test rig's game controller: runs a match from sim/truth or the cameras");
   gc::NetworkSettings net;
   gc::ControllerSettings s;
   gc::Settings& m = s.match;
@@ -27,7 +28,13 @@ int main(int argc, char** argv) {
   cfg.bind("sim_control_port", net.sim_control_port, "UDP port", "the simulator's control port");
   cfg.bind("bind_address", net.bind_address, "IPv4",
            "local address of the socket that talks to the simulator");
-  cfg.bind("truth_timeout_s", s.truth_timeout_s, "s", "no sim/truth for this long: degraded");
+  cfg.bind("truth_source", s.truth_source, "-",
+           "what the referee watches: sim (tiki-sim's sim/truth) or vision (the cameras' SSL-Vision packets, "
+           "filtered as tiki's world model does: any simulator that speaks the league's protocols, or a field)");
+  cfg.bind("vision_group", net.vision_group, "IPv4", "multicast group of the SSL-Vision packets (truth_source vision)");
+  cfg.bind("vision_port", net.vision_port, "UDP port", "SSL-Vision packets' port (truth_source vision)");
+  cfg.bind("vision_interface", net.vision_interface, "-", "network interface the SSL-Vision packets arrive on");
+  cfg.bind("truth_timeout_s", s.truth_timeout_s, "s", "no truth (sim/truth, or vision frames) for this long: degraded");
   // The match.
   cfg.bind("half_s", m.half_s, "s", "length of each half");
   cfg.bind("half_time_s", m.half_time_s, "s", "break between the halves");
@@ -89,6 +96,13 @@ int main(int argc, char** argv) {
                            .simulator = [&](std::span<const std::uint8_t> bytes) {
                              control.send_to(bytes, sim_to);
                            }});
+    std::optional<UdpSocket> cameras;
+    if (gc.from_vision()) {
+      cameras = UdpSocket::multicast_receiver(net.vision_group, net.vision_from().port, net.vision_interface);
+      svc.loop().on_datagram(cameras->fd(), [&](std::span<const std::uint8_t> bytes, const sockaddr_in& from) {
+        gc.on_vision(bytes, now_s(), Endpoint::from(from).str());
+      });
+    }
     dds::Reader<tiki_msg_SimTruth> truth(svc.participant(), topics::sim_truth);
     svc.loop().on_data(truth, [&](std::vector<dds::Sample<tiki_msg_SimTruth>>& samples) {
       for (auto& sample : samples) {
@@ -115,8 +129,10 @@ int main(int argc, char** argv) {
         svc.loop().stop();
       });
     }
-    spdlog::info("Referee packets to {} via {} at {} Hz; simulator control at {}; halves of {} s",
-                 referee_to.str(), net.interface, s.rate_hz, sim_to.str(), m.half_s);
+    spdlog::info("Referee packets to {} via {} at {} Hz; simulator control at {}; halves of {} s; watching {}",
+                 referee_to.str(), net.interface, s.rate_hz, sim_to.str(), m.half_s,
+                 gc.from_vision() ? "the cameras at " + net.vision_from().str() + " on " + net.vision_interface
+                                  : std::string("sim/truth"));
     svc.run();
     gc.finish();
   });

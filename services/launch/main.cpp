@@ -83,6 +83,9 @@ int main(int argc, char** argv) {
                         "how long processes get to exit after SIGTERM before SIGKILL");
   auto& extra_args = cfg.add("extra_args", "", "-",
                              "arguments added to processes for this run: NAME:ARG ARG...[;NAME:ARG...]");
+  auto& without = cfg.add("without", "", "-",
+                          "processes of the stack left out for this run, comma-separated names (e.g. sim: "
+                          "another simulator stands in for tiki-sim)");
   if (no_stack) {
     if (help) std::puts("Usage: tiki-launch STACK.yaml [--name=value ...]   (stack format: deploy/stacks/README.md)\n");
     flags.push_back(nullptr);
@@ -108,6 +111,7 @@ int main(int argc, char** argv) {
       throw ConfigError("table_period_s must be > 0, duration and stop_grace_s >= 0");
     }
     try {
+      launch::leave_out(stack, without());
       launch::append_args(stack, extra_args());
     } catch (const launch::StackError& e) {
       throw ConfigError(e.what());

@@ -92,8 +92,9 @@ std::vector<Foul> AutoRef::check(const Truth& now, const Situation& g, double t)
 void AutoRef::check_kick(const Truth& now, const Situation& g, std::vector<Foul>& out) {
   (void)g;
   if (now.kicks <= prev_.kicks) return;
-  const double speed =
-      std::max(now.last_kick_speed, std::hypot(now.ball_vel.norm(), now.ball_vz));
+  // The kick's own speed where the source measured it (the simulator's, or the cameras' over the
+  // kick's first tenth of a second), else the ball's now.
+  const double speed = now.last_kick_speed > 0 ? now.last_kick_speed : std::hypot(now.ball_vel.norm(), now.ball_vz);
   if (speed <= s_.kick_speed_max) return;
   Foul f = make(E::BOT_KICKED_BALL_TOO_FAST, now.last_kick_team, true, Sanction::FreeKick, now.ball);
   auto* m = f.event.mutable_bot_kicked_ball_too_fast();

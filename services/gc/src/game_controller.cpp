@@ -29,6 +29,9 @@ Settings match_settings(const ControllerSettings& s, const Physics& physics) {
   if (!(s.rate_hz > 0) || s.duration_s < 0 || !(s.truth_timeout_s > 0)) {
     throw ConfigError("rate_hz and truth_timeout_s must be > 0, duration >= 0");
   }
+  if (s.truth_source != "sim" && s.truth_source != "vision") {
+    throw ConfigError("truth_source must be sim or vision, not '" + s.truth_source + "'");
+  }
   Settings m = s.match;
   m.first_kickoff = team_named(s.first_kickoff, "first_kickoff");
   m.ball = physics.ball;
@@ -42,6 +45,7 @@ Endpoint NetworkSettings::referee_to() const { return {group, port_of(port, "por
 Endpoint NetworkSettings::sim_to() const {
   return {sim_address, port_of(sim_control_port, "sim_control_port")};
 }
+Endpoint NetworkSettings::vision_from() const { return {vision_group, port_of(vision_port, "vision_port")}; }
 
 Team team_named(const std::string& text, const char* parameter) {
   if (text == "blue") return Team::Blue;
@@ -78,27 +82,40 @@ std::vector<TimeoutRequest> timeout_requests_from(const std::string& text, const
 GameController::GameController(const ControllerSettings& settings, const Physics& physics,
                                std::string sim_name, Outputs outputs, Clock clock)
     : settings_(settings),
+      from_vision_(settings.truth_source == "vision"),
       sim_name_(std::move(sim_name)),
       out_(std::move(outputs)),
       clock_(std::move(clock)),
       match_(match_settings(settings, physics), clock_.steady()),
+      vision_(physics, bad_vision_),
       bad_control_("gc simulator " + sim_name_),
       match_t_(clock_.steady()),
       match_start_(match_t_),
       timeouts_(timeout_requests_from(settings.timeout_requests, "timeout_requests")) {}
 
 void GameController::on_truth(const tiki_msg_SimTruth& sample) {
+  if (from_vision_) return;  // refereeing from the cameras
   std::string why;
   auto t = truth_from(sample, &why);
   if (!t) {
     bad_truth_.drop("non-finite truth", why);
     return;
   }
-  // The match runs on the simulator's time: a paused or sped-up simulation keeps the rules' clock
-  // (a gap or a restart of the simulator counts as at most kMaxTruthStepS).
-  if (last_t_sim_ >= 0) match_t_ += std::clamp(t->t_sim - last_t_sim_, 0.0, kMaxTruthStepS);
-  last_t_sim_ = t->t_sim;
-  match_.on_truth(*t, match_t_);
+  take(*t);
+}
+
+void GameController::on_vision(std::span<const std::uint8_t> packet, double t_received, const std::string& sender) {
+  if (!from_vision_) return;
+  if (auto t = vision_.add(packet, t_received, sender)) take(*t);
+}
+
+void GameController::take(const Truth& t) {
+  // The match runs on the simulator's time (the cameras': this host's clock): a paused or sped-up
+  // simulation keeps the rules' clock (a gap or a restart of the simulator counts as at most
+  // kMaxTruthStepS).
+  if (last_t_sim_ >= 0) match_t_ += std::clamp(t.t_sim - last_t_sim_, 0.0, kMaxTruthStepS);
+  last_t_sim_ = t.t_sim;
+  match_.on_truth(t, match_t_);
   last_truth_ = clock_.steady();
   flush();
 }
@@ -164,7 +181,9 @@ std::string GameController::check_health() {
                  teleports_sent_ - answers_, teleports_sent_);
     warned_silent_ = true;
   }
-  if (last_truth_ < 0 || now - last_truth_ > settings_.truth_timeout_s) return "no sim/truth";
+  if (last_truth_ < 0 || now - last_truth_ > settings_.truth_timeout_s) {
+    return from_vision_ ? "no vision frames" : "no sim/truth";
+  }
   return "";
 }
 

@@ -139,6 +139,23 @@ void append_args(Stack& stack, const std::string& spec) {
   }
 }
 
+void leave_out(Stack& stack, const std::string& names) {
+  std::stringstream list(names);
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    name.erase(0, name.find_first_not_of(' '));
+    name.erase(name.find_last_not_of(' ') + 1);
+    if (name.empty()) continue;
+    const auto p = std::find_if(stack.processes.begin(), stack.processes.end(),
+                                [&](const ProcessSpec& q) { return q.name == name; });
+    if (p == stack.processes.end()) {
+      throw StackError(fmt::format("leaving out '{}': no such process in stack {}", name, stack.name));
+    }
+    stack.processes.erase(p);
+  }
+  if (stack.processes.empty()) throw StackError(fmt::format("leaving out '{}' leaves stack {} empty", names, stack.name));
+}
+
 std::uint32_t domain_of(const std::vector<std::string>& args) {
   std::optional<std::string> text;
   for (std::size_t i = 0; i < args.size(); ++i) {

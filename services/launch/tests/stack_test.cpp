@@ -161,6 +161,24 @@ TEST(StackFile, ExtraArgumentsFromTheCommandLineGoToTheirProcess) {
   }
 }
 
+TEST(StackFile, ProcessesLeftOutForARunAreGoneAndUnknownNamesRefused) {
+  Stack s = parse_stack("name: s\nprocesses:\n  - {name: gc, program: tiki-gc}\n  - {name: sim, program: tiki-sim}\n"
+                        "  - {name: record, program: tiki-record}\n");
+  leave_out(s, "");
+  EXPECT_EQ(s.processes.size(), 3u);
+  leave_out(s, "sim, record");
+  ASSERT_EQ(s.processes.size(), 1u);
+  EXPECT_EQ(s.processes[0].name, "gc");
+  for (const char* bad : {"viewer", "gc"}) {
+    try {
+      leave_out(s, bad);
+      ADD_FAILURE() << bad;
+    } catch (const StackError& e) {
+      EXPECT_NE(std::string(e.what()).find("leaving out"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(StackFile, MissingFileAndMissingProgramAreClear) {
   try {
     load_stack("/nonexistent/stack.yaml");

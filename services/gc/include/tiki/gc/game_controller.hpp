@@ -1,4 +1,5 @@
-// tiki-gc's loop around the Match: sim/truth in, Referee packets out at their rate and at once on a
+// tiki-gc's loop around the Match: the field in (sim/truth, or the cameras' SSL-Vision packets
+// through the world model's filters: vision_truth.hpp), Referee packets out at their rate and at once on a
 // change, the teleports the match asks for sent to the simulator and their answers watched, the
 // health of both inputs, and the summary at the end. No sockets, DDS or clock of its own: the caller
 // hands samples and datagrams in and sends the bytes that come out.
@@ -18,6 +19,7 @@
 #include "tiki/common/physics.hpp"
 #include "tiki/common/udp.hpp"
 #include "tiki/gc/match.hpp"
+#include "tiki/gc/vision_truth.hpp"
 #include "tiki/idl/topics.hpp"
 
 namespace tiki::gc {
@@ -30,16 +32,21 @@ struct NetworkSettings {
   std::string sim_address = "127.0.0.1";
   int sim_control_port = 10300;
   std::string bind_address = "127.0.0.1";  // of the socket that talks to the simulator
-  // Both throw ConfigError when the port is out of range.
+  std::string vision_group = "224.5.23.2";  // the cameras' (truth_source vision)
+  int vision_port = 10020;
+  std::string vision_interface = "lo";
+  // All throw ConfigError when the port is out of range.
   Endpoint referee_to() const;
   Endpoint sim_to() const;
+  Endpoint vision_from() const;
 };
 
 struct ControllerSettings {
   Settings match;  // its ball and robot come from the physics file, first_kickoff from below
   std::string first_kickoff = name_of(Settings{}.first_kickoff);  // blue or yellow
   double rate_hz = 10.0;          // Referee packets per second
-  double truth_timeout_s = 1.0;   // no sim/truth for this long: degraded
+  std::string truth_source = "sim";  // sim: sim/truth; vision: the cameras (any simulator, a field)
+  double truth_timeout_s = 1.0;   // no truth for this long: degraded
   double duration_s = 0.0;        // stop after this long; 0: run until stopped
   bool end_with_match = false;    // stop once the match is over (POST_GAME)
   std::string summary_path;       // the summary (JSON) is written here at the end; empty: not
@@ -77,6 +84,9 @@ class GameController {
                  Outputs outputs, Clock clock = {});
 
   void on_truth(const tiki_msg_SimTruth& sample);
+  // An SSL-Vision wrapper packet received at t_received (this host's clock) from sender.
+  void on_vision(std::span<const std::uint8_t> packet, double t_received, const std::string& sender);
+  bool from_vision() const { return from_vision_; }
   void on_sim_response(std::span<const std::uint8_t> bytes, const sockaddr_in& from);
   // The match's timed steps (every 10 ms, whether truth comes or not).
   void update();
@@ -100,14 +110,18 @@ class GameController {
   static constexpr double kMaxTruthStepS = 0.5;
 
  private:
+  void take(const Truth& t);
   void flush();
 
   const ControllerSettings& settings_;
+  bool from_vision_;
   std::string sim_name_;
   Outputs out_;
   Clock clock_;
   Match match_;
   BadInput bad_truth_{"gc sim/truth"};
+  BadInput bad_vision_{"gc vision"};
+  VisionTruth vision_;
   BadInput bad_control_;
   std::uint64_t teleports_sent_ = 0, answers_ = 0;
   double unanswered_since_ = -1;  // steady s of the oldest unanswered teleport

@@ -50,6 +50,11 @@ std::uint32_t domain_of(const std::vector<std::string>& args);
 // argument the stack may not set (--instance).
 void append_args(Stack& stack, const std::string& spec);
 
+// Leaves processes of the stack out for this run, by name, comma-separated (e.g. "sim": another
+// simulator stands in for tiki-sim). Throws StackError for an unknown process or when none would be
+// left.
+void leave_out(Stack& stack, const std::string& names);
+
 // Finds each process's executable: an absolute path as it is; a path with a '/' relative to the
 // stack file's folder; a bare name next to tiki-launch (self_dir), else on PATH. Throws StackError
 // naming every program that was not found.

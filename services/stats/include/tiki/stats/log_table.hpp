@@ -1,5 +1,5 @@
 // The paper's Table 1 from a league log (blue and yellow): the world from the vision packets
-// (log_world.hpp), the game's course from the referee packets (stages, commands, score, fouls and
+// (gc/vision_truth.hpp), the game's course from the referee packets (stages, commands, score, fouls and
 // cards as the game controller counts them), both counted by the game controller's MatchStats,
 // the code of a live match's summary, so that the two agree. When the ball is in play follows the
 // rules as the game controller applies them: at once after FORCE_START, after a kick-off, a
@@ -19,7 +19,7 @@
 #include "tiki/common/bad_input.hpp"
 #include "tiki/gc/match_stats.hpp"
 #include "tiki/record/log_file.hpp"
-#include "tiki/stats/log_world.hpp"
+#include "tiki/gc/vision_truth.hpp"
 
 namespace tiki::stats {
 
@@ -38,7 +38,7 @@ class LogTable {
 
   Physics physics_;
   BadInput& bad_;
-  LogWorld world_;
+  gc::VisionTruth world_;
   std::optional<gc::MatchStats> stats_;  // made at the first world, with the vision's field
   gc::Truth last_;
   bool have_world_ = false;
