@@ -141,10 +141,14 @@ TEST(GameController, SettingsItCannotRunWithAreConfigErrors) {
   refused([](ControllerSettings& s) { s.truth_timeout_s = 0; });
   refused([](ControllerSettings& s) { s.duration_s = -1; });
   refused([](ControllerSettings& s) { s.first_kickoff = "green"; });
+  refused([](ControllerSettings& s) { s.truth_source = "radar"; });
   NetworkSettings net;
   net.port = 0;
   EXPECT_THROW(net.referee_to(), ConfigError);
   EXPECT_EQ(net.sim_to().port, 10300);
+  EXPECT_EQ(net.vision_from().port, 10020);
+  net.vision_port = 70000;
+  EXPECT_THROW(net.vision_from(), ConfigError);
 }
 
 // The rules' clock is the simulator's: at twice real time a 20 s half is over after 10 s of this

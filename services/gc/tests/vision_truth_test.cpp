@@ -94,9 +94,9 @@ TEST(VisionTruth, AKickCountedForItsKickerAsTheSimulatorCountsIt) {
   kicker->heading = 0;
   rig.roll({kicker->pos.x + rig.wc.robot.ball_at_dribbler(rig.wc.ball.radius) + 0.001, 0.0}, {});
   rig.run(0.5);
-  kicker->command.kick_speed = 4.0;
+  kicker->command.kick_speed = 6.0;
   rig.run(0.1);
-  kicker->command.kick_speed = 0;
+  kicker->command.kick_speed = 6.0;
   rig.run(1.0);
   ASSERT_EQ(rig.world.kicks(), 1u);
   ASSERT_TRUE(rig.last);
