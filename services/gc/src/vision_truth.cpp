@@ -1,5 +1,6 @@
 #include "tiki/gc/vision_truth.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,7 +69,11 @@ Truth VisionTruth::truth_of(const tiki_msg_WorldState& w) {
     detected_ = world_.kicks();
     Pending k{w.t_state, Team::Unknown, -1, ball_speed_, truth.ball};
     toucher(w.ball.last_touched_by, k.team, k.id);
-    pending_ = k;
+    // The kicker beside the ball, or the ball jumped (put elsewhere, a false detection taken) and
+    // the robot that stood by where it was is no kicker.
+    const auto kicker = std::find_if(truth.robots.begin(), truth.robots.end(),
+                                     [&](const TruthRobot& r) { return r.team == k.team && r.id == k.id; });
+    if (kicker != truth.robots.end() && model::distance(kicker->pos, truth.ball) <= kNearKick) pending_ = k;
   }
   ball_speed_ = truth.ball_vel.norm();
   if (pending_ && w.t_state - pending_->t >= kConfirmS) {

@@ -6,8 +6,8 @@
 // suddenly changed near a robot) that kConfirmS later has left the kicker by kLeftKicker, rolls
 // kOutrunsKicker faster than the kicker drives and faster than it came: a robot pushing the ball on
 // (dribbling, a bump, running into it) or a ball glancing off a robot is no kick, as the game
-// controller counts them (the kicker fired); nor is a ball suddenly elsewhere (kNoKickFaster). A
-// ball on the ground is kept inside the walls.
+// controller counts them (the kicker fired); nor is a ball suddenly elsewhere (kNearKick,
+// kNoKickFaster). A ball on the ground is kept inside the walls.
 #pragma once
 
 #include <cstdint>
@@ -34,6 +34,9 @@ inline constexpr double kOnGround = 0.03;      // m: a ball lower than this is r
 // m/s: a ball seen faster than this after a "kick" was put somewhere else (a teleport, the
 // filter's jump to it), not kicked: twice what a kicker may give it.
 inline constexpr double kNoKickFaster = 13.0;
+// m from the kicker's centre to the ball when the kick is seen (its bar and up to three frames of
+// a 6.5 m/s kick's way: 0.41 m); farther, the ball jumped.
+inline constexpr double kNearKick = 0.5;
 
 class VisionTruth {
  public:
