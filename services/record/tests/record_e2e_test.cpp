@@ -73,7 +73,7 @@ TEST(RecordEndToEnd, AReplayedLogIsRecordedWholeAndClosedCleanlyOnSigterm) {
 
 TEST(RecordEndToEnd, TikisTopicsAreRecordedBesideAsJsonSamples) {
   // A world model's output on domain 1 while tiki-record listens to that domain's world/state:
-  // from the first sample it hears, every one is in the topics file, in order, as JSON.
+  // from the first sample it hears to its stop, every one is in the topics file, in order, as JSON.
   test::TempDir dir;
   const std::string topics = dir.path + "/topics.log";
   test::Proc rec({TIKI_RECORD_BINARY, "--file=" + dir.path + "/match.log", "--topics_file=" + topics,
@@ -91,8 +91,12 @@ TEST(RecordEndToEnd, TikisTopicsAreRecordedBesideAsJsonSamples) {
     out.write(*w);
   });
   ASSERT_TRUE(loop.run_until([&] { return written >= kStates; }, 10.0));
+  // Stopped while the world model goes on writing (a sample written just before the signal may
+  // still be on its way): everything up to where it stopped is in the file.
   rec.signal(SIGTERM);
-  ASSERT_TRUE(rec.wait_line("samples", 10.0));
+  bool closed = false;  // its last line read once (the check runs more than once)
+  ASSERT_TRUE(loop.run_until([&] { return closed = closed || rec.wait_line("samples", 0.001).has_value(); }, 10.0))
+      << rec.output();
   EXPECT_EQ(rec.wait_exit(10.0), 0);
 
   record::LogReader r(topics);
@@ -107,6 +111,6 @@ TEST(RecordEndToEnd, TikisTopicsAreRecordedBesideAsJsonSamples) {
   }
   EXPECT_FALSE(r.damaged());
   ASSERT_GT(frames.size(), kStates / 2u) << "recorded from early on";
-  EXPECT_EQ(frames.back(), static_cast<std::uint64_t>(kStates)) << "to the last";
+  EXPECT_GE(frames.back(), static_cast<std::uint64_t>(kStates)) << "to the signal";
   for (std::size_t i = 1; i < frames.size(); ++i) EXPECT_EQ(frames[i], frames[i - 1] + 1) << "none lost";
 }
