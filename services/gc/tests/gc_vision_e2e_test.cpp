@@ -21,6 +21,7 @@
 #include "tiki/common/dds.hpp"
 #include "tiki/common/loop.hpp"
 #include "tiki/common/udp.hpp"
+#include "tiki/proto/bytes.hpp"
 #include "tiki/sim/vision.hpp"
 #include "tiki/sim/world.hpp"
 
@@ -29,12 +30,6 @@ namespace ssl = tiki::ssl;
 using R = ssl::Referee;
 
 namespace {
-
-template <class Message>
-std::vector<std::uint8_t> bytes_of(const Message& m) {
-  const std::string s = m.SerializeAsString();
-  return {s.begin(), s.end()};
-}
 
 sim::Ball rolling(model::Vec2 from, model::Vec2 vel) {
   sim::Ball b;
@@ -80,7 +75,7 @@ TEST(GcVisionEndToEnd, AGoalAndAnOutSeenThroughTheCamerasOfARealisticField) {
         w.mutable_detection()->set_t_capture(t);
         w.mutable_detection()->set_t_sent(t);
       }
-      vision_out.send_to(bytes_of(w), vision_to);
+      vision_out.send_to(proto::to_bytes(w), vision_to);
     }
   });
   struct Teleported {
@@ -93,7 +88,7 @@ TEST(GcVisionEndToEnd, AGoalAndAnOutSeenThroughTheCamerasOfARealisticField) {
     const auto& tb = cmd.control().teleport_ball();
     teleports.push_back({tb.x(), tb.y()});
     world.set_ball(rolling({tb.x(), tb.y()}, {}));
-    control.send_to(bytes_of(ssl::SimulatorResponse{}), from);
+    control.send_to(proto::to_bytes(ssl::SimulatorResponse{}), from);
   });
   std::optional<R> last;
   std::vector<R::Command> commands;

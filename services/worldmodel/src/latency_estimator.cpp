@@ -23,12 +23,9 @@ void LatencyEstimator::arrived(double t_capture, double t_received) {
 
 double LatencyEstimator::stamp_error() const {
   if (lags_.size() < kMinStarts) return 0.0;
-  std::vector<double> v(lags_.begin(), lags_.end());
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
   // Never a capture after its arrival: a robot seen earlier than its set points say accelerates
   // faster than the filters' model, which the stamps do not owe.
-  return std::max(*mid, -stamped_age_);
+  return std::max(median_, -stamped_age_);
 }
 
 void LatencyEstimator::add(std::uint32_t camera, std::size_t id, const RobotDetection& d,
@@ -136,6 +133,10 @@ void LatencyEstimator::fit(const Watch& w, std::span<const Control> controls, co
   ++starts_;
   lags_.push_back(best_lag);
   if (lags_.size() > kKept) lags_.pop_front();
+  std::vector<double> sorted(lags_.begin(), lags_.end());
+  const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), mid, sorted.end());
+  median_ = *mid;
 }
 
 }  // namespace tiki::worldmodel

@@ -71,6 +71,7 @@ class LatencyEstimator {
 
   std::map<std::pair<std::uint32_t, std::size_t>, Watch> watches_;  // by camera and robot
   std::deque<double> lags_;
+  double median_ = 0;  // of lags_, kept as they change
   std::uint64_t starts_ = 0, rejected_ = 0;
   double stamped_age_ = 0;
   bool aged_ = false;
